@@ -1,0 +1,85 @@
+cmake_minimum_required(VERSION 3.16)
+project(dfsi VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Resolved particulate flows: Smoothed Profile and sharp-interface methods")
+
+# Tests, examples and benchmarks are on only when dfsi is the top-level project.
+set(_dfsi_top OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_dfsi_top ON)
+endif()
+option(DFSI_WITH_CHOLMOD "Build the CHOLMOD (SuiteSparse) backend dfsi::cholmod" ON)
+option(DFSI_WITH_PETSC "Build the PETSc backend dfsi::petsc" OFF)
+option(DFSI_BUILD_TESTS "Build the tests" ${_dfsi_top})
+option(DFSI_BUILD_EXAMPLES "Build the examples" ${_dfsi_top})
+option(DFSI_BUILD_BENCHMARKS "Build the benchmarks" ${_dfsi_top})
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(FFTW3 REQUIRED)
+
+# Core: header only (Eigen, fmt, FFTW for the default FFT backend).
+add_library(dfsi INTERFACE)
+add_library(dfsi::dfsi ALIAS dfsi)
+target_compile_features(dfsi INTERFACE cxx_std_17)
+target_include_directories(dfsi INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(dfsi INTERFACE Eigen3::Eigen fmt::fmt FFTW3::fftw3)
+set(_dfsi_targets dfsi)
+set(_dfsi_find_modules cmake/FindFFTW3.cmake)
+
+if(DFSI_WITH_CHOLMOD)
+  find_package(CHOLMOD REQUIRED)
+  add_library(dfsi_cholmod INTERFACE)
+  add_library(dfsi::cholmod ALIAS dfsi_cholmod)
+  set_target_properties(dfsi_cholmod PROPERTIES EXPORT_NAME cholmod)
+  target_link_libraries(dfsi_cholmod INTERFACE dfsi CHOLMOD::cholmod)
+  list(APPEND _dfsi_targets dfsi_cholmod)
+  list(APPEND _dfsi_find_modules cmake/FindCHOLMOD.cmake)
+endif()
+
+if(DFSI_WITH_PETSC)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+  add_library(dfsi_petsc src/petsc/petsc_solver.cpp)
+  add_library(dfsi::petsc ALIAS dfsi_petsc)
+  set_target_properties(dfsi_petsc PROPERTIES EXPORT_NAME petsc)
+  target_link_libraries(dfsi_petsc PUBLIC dfsi PRIVATE PkgConfig::PETSC)
+  list(APPEND _dfsi_targets dfsi_petsc)
+endif()
+
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS ${_dfsi_targets} EXPORT dfsiTargets)
+set(_dfsi_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/dfsi)
+install(EXPORT dfsiTargets NAMESPACE dfsi:: DESTINATION ${_dfsi_cmake_dir})
+configure_package_config_file(cmake/dfsiConfig.cmake.in ${PROJECT_BINARY_DIR}/dfsiConfig.cmake
+                              INSTALL_DESTINATION ${_dfsi_cmake_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/dfsiConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/dfsiConfig.cmake ${PROJECT_BINARY_DIR}/dfsiConfigVersion.cmake
+              ${_dfsi_find_modules} DESTINATION ${_dfsi_cmake_dir})
+
+if(DFSI_BUILD_TESTS OR DFSI_BUILD_EXAMPLES OR DFSI_BUILD_BENCHMARKS)
+  set(DFSI_RESULTS_DIR_DEFAULT "${PROJECT_BINARY_DIR}/results")
+  add_library(dfsi_dev INTERFACE)  # warnings and the default results folder for our own programs
+  target_link_libraries(dfsi_dev INTERFACE dfsi)
+  target_compile_options(dfsi_dev INTERFACE -Wall -Wextra -Wpedantic)
+  target_compile_definitions(dfsi_dev INTERFACE DFSI_RESULTS_DIR_DEFAULT="${DFSI_RESULTS_DIR_DEFAULT}"
+                             DFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+if(DFSI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DFSI_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(DFSI_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

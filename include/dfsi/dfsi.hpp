@@ -1,0 +1,21 @@
+#pragma once
+// Everything of dfsi that needs only the core dependencies (Eigen, fmt, FFTW).
+// The CHOLMOD backend is "dfsi/linalg/cholmod/cholmod.hpp" (target dfsi::cholmod).
+#include "dfsi/bdf/bdf.hpp"
+#include "dfsi/core/box.hpp"
+#include "dfsi/core/error.hpp"
+#include "dfsi/core/progress.hpp"
+#include "dfsi/flow/fractional_step.hpp"
+#include "dfsi/flow/run.hpp"
+#include "dfsi/grid/boundary.hpp"
+#include "dfsi/grid/field.hpp"
+#include "dfsi/grid/grid.hpp"
+#include "dfsi/io/csv.hpp"
+#include "dfsi/io/files.hpp"
+#include "dfsi/io/vti.hpp"
+#include "dfsi/linalg/eigen_iterative.hpp"
+#include "dfsi/linalg/fft.hpp"
+#include "dfsi/linalg/grid_operator.hpp"
+#include "dfsi/linalg/matrix_solver.hpp"
+#include "dfsi/ops/operators.hpp"
+#include "dfsi/parallel/serial.hpp"

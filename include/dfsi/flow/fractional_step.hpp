@@ -1,0 +1,414 @@
+#pragma once
+// The fractional-step Navier–Stokes solver of DESIGN decisions 1–2 and thesis section 3.1.1:
+// variable-step BDF2 (3-5) with implicit viscosity (one Helmholtz solve per component),
+// Adams–Bashforth extrapolated conservative convection, and the rotational pressure
+// correction (3-7)–(3-12) on a collocated grid with an exact projection of face velocities.
+//
+// One step, with a = α/Δt = c0 and U the face-normal velocities:
+//   (a − ν∇²) u* = −Σ c_j u^{n+1−j} − N* − G p^n      (3-5), u* = b^{n+1} on S
+//   U* = faces(u*),  ∇²φ = a ∇·U*                      (3-10) for the increment φ = p_φ − p^n
+//   U^{n+1} = U* − G_f φ / a,  u^{n+1} = u* − G φ / a   (3-7)/(3-8) in one
+//   p^{n+1} = p^n + φ − ν ∇·U*                         (3-12)
+// Solving for the increment (Guermond & Shen's incremental form of (3-7)–(3-12)) gives φ
+// homogeneous Neumann data where the boundary prescribes the normal velocity, so the pressure
+// gradient at an inflow survives. The face projection is exact (compact Laplacian, no
+// checker-boarding); the cell velocities take the averaged face gradients (an approximate
+// projection). Projecting faces(u*) rather than the Almgren–Bell–Colella faces(u**) − G_f p^n
+// is deliberate: the latter measured an O(h² Δt) error that spoils the temporal order.
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "dfsi/bdf/bdf.hpp"
+#include "dfsi/grid/boundary.hpp"
+#include "dfsi/grid/field.hpp"
+#include "dfsi/grid/grid.hpp"
+#include "dfsi/linalg/fft.hpp"
+#include "dfsi/linalg/grid_operator.hpp"
+#include "dfsi/ops/operators.hpp"
+#include "dfsi/parallel/serial.hpp"
+
+namespace dfsi::flow {
+
+template <int dim, class Backend = linalg::Fft, class Real = double>
+class FractionalStep {
+ public:
+  using Grid = grid::Grid<dim, Real>;
+  using Point = Vec<dim, Real>;
+  using Field = grid::Field<dim, Real>;
+  using FaceField = grid::FaceField<dim, Real>;
+  using BoundaryConditions = grid::BoundaryConditions<dim, Real>;
+  using LinearSolver = typename Backend::template solver<dim, Real>;
+  static constexpr int ghost_layers = 2;
+
+  FractionalStep(const Grid& g, const BoundaryConditions& bcs, Real viscosity)
+      : grid_(g), bcs_(bcs), decomposition_(g), nu_(viscosity) {
+    bcs_.validate();
+    if (!(viscosity > 0)) fail("flow: the viscosity must be positive, got {}", viscosity);
+    for (int d = 0; d < dim; ++d)
+      if (g.cells(d) < 2)
+        fail("flow: at least 2 cells are needed along axis {}, got {}", d, g.cells(d));
+    const Box<dim>& box = decomposition_.local_box();
+    for (int c = 0; c < dim; ++c) {
+      u_[c] = Field(box, ghost_layers);
+      u_old_[c] = Field(box, ghost_layers);
+      w_[c] = Field(box, ghost_layers);
+      conv_[c] = Field(box, 0);
+      conv_old_[c] = Field(box, 0);
+      grad_p_[c] = Field(box, 0);
+    }
+    p_ = Field(box, ghost_layers);
+    phi_ = Field(box, ghost_layers);
+    rhs_ = Field(box, 0);
+    work_ = Field(box, 0);
+    face_u_ = grid::make_face_field<dim, Real>(box);
+    face_star_ = grid::make_face_field<dim, Real>(box);
+    face_grad_ = grid::make_face_field<dim, Real>(box);
+    setup_boundary_storage();
+    setup_solvers();
+  }
+
+  // Initial velocity and (optionally) pressure at time t0. The face velocities are projected
+  // so that the first convective fluxes are divergence-free; the cell values stay as given.
+  void set_initial(const std::function<Point(const Point&)>& velocity,
+                   const std::function<Real(const Point&)>& pressure = {}, Real t0 = 0) {
+    t_ = t0;
+    steps_ = 0;
+    have_old_ = false;
+    for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) {
+      const Point x = grid_.cell_centre(i, j, k);
+      const Point u = velocity(x);
+      for (int c = 0; c < dim; ++c) u_[c](i, j, k) = u[c];
+      p_(i, j, k) = pressure ? pressure(x) : Real(0);
+    });
+    initial_outflow_values(velocity);
+    update_boundary_values(t0, 0);
+    fill_velocity_ghosts(u_);
+    faces_from_cells(u_, face_u_);
+    project_faces(face_u_, 1, nullptr);
+  }
+
+  void step(Real dt) {
+    if (!(dt > 0)) fail("flow: the time step must be positive, got {}", dt);
+    const int order = have_old_ ? 2 : 1;
+    const Real steps[2] = {dt, dt_old_};
+    const auto c = bdf::derivative(order, steps);
+    const auto e = bdf::extrapolation(order, steps);
+    const Real a = c[0], t_new = t_ + dt;
+    iterations_ = 0;
+
+    update_boundary_values(t_new, dt);
+    for (int comp = 0; comp < dim; ++comp) ops::convection(u_[comp], face_u_, grid_, conv_[comp]);
+    decomposition_.fill_ghosts(p_, pressure_rules_);
+    for (int d = 0; d < dim; ++d) ops::cell_gradient(p_, d, grid_.spacing(d), grad_p_[d]);
+
+    for (int comp = 0; comp < dim; ++comp) {  // (3-5)
+      Real* r = rhs_.data();
+      const Real* N = conv_[comp].data();
+      const Real* N_old = conv_old_[comp].data();
+      const Real* gp = grad_p_[comp].data();
+      std::ptrdiff_t m = 0;
+      for_each_cell(rhs_.box(), [&](int i, int j, int k) {
+        Real history = c[1] * u_[comp](i, j, k);
+        Real convection = e[0] * N[m];
+        if (order == 2) {
+          history += c[2] * u_old_[comp](i, j, k);
+          convection += e[1] * N_old[m];
+        }
+        r[m] = -history - convection - gp[m];
+        ++m;
+      });
+      add_dirichlet_lifting(comp, r);
+      u_[comp].copy_interior_to(work_.data());  // initial guess for iterative backends
+      helmholtz_[comp].set_coefficients(a, nu_);
+      helmholtz_[comp].solve(r, work_.data());
+      iterations_ += helmholtz_[comp].iterations();
+      w_[comp].copy_interior_from(work_.data());
+    }
+
+    fill_velocity_ghosts(w_);
+    faces_from_cells(w_, face_star_);
+
+    // (3-10) for the increment; rhs_ keeps a ∇·U** for the rotational correction
+    ops::divergence(face_star_, grid_, rhs_);
+    for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) rhs_[m] *= a;
+    for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) work_[m] = -rhs_[m];
+    Real* x = work_.data();
+    poisson_.solve(x, x);
+    iterations_ += poisson_.iterations();
+    phi_.copy_interior_from(x);
+    decomposition_.fill_ghosts(phi_, increment_rules_);
+    for (int d = 0; d < dim; ++d) {
+      ops::face_gradient(phi_, d, grid_.spacing(d), face_grad_[d]);
+      for_each_cell(face_star_[d].box(), [&](int i, int j, int k) {
+        face_u_[d](i, j, k) = face_star_[d](i, j, k) - face_grad_[d](i, j, k) / a;
+      });
+      restore_prescribed_faces(face_u_, d);
+    }
+
+    // (3-8) u^{n+1} = u* − G φ / a, and (3-12) p^{n+1} = p^n + φ − ν ∇·U*
+    for (int d = 0; d < dim; ++d) {
+      ops::cell_gradient(phi_, d, grid_.spacing(d), grad_p_[d]);
+      const Real* gphi = grad_p_[d].data();
+      std::ptrdiff_t m = 0;
+      for_each_cell(rhs_.box(), [&](int i, int j, int k) { w_[d](i, j, k) -= gphi[m++] / a; });
+    }
+    {
+      std::ptrdiff_t m = 0;
+      const Real rotational = nu_ / a;
+      for_each_cell(rhs_.box(), [&](int i, int j, int k) {
+        p_(i, j, k) += phi_(i, j, k) - rotational * rhs_[m++];
+      });
+    }
+
+    for (int comp = 0; comp < dim; ++comp) {
+      std::swap(u_old_[comp], u_[comp]);
+      std::swap(u_[comp], w_[comp]);
+      std::swap(conv_old_[comp], conv_[comp]);
+    }
+    fill_velocity_ghosts(u_);
+    dt_old_ = dt;
+    have_old_ = true;
+    t_ = t_new;
+    ++steps_;
+  }
+
+  Real time() const { return t_; }
+  long steps() const { return steps_; }
+  Real viscosity() const { return nu_; }
+  const Grid& grid() const { return grid_; }
+  const BoundaryConditions& boundary_conditions() const { return bcs_; }
+  const Field& velocity(int comp) const { return u_[comp]; }
+  const grid::VectorField<dim, Real>& velocity() const { return u_; }
+  const Field& pressure() const { return p_; }
+  const FaceField& face_velocity() const { return face_u_; }
+  int last_iterations() const { return iterations_; }
+
+  // max over cells of Σ_d |u_d| / h_d: the CFL number is dt times this (NaN if u is).
+  Real speed_over_spacing() const {
+    Real worst = 0;
+    bool finite = true;
+    for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) {
+      Real s = 0;
+      for (int d = 0; d < dim; ++d) s += std::abs(u_[d](i, j, k)) / grid_.spacing(d);
+      finite = finite && std::isfinite(s);
+      worst = std::max(worst, s);
+    });
+    return finite ? worst : std::numeric_limits<Real>::quiet_NaN();
+  }
+  Real cfl(Real dt) const { return dt * speed_over_spacing(); }
+
+  // Largest |∇·U| of the face velocities: the projection makes it vanish to solver tolerance.
+  Real max_divergence() const {
+    Field div(decomposition_.local_box(), 0);
+    ops::divergence(face_u_, grid_, div);
+    Real worst = 0;
+    for (std::ptrdiff_t m = 0; m < div.box().count(); ++m) worst = std::max(worst, std::abs(div[m]));
+    return worst;
+  }
+
+  // Net volume flux out through the boundary faces (zero when mass is conserved).
+  Real boundary_outflux() const {
+    Real q = 0;
+    for (int d = 0; d < dim; ++d) {
+      const Real area = grid_.cell_volume() / grid_.spacing(d);
+      for (int s = 0; s < 2; ++s) {
+        const int index = s == 0 ? 0 : grid_.cells(d);
+        for_each_cell(face_u_[d].box().slab(d, index),
+                      [&](int i, int j, int k) { q += (s == 0 ? -1 : 1) * face_u_[d](i, j, k) * area; });
+      }
+    }
+    return q;
+  }
+
+ private:
+  int face(int axis, int side) const { return 2 * axis + side; }
+
+  void setup_boundary_storage() {
+    for (int d = 0; d < dim; ++d)
+      for (int s = 0; s < 2; ++s) {
+        const int f = face(d, s);
+        const std::ptrdiff_t n = grid_.box().slab(d, 0).count();
+        for (int comp = 0; comp < dim; ++comp) {
+          values_[f][comp].assign(n, Real(0));
+          velocity_rules_[comp].rule[f] = bcs_.velocity_ghost(d, s, comp);
+        }
+        pressure_rules_.rule[f] = bcs_.pressure_ghost(d, s);
+        increment_rules_.rule[f] = bcs_.pressure_increment_ghost(d, s);
+      }
+  }
+
+  static linalg::Side side_of(grid::Ghost g) {
+    switch (g) {
+      case grid::Ghost::Periodic: return linalg::Side::Periodic;
+      case grid::Ghost::Dirichlet: return linalg::Side::Dirichlet;
+      default: return linalg::Side::Neumann;
+    }
+  }
+
+  void setup_solvers() {
+    for (int comp = 0; comp < dim; ++comp) {
+      std::array<linalg::Side, 2 * dim> sides;
+      for (int f = 0; f < 2 * dim; ++f) sides[f] = side_of(velocity_rules_[comp].rule[f]);
+      helmholtz_[comp].setup(linalg::GridOperator<dim, Real>(grid_, sides, Real(1), nu_));
+    }
+    std::array<linalg::Side, 2 * dim> sides;
+    for (int f = 0; f < 2 * dim; ++f) sides[f] = side_of(increment_rules_.rule[f]);
+    poisson_.setup(linalg::GridOperator<dim, Real>(grid_, sides, Real(0), Real(1)));
+  }
+
+  // The cells just inside face (axis, side), in the order of the boundary value arrays.
+  template <class F>
+  void for_each_boundary_cell(int axis, int side, F&& f) const {
+    const int index = side == 0 ? 0 : grid_.cells(axis) - 1;
+    std::ptrdiff_t t = 0;
+    for_each_cell(grid_.box().slab(axis, index), [&](int i, int j, int k) { f(t++, i, j, k); });
+  }
+
+  Point boundary_face_centre(int axis, int side, int i, int j, int k) const {
+    Point x = grid_.cell_centre(i, j, k);
+    x[axis] += (side == 0 ? Real(-0.5) : Real(0.5)) * grid_.spacing(axis);
+    return x;
+  }
+
+  void initial_outflow_values(const std::function<Point(const Point&)>& velocity) {
+    for (int d = 0; d < dim; ++d)
+      for (int s = 0; s < 2; ++s) {
+        if (bcs_.kind(d, s) != grid::BcKind::ConvectiveOutflow) continue;
+        for_each_boundary_cell(d, s, [&](std::ptrdiff_t t, int i, int j, int k) {
+          const Point u = velocity(boundary_face_centre(d, s, i, j, k));
+          for (int comp = 0; comp < dim; ++comp) values_[face(d, s)][comp][t] = u[comp];
+        });
+      }
+  }
+
+  // Boundary velocities b(t): functions of the faces at t, (3-4) on convective outflows
+  // (implicit upwind, so any Δt is stable) followed by the uniform mass correction.
+  void update_boundary_values(Real t, Real dt) {
+    Real inflow = 0, outflow_area = 0, outflow = 0;
+    for (int d = 0; d < dim; ++d) {
+      const Real area = grid_.cell_volume() / grid_.spacing(d);
+      for (int s = 0; s < 2; ++s) {
+        const auto& bc = bcs_.face(d, s);
+        auto& v = values_[face(d, s)];
+        const Real sign = s == 0 ? -1 : 1;  // outward normal
+        switch (bc.kind) {
+          case grid::BcKind::Dirichlet:
+          case grid::BcKind::MovingWall:
+            for_each_boundary_cell(d, s, [&](std::ptrdiff_t m, int i, int j, int k) {
+              const Point b = bc.velocity(boundary_face_centre(d, s, i, j, k), t);
+              for (int comp = 0; comp < dim; ++comp) v[comp][m] = b[comp];
+              inflow -= sign * b[d] * area;
+            });
+            break;
+          case grid::BcKind::ConvectiveOutflow: {
+            Real bulk = 0;
+            for (Real b : v[d]) bulk += sign * b;
+            bulk = std::max(Real(0), bulk / Real(v[d].size()));
+            const Real courant = dt > 0 ? bulk * dt / (Real(0.5) * grid_.spacing(d)) : Real(0);
+            for_each_boundary_cell(d, s, [&](std::ptrdiff_t m, int i, int j, int k) {
+              for (int comp = 0; comp < dim; ++comp)
+                v[comp][m] = (v[comp][m] + courant * u_[comp](i, j, k)) / (1 + courant);
+              outflow += sign * v[d][m] * area;
+              outflow_area += area;
+            });
+            break;
+          }
+          default: break;
+        }
+      }
+    }
+    if (outflow_area == 0) return;
+    const Real correction = (inflow - outflow) / outflow_area;
+    for (int d = 0; d < dim; ++d)
+      for (int s = 0; s < 2; ++s)
+        if (bcs_.kind(d, s) == grid::BcKind::ConvectiveOutflow)
+          for (Real& b : values_[face(d, s)][d]) b += (s == 0 ? -1 : 1) * correction;
+  }
+
+  // Ghost rules of one velocity component with its boundary values (built on use, so that a
+  // moved solver points at its own storage).
+  parallel::GhostRules<dim, Real> velocity_rules(int comp) const {
+    parallel::GhostRules<dim, Real> r = velocity_rules_[comp];
+    for (int f = 0; f < 2 * dim; ++f) r.value[f] = &values_[f][comp];
+    return r;
+  }
+  void fill_velocity_ghosts(grid::VectorField<dim, Real>& u) const {
+    for (int comp = 0; comp < dim; ++comp) decomposition_.fill_ghosts(u[comp], velocity_rules(comp));
+  }
+
+  // Dirichlet data of the implicit viscous term moved to the right-hand side: the ghost
+  // 2b − u0 contributes ν 2b/h² to the boundary cell.
+  void add_dirichlet_lifting(int comp, Real* rhs) const {
+    const Box<dim>& box = grid_.box();
+    for (int d = 0; d < dim; ++d) {
+      const Real w = 2 * nu_ / (grid_.spacing(d) * grid_.spacing(d));
+      for (int s = 0; s < 2; ++s) {
+        if (velocity_rules_[comp].rule[face(d, s)] != grid::Ghost::Dirichlet) continue;
+        const auto& v = values_[face(d, s)][comp];
+        for_each_boundary_cell(d, s, [&](std::ptrdiff_t m, int i, int j, int k) {
+          const std::ptrdiff_t cell = (i - box.lo[0]) + std::ptrdiff_t(box.size(0)) * ((j - box.lo[1]) + std::ptrdiff_t(box.size(1)) * (k - box.lo[2]));
+          rhs[cell] += w * v[m];
+        });
+      }
+    }
+  }
+
+  // Face-normal velocities from cell values (ghosts filled): the mean of the two cells, and
+  // the boundary value itself where the boundary prescribes it.
+  void faces_from_cells(const grid::VectorField<dim, Real>& u, FaceField& faces) const {
+    for (int d = 0; d < dim; ++d) {
+      ops::face_average(u[d], d, faces[d]);
+      restore_prescribed_faces(faces, d);
+    }
+  }
+
+  void restore_prescribed_faces(FaceField& faces, int d) const {
+    for (int s = 0; s < 2; ++s) {
+      if (!bcs_.normal_velocity_prescribed(d, s)) continue;
+      const auto& v = values_[face(d, s)][d];
+      const int index = s == 0 ? 0 : grid_.cells(d);
+      std::ptrdiff_t m = 0;
+      for_each_cell(faces[d].box().slab(d, index), [&](int i, int j, int k) { faces[d](i, j, k) = v[m++]; });
+    }
+  }
+
+  // Projects face velocities onto divergence-free ones; scale is Δt/α (1 at the start).
+  void project_faces(FaceField& faces, Real a, Field* increment) {
+    ops::divergence(faces, grid_, rhs_);
+    for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) work_[m] = -a * rhs_[m];
+    poisson_.solve(work_.data(), work_.data());
+    Field& phi = increment ? *increment : phi_;
+    phi.copy_interior_from(work_.data());
+    decomposition_.fill_ghosts(phi, increment_rules_);
+    for (int d = 0; d < dim; ++d) {
+      ops::face_gradient(phi, d, grid_.spacing(d), face_grad_[d]);
+      for_each_cell(faces[d].box(), [&](int i, int j, int k) {
+        faces[d](i, j, k) -= face_grad_[d](i, j, k) / a;
+      });
+      restore_prescribed_faces(faces, d);
+    }
+  }
+
+  Grid grid_;
+  BoundaryConditions bcs_;
+  parallel::Serial<dim, Real> decomposition_;
+  Real nu_;
+  Real t_ = 0, dt_old_ = 0;
+  long steps_ = 0;
+  bool have_old_ = false;
+  int iterations_ = 0;
+
+  grid::VectorField<dim, Real> u_, u_old_, w_, conv_, conv_old_, grad_p_;
+  Field p_, phi_, rhs_, work_;
+  FaceField face_u_, face_star_, face_grad_;
+  std::array<std::array<std::vector<Real>, dim>, 2 * dim> values_;
+  std::array<parallel::GhostRules<dim, Real>, dim> velocity_rules_;
+  parallel::GhostRules<dim, Real> pressure_rules_, increment_rules_;
+  std::array<LinearSolver, dim> helmholtz_;
+  LinearSolver poisson_;
+};
+
+}  // namespace dfsi::flow

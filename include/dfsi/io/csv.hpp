@@ -1,0 +1,52 @@
+#pragma once
+// CSV time series and result tables: a header line naming the columns, one row per call,
+// flushed at once so that a run that dies keeps every row it finished.
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "dfsi/core/error.hpp"
+
+namespace dfsi::io {
+
+class CsvWriter {
+ public:
+  // append = true keeps an existing file with the same header (studies add one row per run).
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, bool append = false)
+      : path_(path), columns_(std::move(columns)) {
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    const std::string header = fmt::format("{}", fmt::join(columns_, ","));
+    bool write_header = true;
+    if (append && std::filesystem::exists(path)) {
+      std::ifstream in(path);
+      std::string first;
+      std::getline(in, first);
+      if (first != header)
+        fail("csv: {} has the header '{}', expected '{}'; remove the file or use another name",
+             path.string(), first, header);
+      write_header = false;
+    }
+    out_.open(path, append ? std::ios::app : std::ios::trunc);
+    if (!out_) fail("csv: cannot open {} for writing", path.string());
+    if (write_header) out_ << header << '\n' << std::flush;
+  }
+
+  void row(std::initializer_list<double> values) { row(std::vector<double>(values)); }
+  void row(const std::vector<double>& values) {
+    if (values.size() != columns_.size())
+      fail("csv: {} expects {} columns, got {}", path_.string(), columns_.size(), values.size());
+    out_ << fmt::format("{:.10g}", fmt::join(values, ",")) << '\n' << std::flush;
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  std::vector<std::string> columns_;
+  std::ofstream out_;
+};
+
+}  // namespace dfsi::io

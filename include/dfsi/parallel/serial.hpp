@@ -1,0 +1,67 @@
+#pragma once
+// The serial domain decomposition (DESIGN decision 3): one rank owns the whole box. Every loop
+// runs over local_box(), and ghost layers are filled by fill_ghosts(); an MPI decomposition
+// provides the same two calls, exchanging the periodic and inter-rank layers.
+#include <array>
+#include <vector>
+
+#include "dfsi/grid/boundary.hpp"
+#include "dfsi/grid/field.hpp"
+#include "dfsi/grid/grid.hpp"
+
+namespace dfsi::parallel {
+
+// Ghost rules of one scalar field on the 2·dim faces, with Dirichlet values per boundary cell
+// (in for_each_cell order over the boundary layer; an empty vector means zero).
+template <int dim, class Real = double>
+struct GhostRules {
+  std::array<grid::Ghost, 2 * dim> rule{};
+  std::array<const std::vector<Real>*, 2 * dim> value{};
+};
+
+template <int dim, class Real = double>
+class Serial {
+ public:
+  explicit Serial(const grid::Grid<dim, Real>& g) : global_(g.box()) {}
+
+  const Box<dim>& local_box() const { return global_; }
+  const Box<dim>& global_box() const { return global_; }
+
+  void fill_ghosts(grid::Field<dim, Real>& f, const GhostRules<dim, Real>& rules) const {
+    for (int d = 0; d < dim; ++d)
+      for (int side = 0; side < 2; ++side) fill_face(f, d, side, rules);
+  }
+
+ private:
+  static void fill_face(grid::Field<dim, Real>& f, int axis, int side,
+                        const GhostRules<dim, Real>& rules) {
+    const Box<dim>& box = f.box();
+    const int n = box.size(axis), g = f.ghost();
+    const std::ptrdiff_t s = f.stride(axis);
+    const int first = side == 0 ? box.lo[axis] : box.hi[axis] - 1;
+    const std::ptrdiff_t out = side == 0 ? -s : s;  // towards the ghosts
+    const grid::Ghost rule = rules.rule[2 * axis + side];
+    const std::vector<Real>* values = rules.value[2 * axis + side];
+    const bool has_values = values && !values->empty();
+    std::ptrdiff_t t = 0;
+    for_each_cell(box.slab(axis, first), [&](int i, int j, int k) {
+      const std::ptrdiff_t c = f.index(i, j, k);  // boundary cell
+      const Real b = has_values ? (*values)[t] : Real(0);
+      ++t;
+      for (int l = 1; l <= g; ++l) {
+        const std::ptrdiff_t ghost = c + l * out;
+        const std::ptrdiff_t mirror = c - (l - 1) * out;
+        switch (rule) {
+          case grid::Ghost::Periodic: f[ghost] = f[ghost - n * out]; break;
+          case grid::Ghost::Dirichlet: f[ghost] = 2 * b - f[mirror]; break;
+          case grid::Ghost::Neumann: f[ghost] = f[mirror]; break;
+          case grid::Ghost::Extrapolate: f[ghost] = f[c] + l * (f[c] - f[c - out]); break;
+        }
+      }
+    });
+  }
+
+  Box<dim> global_;
+};
+
+}  // namespace dfsi::parallel

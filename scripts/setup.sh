@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian packages dfsi needs, then configures and builds.
+# Idempotent: apt skips what is installed, cmake reuses the build folder.
+# Usage: scripts/setup.sh [build-dir]   (DFSI_WITH_PETSC=ON adds PETSc/OpenMPI)
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-"$here/build"}
+packages=(build-essential cmake pkg-config
+          libeigen3-dev libfmt-dev catch2 libfftw3-dev
+          libsuitesparse-dev libopenblas-dev libtomlplusplus-dev
+          python3-matplotlib python3-numpy)
+[ "${DFSI_WITH_PETSC:-OFF}" = ON ] && packages+=(petsc-dev libopenmpi-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo_cmd=""; [ "$(id -u)" -ne 0 ] && sudo_cmd=sudo
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+      -DDFSI_WITH_PETSC="${DFSI_WITH_PETSC:-OFF}" > "$build.configure.log" 2>&1 \
+  || { cat "$build.configure.log"; exit 1; }
+cmake --build "$build" -j "$(nproc)"

@@ -1,0 +1,27 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# One executable per label (Catch2 v2's discovery keeps a single label per executable).
+function(dfsi_test name label)
+  add_executable(${name} ${ARGN} support/catch_main.cpp)
+  target_link_libraries(${name} PRIVATE dfsi_dev Catch2::Catch2)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  catch_discover_tests(${name} PROPERTIES LABELS ${label}
+                       ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+endfunction()
+
+dfsi_test(dfsi_unit unit
+          unit/bdf/bdf_test.cpp unit/grid/boundary_test.cpp unit/linalg/linalg_test.cpp
+          unit/io/io_test.cpp unit/flow/flow_errors_test.cpp)
+dfsi_test(dfsi_convergence convergence
+          convergence/taylor_green_test.cpp convergence/ethier_steinman_test.cpp)
+dfsi_test(dfsi_validation validation
+          validation/cavity_test.cpp validation/channel_test.cpp)
+if(DFSI_WITH_CHOLMOD)
+  dfsi_test(dfsi_unit_cholmod unit-cholmod unit/linalg/cholmod_test.cpp)
+  target_link_libraries(dfsi_unit_cholmod PRIVATE dfsi::cholmod)
+  target_link_libraries(dfsi_convergence PRIVATE dfsi::cholmod)
+  target_compile_definitions(dfsi_convergence PRIVATE DFSI_HAVE_CHOLMOD)
+endif()
+
+add_subdirectory(packaging)
