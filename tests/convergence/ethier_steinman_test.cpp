@@ -1,1 +1,84 @@
+// 3D Ethier–Steinman flow with time-dependent Dirichlet data on every face: spatial order of
+// the velocity at Δt ∝ h, and the CHOLMOD and iterative backends against the FFT one.
 #include <catch2/catch.hpp>
+
+#include "dfsi/dfsi.hpp"
+#ifdef DFSI_HAVE_CHOLMOD
+#include "dfsi/linalg/cholmod/cholmod.hpp"
+#endif
+#include "support/ethier_steinman.hpp"
+#include "support/study.hpp"
+
+namespace {
+
+using namespace dfsi;
+namespace es = dfsi::test::ethier_steinman;
+constexpr double T = 0.1;
+
+template <class Backend>
+flow::FractionalStep<3, Backend> run_ethier_steinman(int n, int steps) {
+  grid::Grid<3> g({n, n, n}, Vec<3>(-1, -1, -1), Vec<3>(1, 1, 1));
+  grid::BoundaryConditions<3> bc;
+  const auto exact = grid::BoundaryCondition<3>::dirichlet(es::velocity);
+  for (int d = 0; d < 3; ++d) bc.set_axis(d, exact);
+  flow::FractionalStep<3, Backend> s(g, bc, es::nu);
+  s.set_initial([](const Vec<3>& x) { return es::velocity(x, 0); },
+                [](const Vec<3>& x) { return es::pressure(x, 0); });
+  for (int i = 0; i < steps; ++i) s.step(T / steps);
+  return s;
+}
+
+template <class Solver>
+test::Norms velocity_error(const Solver& s) {
+  test::Norms e;
+  for (int c = 0; c < 3; ++c)
+    e = test::combine(e, test::error_norms(s.grid(), s.velocity(c),
+                                           [&](const Vec<3>& x) { return es::velocity(x, T)[c]; }));
+  return e;
+}
+
+template <class A, class B>
+double max_velocity_difference(const A& a, const B& b) {
+  double diff = 0;
+  for (int c = 0; c < 3; ++c)
+    for_each_cell(a.grid().box(), [&](int i, int j, int k) {
+      diff = std::max(diff, std::abs(a.velocity(c)(i, j, k) - b.velocity(c)(i, j, k)));
+    });
+  return diff;
+}
+
+}  // namespace
+
+TEST_CASE("Ethier-Steinman 3D: the velocity converges at second order with Dirichlet boundaries",
+          "[convergence][ethier-steinman]") {
+  io::CsvWriter csv(io::results_dir() / "ethier_steinman_space.csv", {"n", "h", "dt", "u_l2", "u_linf"});
+  std::vector<double> hs, l2, linf;
+  for (int n : {16, 32, 64}) {
+    const int steps = n / 2;  // Δt = T/steps ∝ h
+    auto s = run_ethier_steinman<linalg::Fft>(n, steps);
+    const auto e = velocity_error(s);
+    csv.row({double(n), s.grid().spacing(0), T / steps, e.l2, e.linf});
+    hs.push_back(s.grid().spacing(0)); l2.push_back(e.l2); linf.push_back(e.linf);
+  }
+  const double o2 = test::observed_order(hs, l2), oinf = test::observed_order(hs, linf);
+  fmt::print("Ethier-Steinman: velocity order L2 {:.3f}  Linf {:.3f}  (csv {})\n", o2, oinf, csv.path().string());
+  CHECK(o2 >= 1.9);
+  CHECK(oinf >= 1.9);
+}
+
+TEST_CASE("Ethier-Steinman 3D: CHOLMOD, conjugate gradients and FFT give the same flow",
+          "[convergence][ethier-steinman][backends]") {
+  const int n = 24, steps = 12;
+  auto fft = run_ethier_steinman<linalg::Fft>(n, steps);
+  auto cg = run_ethier_steinman<linalg::EigenIterative>(n, steps);
+  const double scale = velocity_error(fft).linf;
+  const double cg_diff = max_velocity_difference(fft, cg);
+  fmt::print("Ethier-Steinman backends: |u_cg - u_fft| = {:.3e} (discretisation error {:.3e})\n", cg_diff, scale);
+  CHECK(cg_diff < 1e-8);
+#ifdef DFSI_HAVE_CHOLMOD
+  auto chol = run_ethier_steinman<linalg::Cholmod>(n, steps);
+  const double chol_diff = max_velocity_difference(fft, chol);
+  fmt::print("Ethier-Steinman backends: |u_cholmod - u_fft| = {:.3e}\n", chol_diff);
+  CHECK(chol_diff < 1e-11);
+#endif
+}

@@ -3,6 +3,8 @@
 // preconditioner for the symmetric operators, BiCGSTAB with ILUT for general ones.
 #include <Eigen/IterativeLinearSolvers>
 
+#include <memory>
+
 #include "dfsi/linalg/matrix_solver.hpp"
 
 namespace dfsi::linalg {
@@ -10,29 +12,30 @@ namespace dfsi::linalg {
 template <class Real, class Krylov>
 class EigenKrylovFactor {
  public:
-  explicit EigenKrylovFactor(Real tolerance = Real(1e-10), int max_iterations = 5000) {
-    solver_.setTolerance(tolerance);
-    solver_.setMaxIterations(max_iterations);
+  explicit EigenKrylovFactor(Real tolerance = Real(1e-10), int max_iterations = 5000)
+      : solver_(std::make_unique<Krylov>()) {
+    solver_->setTolerance(tolerance);
+    solver_->setMaxIterations(max_iterations);
   }
-  void set_tolerance(Real tolerance) { solver_.setTolerance(tolerance); }
-  void analyze(const SparseMatrix<Real>& a) { solver_.analyzePattern(a); }
+  void set_tolerance(Real tolerance) { solver_->setTolerance(tolerance); }
+  void analyze(const SparseMatrix<Real>& a) { solver_->analyzePattern(a); }
   void factorize(const SparseMatrix<Real>& a) {
-    solver_.factorize(a);
-    if (solver_.info() != Eigen::Success)
+    solver_->factorize(a);
+    if (solver_->info() != Eigen::Success)
       fail("eigen iterative: the preconditioner could not be built (the matrix is not "
            "positive definite?)");
   }
   void solve(const Vector<Real>& b, Vector<Real>& x) {
-    x = solver_.solveWithGuess(b, x);
-    iterations_ = int(solver_.iterations());
-    if (solver_.info() != Eigen::Success)
+    x = solver_->solveWithGuess(b, x);
+    iterations_ = int(solver_->iterations());
+    if (solver_->info() != Eigen::Success)
       fail("eigen iterative: no convergence in {} iterations (residual {:.3e}, tolerance {:.1e})",
-           iterations_, double(solver_.error()), double(solver_.tolerance()));
+           iterations_, double(solver_->error()), double(solver_->tolerance()));
   }
   int iterations() const { return iterations_; }
 
  private:
-  Krylov solver_;
+  std::unique_ptr<Krylov> solver_;  // Eigen's solvers cannot move; the backend must
   int iterations_ = 0;
 };
 

@@ -17,11 +17,12 @@ using Vector = Eigen::Matrix<Real, Eigen::Dynamic, 1>;
 
 // The matrix of diagonal·I − laplacian·L_h. For a singular operator the first unknown is
 // pinned (its row and column replaced by the diagonal), which keeps the matrix symmetric
-// positive definite; solve() then removes the mean.
+// positive definite; solve() then removes the mean. pin_null_space = false gives the operator
+// itself.
 template <int dim, class Real>
-SparseMatrix<Real> assemble(const GridOperator<dim, Real>& op) {
+SparseMatrix<Real> assemble(const GridOperator<dim, Real>& op, bool pin_null_space = true) {
   const std::ptrdiff_t n = op.size();
-  const bool pin = op.singular();
+  const bool pin = pin_null_space && op.singular();
   std::array<std::ptrdiff_t, 3> stride{1, op.cells[0], dim == 3 ? std::ptrdiff_t(op.cells[0]) * op.cells[1] : 0};
   std::vector<Eigen::Triplet<Real, int>> entries;
   entries.reserve(n * (2 * dim + 1));
