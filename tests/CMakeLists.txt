@@ -5,7 +5,7 @@ include(Catch)
 function(dfsi_test name label)
   add_executable(${name} ${ARGN} support/catch_main.cpp)
   target_link_libraries(${name} PRIVATE dfsi_dev Catch2::Catch2)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
   catch_discover_tests(${name} PROPERTIES LABELS ${label}
                        ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endfunction()

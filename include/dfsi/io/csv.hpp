@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,5 +49,25 @@ class CsvWriter {
   std::vector<std::string> columns_;
   std::ofstream out_;
 };
+
+// Reads a numeric table: lines starting with '#' and non-numeric header lines are skipped,
+// values are separated by commas or white space (the format of the reference data).
+inline std::vector<std::vector<double>> read_table(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) fail("table: cannot open {}", path.string());
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    for (char& c : line)
+      if (c == ',' || c == ';' || c == '\t') c = ' ';
+    std::istringstream fields(line);
+    std::vector<double> row;
+    double v;
+    while (fields >> v) row.push_back(v);
+    if (!row.empty() && fields.eof()) rows.push_back(std::move(row));
+  }
+  return rows;
+}
 
 }  // namespace dfsi::io

@@ -1,0 +1,116 @@
+#pragma once
+// The lid-driven cavity of Ghia, Ghia & Shin (1982): unit square, lid y = 1 moving at u = 1,
+// Re = 1/ν, run to a steady state; centreline profiles compared with their Tables I and II.
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dfsi/dfsi.hpp"
+
+namespace cavity {
+
+using namespace dfsi;
+using Solver = flow::FractionalStep<2>;
+
+struct Profiles {
+  std::vector<double> y, u;  // u(0.5, y)
+  std::vector<double> x, v;  // v(x, 0.5)
+};
+
+struct Comparison {
+  Profiles reference, computed;  // computed at the reference points
+  double max_u_deviation = 0, max_v_deviation = 0;
+};
+
+inline std::filesystem::path reference_dir() { return std::filesystem::path(DFSI_SOURCE_DIR) / "examples/01-lid-driven-cavity"; }
+
+inline Solver make_solver(int n, double reynolds) {
+  grid::Grid<2> g({n, n}, Vec<2>(0, 0), Vec<2>(1, 1));
+  grid::BoundaryConditions<2> bc;  // no-slip everywhere …
+  bc.set(1, 1, grid::BoundaryCondition<2>::moving_wall(Vec<2>(1, 0)));  // … but the lid
+  Solver s(g, bc, 1.0 / reynolds);
+  s.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
+  return s;
+}
+
+// Velocity component `comp` at point x by bilinear interpolation of the cell values, with the
+// wall values (0, or the lid's 1 for u at y = 1) where the point lies within half a cell of a wall.
+inline double sample(const Solver& s, int comp, const Vec<2>& x) {
+  const auto& g = s.grid();
+  auto value = [&](int i, int j) {
+    if (i < 0 || i >= g.cells(0) || j < 0) return 0.0;
+    if (j >= g.cells(1)) return comp == 0 ? 1.0 : 0.0;
+    return s.velocity(comp)(i, j);
+  };
+  auto coordinate = [&](int axis, int i) {  // cell centre, or the wall beyond the last one
+    if (i < 0) return g.lower(axis);
+    if (i >= g.cells(axis)) return g.upper(axis);
+    return g.lower(axis) + (i + 0.5) * g.spacing(axis);
+  };
+  int idx[2];
+  double w[2];
+  for (int d = 0; d < 2; ++d) {
+    idx[d] = int(std::floor((x[d] - g.lower(d)) / g.spacing(d) - 0.5));
+    idx[d] = std::max(-1, std::min(idx[d], g.cells(d) - 1));
+    const double a = coordinate(d, idx[d]), b = coordinate(d, idx[d] + 1);
+    w[d] = (x[d] - a) / (b - a);
+  }
+  const int i = idx[0], j = idx[1];
+  return (1 - w[0]) * (1 - w[1]) * value(i, j) + w[0] * (1 - w[1]) * value(i + 1, j) +
+         (1 - w[0]) * w[1] * value(i, j + 1) + w[0] * w[1] * value(i + 1, j + 1);
+}
+
+inline Comparison compare(const Solver& s, double reynolds) {
+  const int column = reynolds == 100 ? 1 : 2;
+  if (reynolds != 100 && reynolds != 1000) fail("cavity: Ghia et al. data used here are for Re 100 and 1000, not {}", reynolds);
+  Comparison c;
+  for (const auto& row : io::read_table(reference_dir() / "ghia1982_cavity_u_vertical_centreline_Re100_Re1000.csv")) {
+    c.reference.y.push_back(row[0]);
+    c.reference.u.push_back(row[column]);
+    c.computed.y.push_back(row[0]);
+    c.computed.u.push_back(sample(s, 0, Vec<2>(0.5, row[0])));
+    c.max_u_deviation = std::max(c.max_u_deviation, std::abs(c.computed.u.back() - row[column]));
+  }
+  for (const auto& row : io::read_table(reference_dir() / "ghia1982_cavity_v_horizontal_centreline_Re100_Re1000.csv")) {
+    c.reference.x.push_back(row[0]);
+    c.reference.v.push_back(row[column]);
+    c.computed.x.push_back(row[0]);
+    c.computed.v.push_back(sample(s, 1, Vec<2>(row[0], 0.5)));
+    c.max_v_deviation = std::max(c.max_v_deviation, std::abs(c.computed.v.back() - row[column]));
+  }
+  return c;
+}
+
+// Runs until the velocity changes by less than `tolerance` per unit time (or t_max).
+inline void run_to_steady(Solver& s, double cfl, double t_max, double tolerance,
+                          const std::function<void(const Solver&, int)>& output = {},
+                          double output_interval = 0) {
+  grid::VectorField<2> previous = s.velocity();
+  double t_check = s.time();
+  flow::RunOptions o;
+  o.cfl = cfl;
+  o.dt_max = 0.02;
+  o.output_interval = output_interval;
+  o.progress_seconds = 5;
+  int frame = 0;
+  const double chunk = 2.0;  // check steadiness every 2 time units
+  for (double t_end = chunk; t_end <= t_max + 1e-12; t_end += chunk) {
+    o.end_time = t_end;
+    o.quiet = true;
+    flow::run<Solver>(s, o, output ? std::function<void(const Solver&, int)>([&](const Solver& solver, int) { output(solver, frame++); }) : std::function<void(const Solver&, int)>());
+    double change = 0;
+    for (int c = 0; c < 2; ++c)
+      for_each_cell(s.grid().box(), [&](int i, int j, int k) {
+        change = std::max(change, std::abs(s.velocity(c)(i, j, k) - previous[c](i, j, k)));
+      });
+    change /= (s.time() - t_check);
+    fmt::print(stderr, "cavity: t = {:6.2f}  steps {:6d}  max |du/dt| = {:.2e}\n", s.time(), s.steps(), change);
+    if (change < tolerance) return;
+    previous = s.velocity();
+    t_check = s.time();
+  }
+}
+
+}  // namespace cavity

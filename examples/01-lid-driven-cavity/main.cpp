@@ -1,0 +1,35 @@
+// Lid-driven cavity at Re = 1000 (or the Re given as first argument, 100 or 1000) on 128²
+// cells: runs to a steady state, writes VTI frames for ParaView, the centreline profiles as
+// CSV beside Ghia, Ghia & Shin (1982), and prints the largest deviation from their table.
+//   usage: lid_driven_cavity [Re] [cells] [output folder]
+#include <cstdlib>
+
+#include "cavity.hpp"
+
+int main(int argc, char** argv) try {
+  const double reynolds = argc > 1 ? std::atof(argv[1]) : 1000;
+  const int n = argc > 2 ? std::atoi(argv[2]) : 128;
+  const std::filesystem::path out = argc > 3 ? std::filesystem::path(argv[3]) : dfsi::io::results_dir() / "cavity";
+  auto solver = cavity::make_solver(n, reynolds);
+  dfsi::io::VtiWriter<2> vti(solver.grid());
+  auto write_frame = [&](const cavity::Solver& s, int frame) {
+    vti.clear();
+    vti.add("velocity", s.velocity()).add("pressure", s.pressure());
+    vti.write(out / fmt::format("cavity_Re{:g}_{:04d}.vti", reynolds, frame), s.time());
+  };
+  cavity::run_to_steady(solver, 0.5, 150, 1e-5, write_frame, 5.0);
+  const auto c = cavity::compare(solver, reynolds);
+  {
+    dfsi::io::CsvWriter u(out / fmt::format("cavity_Re{:g}_u_centreline.csv", reynolds), {"y", "u", "u_ghia"});
+    for (std::size_t i = 0; i < c.reference.y.size(); ++i) u.row({c.reference.y[i], c.computed.u[i], c.reference.u[i]});
+    dfsi::io::CsvWriter v(out / fmt::format("cavity_Re{:g}_v_centreline.csv", reynolds), {"x", "v", "v_ghia"});
+    for (std::size_t i = 0; i < c.reference.x.size(); ++i) v.row({c.reference.x[i], c.computed.v[i], c.reference.v[i]});
+  }
+  fmt::print("cavity Re {:g} on {}²: t = {:.1f} after {} steps; largest deviation from Ghia et al. "
+             "(1982): u {:.4f}, v {:.4f} (of the lid velocity); output in {}\n",
+             reynolds, n, solver.time(), solver.steps(), c.max_u_deviation, c.max_v_deviation, out.string());
+  return 0;
+} catch (const dfsi::Error& e) {
+  fmt::print(stderr, "error: {}\n", e.what());
+  return 1;
+}
