@@ -83,34 +83,24 @@ inline Comparison compare(const Solver& s, double reynolds) {
   return c;
 }
 
-// Runs until the velocity changes by less than `tolerance` per unit time (or t_max).
-inline void run_to_steady(Solver& s, double cfl, double t_max, double tolerance,
-                          const std::function<void(const Solver&, int)>& output = {},
-                          double output_interval = 0) {
-  grid::VectorField<2> previous = s.velocity();
-  double t_check = s.time();
+// Runs until the velocity changes by less than `tolerance` per unit time (or until t_max).
+inline flow::RunSummary run_to_steady(Solver& s, double cfl, double t_max, double tolerance,
+                                      const std::function<void(const Solver&, int)>& output = {},
+                                      double output_interval = 0, bool quiet = true) {
   flow::RunOptions o;
+  o.end_time = t_max;
   o.cfl = cfl;
   o.dt_max = 0.02;
+  o.dt_initial = cfl * s.grid().spacing(0);  // the lid moves at 1 while the fluid is at rest
   o.output_interval = output_interval;
-  o.progress_seconds = 5;
-  int frame = 0;
-  const double chunk = 2.0;  // check steadiness every 2 time units
-  for (double t_end = chunk; t_end <= t_max + 1e-12; t_end += chunk) {
-    o.end_time = t_end;
-    o.quiet = true;
-    flow::run<Solver>(s, o, output ? std::function<void(const Solver&, int)>([&](const Solver& solver, int) { output(solver, frame++); }) : std::function<void(const Solver&, int)>());
-    double change = 0;
-    for (int c = 0; c < 2; ++c)
-      for_each_cell(s.grid().box(), [&](int i, int j, int k) {
-        change = std::max(change, std::abs(s.velocity(c)(i, j, k) - previous[c](i, j, k)));
-      });
-    change /= (s.time() - t_check);
-    fmt::print(stderr, "cavity: t = {:6.2f}  steps {:6d}  max |du/dt| = {:.2e}\n", s.time(), s.steps(), change);
-    if (change < tolerance) return;
-    previous = s.velocity();
-    t_check = s.time();
-  }
+  o.progress_seconds = 3;
+  o.quiet = quiet;
+  o.steady_tolerance = tolerance;
+  o.steady_interval = 2.0;
+  const auto summary = flow::run<Solver>(s, o, output);
+  if (!summary.steady)
+    fail("cavity: no steady state by t = {} (max |du/dt| = {:.2e} > {:.1e})", t_max, summary.last_change_rate, tolerance);
+  return summary;
 }
 
 }  // namespace cavity

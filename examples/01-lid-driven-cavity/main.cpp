@@ -17,13 +17,18 @@ int main(int argc, char** argv) try {
     vti.add("velocity", s.velocity()).add("pressure", s.pressure());
     vti.write(out / fmt::format("cavity_Re{:g}_{:04d}.vti", reynolds, frame), s.time());
   };
-  cavity::run_to_steady(solver, 0.5, 150, 1e-5, write_frame, 5.0);
+  cavity::run_to_steady(solver, 0.5, 150, 1e-5, write_frame, 5.0, false);
   const auto c = cavity::compare(solver, reynolds);
   {
     dfsi::io::CsvWriter u(out / fmt::format("cavity_Re{:g}_u_centreline.csv", reynolds), {"y", "u", "u_ghia"});
     for (std::size_t i = 0; i < c.reference.y.size(); ++i) u.row({c.reference.y[i], c.computed.u[i], c.reference.u[i]});
     dfsi::io::CsvWriter v(out / fmt::format("cavity_Re{:g}_v_centreline.csv", reynolds), {"x", "v", "v_ghia"});
     for (std::size_t i = 0; i < c.reference.x.size(); ++i) v.row({c.reference.x[i], c.computed.v[i], c.reference.v[i]});
+    dfsi::io::CsvWriter profile(out / fmt::format("cavity_Re{:g}_profiles.csv", reynolds), {"s", "u_at_x_half", "v_at_y_half"});
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i / 200.0;
+      profile.row({t, cavity::sample(solver, 0, dfsi::Vec<2>(0.5, t)), cavity::sample(solver, 1, dfsi::Vec<2>(t, 0.5))});
+    }
   }
   fmt::print("cavity Re {:g} on {}²: t = {:.1f} after {} steps; largest deviation from Ghia et al. "
              "(1982): u {:.4f}, v {:.4f} (of the lid velocity); output in {}\n",

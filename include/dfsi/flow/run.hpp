@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "dfsi/core/error.hpp"
+#include "dfsi/core/box.hpp"
 #include "dfsi/core/progress.hpp"
 
 namespace dfsi::flow {
@@ -22,6 +23,8 @@ struct RunOptions {
   double output_interval = 0;    // 0: no periodic output
   double progress_seconds = 2.0;
   bool quiet = false;
+  double steady_tolerance = 0;   // > 0: stop once max |Δu| / Δt over a check interval is below
+  double steady_interval = 1.0;  // time between steadiness checks
 };
 
 struct RunSummary {
@@ -29,9 +32,12 @@ struct RunSummary {
   double time = 0;
   double max_cfl = 0;
   int outputs = 0;
+  bool steady = false;
+  double last_change_rate = 0;  // max |Δu| / Δt at the last steadiness check
 };
 
-// Solver needs step(dt), time(), steps(), speed_over_spacing(), last_iterations().
+// Solver needs step(dt), time(), steps(), speed_over_spacing(), last_iterations(), and for
+// the steadiness check velocity() and grid().
 template <class Solver>
 RunSummary run(Solver& solver, const RunOptions& o,
                const std::function<void(const Solver&, int frame)>& output = {}) {
@@ -47,6 +53,8 @@ RunSummary run(Solver& solver, const RunOptions& o,
   dt = std::min(dt, o.dt_max);
   if (!(dt > 0) || !std::isfinite(dt)) fail("run: no usable initial time step (got {})", dt);
   double next_output = solver.time() + o.output_interval;
+  auto previous = solver.velocity();
+  double next_check = solver.time() + o.steady_interval, last_check = solver.time();
   if (output) output(solver, summary.outputs++);
   while (solver.time() < o.end_time - eps) {
     const double step_dt = std::min(dt, o.end_time - solver.time());
@@ -72,8 +80,24 @@ RunSummary run(Solver& solver, const RunOptions& o,
       next_output += o.output_interval;
     }
     if (!o.quiet) progress.update(solver.steps(), solver.time(), step_dt, cfl, solver.last_iterations());
+    if (o.steady_tolerance > 0 && solver.time() >= next_check - eps) {
+      double change = 0;
+      const auto& u = solver.velocity();
+      for (std::size_t c = 0; c < u.size(); ++c)
+        for_each_cell(solver.grid().box(), [&](int i, int j, int k) {
+          change = std::max(change, std::abs(u[c](i, j, k) - previous[c](i, j, k)));
+        });
+      summary.last_change_rate = change / (solver.time() - last_check);
+      previous = u;
+      last_check = solver.time();
+      next_check += o.steady_interval;
+      if (summary.last_change_rate < o.steady_tolerance) {
+        summary.steady = true;
+        break;
+      }
+    }
   }
-  if (!o.quiet) progress.update(solver.steps(), solver.time(), dt, summary.max_cfl, solver.last_iterations(), true);
+  if (!o.quiet) progress.update(solver.steps(), solver.time(), dt, dt * solver.speed_over_spacing(), solver.last_iterations(), true);
   summary.steps = solver.steps();
   summary.time = solver.time();
   return summary;

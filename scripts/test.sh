@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Sets up (Debian packages, build) and runs the test suite: unit tests, convergence studies,
+# validation cases and the packaging test. Studies write CSV under build/results
+# (or $DFSI_RESULTS_DIR). Extra arguments go to ctest, e.g. scripts/test.sh -L unit
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+"$here/scripts/setup.sh" "$here/build"
+cd "$here/build"
+if (($#)); then
+  ctest --output-on-failure "$@"
+else
+  ctest --output-on-failure -L 'unit|convergence|validation|packaging'
+fi
