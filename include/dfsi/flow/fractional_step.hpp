@@ -16,6 +16,7 @@
 // projection). Projecting faces(u*) rather than the Almgren–Bell–Colella faces(u**) − G_f p^n
 // is deliberate: the latter measured an O(h² Δt) error that spoils the temporal order.
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -31,6 +32,11 @@
 #include "dfsi/parallel/serial.hpp"
 
 namespace dfsi::flow {
+
+// Wall time spent in the linear solves since construction (benchmarks read it).
+struct SolveTimes {
+  double helmholtz = 0, poisson = 0;
+};
 
 template <int dim, class Backend = linalg::Fft, class Real = double>
 class FractionalStep {
@@ -122,8 +128,10 @@ class FractionalStep {
       });
       add_dirichlet_lifting(comp, r);
       u_[comp].copy_interior_to(work_.data());  // initial guess for iterative backends
+      const auto start = std::chrono::steady_clock::now();
       helmholtz_[comp].set_coefficients(a, nu_);
       helmholtz_[comp].solve(r, work_.data());
+      times_.helmholtz += seconds_since(start);
       iterations_ += helmholtz_[comp].iterations();
       w_[comp].copy_interior_from(work_.data());
     }
@@ -136,7 +144,9 @@ class FractionalStep {
     for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) rhs_[m] *= a;
     for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) work_[m] = -rhs_[m];
     Real* x = work_.data();
+    const auto start = std::chrono::steady_clock::now();
     poisson_.solve(x, x);
+    times_.poisson += seconds_since(start);
     iterations_ += poisson_.iterations();
     phi_.copy_interior_from(x);
     decomposition_.fill_ghosts(phi_, increment_rules_);
@@ -185,6 +195,7 @@ class FractionalStep {
   const Field& pressure() const { return p_; }
   const FaceField& face_velocity() const { return face_u_; }
   int last_iterations() const { return iterations_; }
+  const SolveTimes& solve_times() const { return times_; }
 
   // max over cells of Σ_d |u_d| / h_d: the CFL number is dt times this (NaN if u is).
   Real speed_over_spacing() const {
@@ -225,6 +236,9 @@ class FractionalStep {
 
  private:
   int face(int axis, int side) const { return 2 * axis + side; }
+  static double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
 
   void setup_boundary_storage() {
     for (int d = 0; d < dim; ++d)
@@ -400,6 +414,7 @@ class FractionalStep {
   long steps_ = 0;
   bool have_old_ = false;
   int iterations_ = 0;
+  SolveTimes times_;
 
   grid::VectorField<dim, Real> u_, u_old_, w_, conv_, conv_old_, grad_p_;
   Field p_, phi_, rhs_, work_;

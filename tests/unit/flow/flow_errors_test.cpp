@@ -65,3 +65,48 @@ TEST_CASE("A lid-driven cavity keeps its face velocities divergence-free", "[flo
   CHECK(s.max_divergence() < 1e-10);
   CHECK(std::abs(s.boundary_outflux()) < 1e-14);
 }
+
+TEST_CASE("Slip walls and a convective outflow carry a uniform stream unchanged", "[flow][boundary]") {
+  grid::Grid<2> g({24, 8}, Vec<2>(0, 0), Vec<2>(3, 1));
+  grid::BoundaryConditions<2> bc;
+  bc.set(0, 0, grid::BoundaryCondition<2>::dirichlet([](const Vec<2>&, double) { return Vec<2>(1, 0); }));
+  bc.set(0, 1, grid::BoundaryCondition<2>::convective_outflow());
+  bc.set_axis(1, grid::BoundaryCondition<2>::slip());
+  flow::FractionalStep<2> s(g, bc, 0.01);
+  s.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
+  for (int i = 0; i < 50; ++i) s.step(0.05);
+  double deviation = 0;
+  for_each_cell(g.box(), [&](int i, int j, int k) {
+    deviation = std::max({deviation, std::abs(s.velocity(0)(i, j, k) - 1), std::abs(s.velocity(1)(i, j, k))});
+  });
+  CHECK(deviation < 1e-12);
+}
+
+TEST_CASE("A time-dependent inflow is matched by the corrected convective outflow", "[flow][boundary]") {
+  grid::Grid<2> g({32, 8}, Vec<2>(0, 0), Vec<2>(4, 1));
+  grid::BoundaryConditions<2> bc;
+  auto inflow = [](const Vec<2>& x, double t) { return Vec<2>((1 + 0.5 * std::sin(3 * t)) * 4 * x[1] * (1 - x[1]), 0); };
+  bc.set(0, 0, grid::BoundaryCondition<2>::dirichlet(inflow));
+  bc.set(0, 1, grid::BoundaryCondition<2>::convective_outflow());
+  flow::FractionalStep<2> s(g, bc, 0.05);
+  s.set_initial([&](const Vec<2>& x) { return inflow(x, 0); });
+  for (int i = 0; i < 40; ++i) {
+    s.step(0.02);
+    REQUIRE(std::abs(s.boundary_outflux()) < 1e-14);
+    REQUIRE(s.max_divergence() < 1e-10);
+  }
+  double outlet = 0;  // the outlet carries what enters: the mean outlet velocity follows the inflow
+  for (int j = 0; j < 8; ++j) outlet += s.face_velocity()[0](32, j) / 8;
+  CHECK(outlet == Approx((1 + 0.5 * std::sin(3 * s.time())) * 2.0 / 3).epsilon(0.01));
+}
+
+TEST_CASE("The 3D solver runs the same code: a cavity keeps divergence-free faces", "[flow]") {
+  grid::Grid<3> g({12, 12, 12}, Vec<3>(0, 0, 0), Vec<3>(1, 1, 1));
+  grid::BoundaryConditions<3> bc;
+  bc.set(1, 1, grid::BoundaryCondition<3>::moving_wall(Vec<3>(1, 0, 0)));
+  flow::FractionalStep<3> s(g, bc, 0.01);
+  s.set_initial([](const Vec<3>&) { return Vec<3>(0, 0, 0); });
+  for (int i = 0; i < 10; ++i) s.step(0.02);
+  CHECK(s.max_divergence() < 1e-10);
+  CHECK(s.velocity(0)(6, 11, 6) > 0.05);  // dragged along by the lid
+}
