@@ -47,10 +47,13 @@ endif()
 if(DFSI_WITH_PETSC)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
-  add_library(dfsi_petsc src/petsc/petsc_solver.cpp)
+  find_package(MPI REQUIRED COMPONENTS CXX)  # Debian's PETSc.pc leaves out the MPI headers
+  # Shared, so that PETSc and MPI stay private: consumers need neither their headers nor a
+  # find_package of them.
+  add_library(dfsi_petsc SHARED src/petsc/petsc_solver.cpp)
   add_library(dfsi::petsc ALIAS dfsi_petsc)
-  set_target_properties(dfsi_petsc PROPERTIES EXPORT_NAME petsc)
-  target_link_libraries(dfsi_petsc PUBLIC dfsi PRIVATE PkgConfig::PETSC)
+  set_target_properties(dfsi_petsc PROPERTIES EXPORT_NAME petsc OUTPUT_NAME dfsi_petsc)
+  target_link_libraries(dfsi_petsc PUBLIC dfsi PRIVATE PkgConfig::PETSC MPI::MPI_CXX)
   list(APPEND _dfsi_targets dfsi_petsc)
 endif()
 

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian packages dfsi needs, then configures and builds.
 # Idempotent: apt skips what is installed, cmake reuses the build folder.
-# Usage: scripts/setup.sh [build-dir]   (DFSI_WITH_PETSC=ON adds PETSc/OpenMPI)
+# Usage: scripts/setup.sh [build-dir]
+#   DFSI_WITH_PETSC=ON|OFF switches the PETSc backend (and its packages) on or off; unset, the
+#   build folder keeps what it had (OFF on a new one).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
@@ -21,8 +23,9 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+options=(-DCMAKE_BUILD_TYPE=Release)
+[ -n "${DFSI_WITH_PETSC:-}" ] && options+=(-DDFSI_WITH_PETSC="$DFSI_WITH_PETSC")
 mkdir -p "$build"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release \
-      -DDFSI_WITH_PETSC="${DFSI_WITH_PETSC:-OFF}" > "$build/configure.log" 2>&1 \
+cmake -S "$here" -B "$build" "${options[@]}" > "$build/configure.log" 2>&1 \
   || { cat "$build/configure.log"; exit 1; }
 cmake --build "$build" -j "$(nproc)"

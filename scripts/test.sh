@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages, build) and runs the test suite: unit tests, convergence studies,
 # validation cases and the packaging test. Studies write CSV under build/results
-# (or $DFSI_RESULTS_DIR). Extra arguments go to ctest, e.g. scripts/test.sh -L unit
+# (or $DFSI_RESULTS_DIR). The PETSc backend is built and tested too (DFSI_WITH_PETSC=OFF
+# leaves it out). Extra arguments go to ctest, e.g. scripts/test.sh -L unit
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-"$here/scripts/setup.sh" "$here/build"
+DFSI_WITH_PETSC=${DFSI_WITH_PETSC:-ON} "$here/scripts/setup.sh" "$here/build"
 cd "$here/build"
 if (($#)); then
   ctest --output-on-failure "$@"

@@ -24,4 +24,9 @@ if(DFSI_WITH_CHOLMOD)
   target_compile_definitions(dfsi_convergence PRIVATE DFSI_HAVE_CHOLMOD)
 endif()
 
+if(DFSI_WITH_PETSC)
+  dfsi_test(dfsi_unit_petsc unit-petsc unit/linalg/petsc_test.cpp)
+  target_link_libraries(dfsi_unit_petsc PRIVATE dfsi::petsc)
+endif()
+
 add_subdirectory(packaging)

@@ -6,7 +6,10 @@ set -euo pipefail
 build=$1 scratch=$2 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$scratch" && mkdir -p "$scratch"
 cmake --install "$build" --prefix "$scratch/prefix" > "$scratch/install.log"
-cmake -S "$here/consumer" -B "$scratch/consumer" -DCMAKE_PREFIX_PATH="$scratch/prefix" > "$scratch/configure.log"
+components="cholmod"
+grep -q "DFSI_WITH_PETSC:BOOL=ON" "$build/CMakeCache.txt" && components="cholmod;petsc"
+cmake -S "$here/consumer" -B "$scratch/consumer" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
+      -DDFSI_COMPONENTS="$components" > "$scratch/configure.log"
 cmake --build "$scratch/consumer" > "$scratch/build.log"
 "$scratch/consumer/consumer"
 if grep -q "DFSI_WITH_PETSC:BOOL=OFF" "$build/CMakeCache.txt"; then

@@ -4,6 +4,8 @@
 // coefficients change. A Factor provides analyze(A), factorize(A), solve(b, x), iterations().
 #include <Eigen/SparseCore>
 
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dfsi/linalg/grid_operator.hpp"
@@ -53,12 +55,22 @@ SparseMatrix<Real> assemble(const GridOperator<dim, Real>& op, bool pin_null_spa
   return a;
 }
 
+namespace detail {
+// A Factor may want to see the operator before analysis (PETSc picks its Krylov method).
+template <class Factor, class Op, class = void>
+struct has_prepare : std::false_type {};
+template <class Factor, class Op>
+struct has_prepare<Factor, Op, std::void_t<decltype(std::declval<Factor&>().prepare(std::declval<const Op&>()))>>
+    : std::true_type {};
+}  // namespace detail
+
 template <int dim, class Real, class Factor>
 class MatrixSolver {
  public:
   void setup(const GridOperator<dim, Real>& op) {
     op.validate();
     op_ = op;
+    if constexpr (detail::has_prepare<Factor, GridOperator<dim, Real>>::value) factor_.prepare(op_);
     matrix_ = assemble(op_);
     factor_.analyze(matrix_);
     factor_.factorize(matrix_);

@@ -2,6 +2,9 @@
 // and the CHOLMOD backend.
 #include <dfsi/dfsi.hpp>
 #include <dfsi/linalg/cholmod/cholmod.hpp>
+#ifdef CONSUMER_WITH_PETSC
+#include <dfsi/linalg/petsc/petsc.hpp>
+#endif
 
 template <class Backend>
 double run() {
@@ -17,5 +20,11 @@ double run() {
 int main() {
   const double a = run<dfsi::linalg::Fft>(), b = run<dfsi::linalg::Cholmod>();
   fmt::print("consumer: u = {:.12f} (fft), {:.12f} (cholmod)\n", a, b);
-  return std::abs(a - b) < 1e-10 && a > 0 ? 0 : 1;
+  bool ok = std::abs(a - b) < 1e-10 && a > 0;
+#ifdef CONSUMER_WITH_PETSC
+  const double c = run<dfsi::linalg::Petsc>();
+  fmt::print("consumer: u = {:.12f} (petsc)\n", c);
+  ok = ok && std::abs(a - c) < 1e-8;
+#endif
+  return ok ? 0 : 1;
 }
