@@ -1,4 +1,8 @@
 if(DFSI_WITH_CHOLMOD)
   add_executable(flow_step flow_step.cpp)
   target_link_libraries(flow_step PRIVATE dfsi_dev dfsi::cholmod)
+  if(DFSI_WITH_PETSC)
+    target_link_libraries(flow_step PRIVATE dfsi::petsc)
+    target_compile_definitions(flow_step PRIVATE DFSI_HAVE_PETSC)
+  endif()
 endif()

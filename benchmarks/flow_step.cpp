@@ -2,7 +2,7 @@
 // spent in the pressure (Poisson) and viscous (Helmholtz) solves, peak memory, and a bare
 // FFTW transform pair of the same size for reference. One configuration per process, so
 // that the peak resident memory is that configuration's own.
-//   usage: flow_step <dim> <cells per axis> <fft|cholmod|eigen-cg> [csv file]
+//   usage: flow_step <dim> <cells per axis> <fft|cholmod|eigen-cg|petsc> [csv file]
 // The case is a lid-driven cavity (walls on every side, so the FFT backend uses DCT/DST).
 #include <fftw3.h>
 #include <sys/resource.h>
@@ -15,6 +15,9 @@
 
 #include "dfsi/dfsi.hpp"
 #include "dfsi/linalg/cholmod/cholmod.hpp"
+#ifdef DFSI_HAVE_PETSC
+#include "dfsi/linalg/petsc/petsc.hpp"
+#endif
 
 namespace {
 
@@ -117,7 +120,10 @@ void dispatch(int n, const std::string& backend, const std::string& csv) {
   if (backend == "fft") measure<dim, linalg::Fft>(n, csv);
   else if (backend == "cholmod") measure<dim, linalg::Cholmod>(n, csv);
   else if (backend == "eigen-cg") measure<dim, linalg::EigenIterative>(n, csv);
-  else fail("flow_step: unknown backend '{}' (fft, cholmod, eigen-cg)", backend);
+#ifdef DFSI_HAVE_PETSC
+  else if (backend == "petsc") measure<dim, linalg::Petsc>(n, csv);
+#endif
+  else fail("flow_step: unknown backend '{}' (fft, cholmod, eigen-cg, petsc when built with it)", backend);
 }
 
 }  // namespace

@@ -11,9 +11,14 @@ mkdir -p "$out"
 csv="$out/flow_step.csv"
 rm -f "$csv"
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
+# Eigen's CG with incomplete Cholesky needs O(n) iterations (about 750 at 256², 16 s a step at
+# 512²): it is measured on the small grids only.
 configs=("2 256 fft" "2 512 fft" "2 1024 fft" "3 32 fft" "3 64 fft" "3 96 fft"
          "2 256 cholmod" "2 512 cholmod" "2 1024 cholmod" "3 32 cholmod" "3 64 cholmod"
-         "2 256 eigen-cg" "2 512 eigen-cg" "2 1024 eigen-cg" "3 32 eigen-cg" "3 64 eigen-cg" "3 96 eigen-cg")
+         "2 256 eigen-cg" "3 32 eigen-cg")
+if grep -q "DFSI_WITH_PETSC:BOOL=ON" "$build/CMakeCache.txt"; then
+  configs+=("2 256 petsc" "2 512 petsc" "2 1024 petsc" "3 32 petsc" "3 64 petsc" "3 96 petsc")
+fi
 for ((r = 1; r <= reps; ++r)); do
   for c in "${configs[@]}"; do
     # shellcheck disable=SC2086

@@ -60,7 +60,8 @@ void PetscKspFactor::analyze(const SparseMatrix<double>& a) {
   check(KSPSetType(impl_->ksp, poisson_ ? KSPCG : KSPBCGSL), "KSPSetType");
   PC pc;
   check(KSPGetPC(impl_->ksp, &pc), "KSPGetPC");
-  check(PCSetType(pc, PCGAMG), "PCSetType");
+  // The Helmholtz operators of implicit viscosity are diagonally dominant: Jacobi suffices.
+  check(PCSetType(pc, poisson_ ? PCGAMG : PCJACOBI), "PCSetType");
   check(KSPSetTolerances(impl_->ksp, tolerance_, 1e-50, PETSC_DEFAULT, 10000), "KSPSetTolerances");
   check(KSPSetInitialGuessNonzero(impl_->ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
   check(KSPSetFromOptions(impl_->ksp), "KSPSetFromOptions");
