@@ -37,16 +37,6 @@ test::Norms velocity_error(const Solver& s) {
   return e;
 }
 
-template <class A, class B>
-double max_velocity_difference(const A& a, const B& b) {
-  double diff = 0;
-  for (int c = 0; c < 3; ++c)
-    for_each_cell(a.grid().box(), [&](int i, int j, int k) {
-      diff = std::max(diff, std::abs(a.velocity(c)(i, j, k) - b.velocity(c)(i, j, k)));
-    });
-  return diff;
-}
-
 }  // namespace
 
 TEST_CASE("Ethier-Steinman 3D: the velocity converges at second order with Dirichlet boundaries",
@@ -80,12 +70,12 @@ TEST_CASE("Ethier-Steinman 3D: CHOLMOD, conjugate gradients and FFT give the sam
   auto fft = run_ethier_steinman<linalg::Fft>(n, steps);
   auto cg = run_ethier_steinman<linalg::EigenIterative>(n, steps);
   const double scale = velocity_error(fft).linf;
-  const double cg_diff = max_velocity_difference(fft, cg);
+  const double cg_diff = test::max_velocity_difference(fft, cg);
   fmt::print("Ethier-Steinman backends: |u_cg - u_fft| = {:.3e} (discretisation error {:.3e})\n", cg_diff, scale);
   CHECK(cg_diff < 1e-8);
 #ifdef DFSI_HAVE_CHOLMOD
   auto chol = run_ethier_steinman<linalg::Cholmod>(n, steps);
-  const double chol_diff = max_velocity_difference(fft, chol);
+  const double chol_diff = test::max_velocity_difference(fft, chol);
   fmt::print("Ethier-Steinman backends: |u_cholmod - u_fft| = {:.3e}\n", chol_diff);
   CHECK(chol_diff < 1e-11);
 #endif

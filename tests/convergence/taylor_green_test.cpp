@@ -60,15 +60,6 @@ std::vector<double> random_steps(double base, double T, unsigned seed) {
   return steps;
 }
 
-double velocity_difference(const Solver& a, const Solver& b) {
-  double e = 0;
-  for (int c = 0; c < 2; ++c)
-    for_each_cell(a.grid().box(), [&](int i, int j, int k) {
-      e = std::max(e, std::abs(a.velocity(c)(i, j, k) - b.velocity(c)(i, j, k)));
-    });
-  return e;
-}
-
 }  // namespace
 
 TEST_CASE("Taylor-Green 2D: velocity and pressure converge at second order in space",
@@ -115,7 +106,7 @@ TEST_CASE("Taylor-Green 2D: second order in time with constant and with random s
       Solver s = make_solver(n);
       run_steps(s, variable ? random_steps(dt, T, 7u + steps) : std::vector<double>(steps, dt));
       dts.push_back(dt);
-      errors.push_back(velocity_difference(s, reference));
+      errors.push_back(test::max_velocity_difference(s, reference));
       csv.row({double(variable), double(n), s.grid().spacing(0), dt, errors.back()});
     }
     const double order = test::observed_order(dts, errors);

@@ -35,6 +35,17 @@ inline Norms combine(const Norms& a, const Norms& b) {
   return {std::sqrt(a.l2 * a.l2 + b.l2 * b.l2), std::max(a.linf, b.linf)};
 }
 
+// Largest difference between the velocities of two solvers on the same grid.
+template <class A, class B>
+double max_velocity_difference(const A& a, const B& b) {
+  double diff = 0;
+  for (std::size_t c = 0; c < a.velocity().size(); ++c)
+    for_each_cell(a.grid().box(), [&](int i, int j, int k) {
+      diff = std::max(diff, std::abs(a.velocity(c)(i, j, k) - b.velocity(c)(i, j, k)));
+    });
+  return diff;
+}
+
 // Observed order between successive refinements, by least squares over all of them.
 inline double observed_order(const std::vector<double>& h, const std::vector<double>& e) {
   const std::size_t n = h.size();
