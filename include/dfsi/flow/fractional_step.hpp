@@ -92,8 +92,10 @@ class FractionalStep {
     initial_outflow_values(velocity);
     update_boundary_values(t0, 0);
     fill_velocity_ghosts(u_);
-    faces_from_cells(u_, face_u_);
-    project_faces(face_u_, 1, nullptr);
+    // project a copy: the cell values stay as given, the faces become divergence-free
+    for (int comp = 0; comp < dim; ++comp) w_[comp] = u_[comp];
+    project(w_, 1);
+    phi_.fill(0);
   }
 
   void step(Real dt) {
@@ -137,34 +139,9 @@ class FractionalStep {
     }
 
     fill_velocity_ghosts(w_);
-    faces_from_cells(w_, face_star_);
+    project(w_, a);  // (3-7)–(3-10): u^{n+1} = u* − G φ / a
 
-    // (3-10) for the increment; rhs_ keeps a ∇·U** for the rotational correction
-    ops::divergence(face_star_, grid_, rhs_);
-    for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) rhs_[m] *= a;
-    for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) work_[m] = -rhs_[m];
-    Real* x = work_.data();
-    const auto start = std::chrono::steady_clock::now();
-    poisson_.solve(x, x);
-    times_.poisson += seconds_since(start);
-    iterations_ += poisson_.iterations();
-    phi_.copy_interior_from(x);
-    decomposition_.fill_ghosts(phi_, increment_rules_);
-    for (int d = 0; d < dim; ++d) {
-      ops::face_gradient(phi_, d, grid_.spacing(d), face_grad_[d]);
-      for_each_cell(face_star_[d].box(), [&](int i, int j, int k) {
-        face_u_[d](i, j, k) = face_star_[d](i, j, k) - face_grad_[d](i, j, k) / a;
-      });
-      restore_prescribed_faces(face_u_, d);
-    }
-
-    // (3-8) u^{n+1} = u* − G φ / a, and (3-12) p^{n+1} = p^n + φ − ν ∇·U*
-    for (int d = 0; d < dim; ++d) {
-      ops::cell_gradient(phi_, d, grid_.spacing(d), grad_p_[d]);
-      const Real* gphi = grad_p_[d].data();
-      std::ptrdiff_t m = 0;
-      for_each_cell(rhs_.box(), [&](int i, int j, int k) { w_[d](i, j, k) -= gphi[m++] / a; });
-    }
+    // (3-12) p^{n+1} = p^n + φ − ν ∇·U*  (rhs_ holds a ∇·U*)
     {
       std::ptrdiff_t m = 0;
       const Real rotational = nu_ / a;
@@ -180,10 +157,33 @@ class FractionalStep {
     }
     fill_velocity_ghosts(u_);
     dt_old_ = dt;
+    a_ = a;
     have_old_ = true;
     t_ = t_new;
     ++steps_;
   }
+
+  // Adds the cell-velocity increment δ to the velocity of the current time level and projects
+  // the result with the implicit coefficient of the last step; the pressure gains the
+  // projection's potential. This is the second projection of SPM with two projections,
+  // (3-20)/(3-21)/(3-24)–(3-25), where δ = φ (u_p − u*).
+  void add_and_project(const grid::VectorField<dim, Real>& delta) {
+    if (steps_ == 0) fail("flow: add_and_project needs a step first (it uses that step's α/Δt)");
+    for (int comp = 0; comp < dim; ++comp) {
+      for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) {
+        w_[comp](i, j, k) = u_[comp](i, j, k) + delta[comp](i, j, k);
+      });
+    }
+    fill_velocity_ghosts(w_);
+    project(w_, a_);
+    for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) { p_(i, j, k) += phi_(i, j, k); });
+    for (int comp = 0; comp < dim; ++comp) std::swap(u_[comp], w_[comp]);
+    fill_velocity_ghosts(u_);
+  }
+
+  // α/Δt of the last step: the factor between a velocity change and the force density that
+  // made it in the BDF momentum equation.
+  Real implicit_coefficient() const { return a_; }
 
   Real time() const { return t_; }
   long steps() const { return steps_; }
@@ -389,20 +389,32 @@ class FractionalStep {
     }
   }
 
-  // Projects face velocities onto divergence-free ones; scale is Δt/α (1 at the start).
-  void project_faces(FaceField& faces, Real a, Field* increment) {
-    ops::divergence(faces, grid_, rhs_);
-    for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) work_[m] = -a * rhs_[m];
+  // Projects the cell field w (ghosts filled) with a = α/Δt: U* = faces(w), rhs_ = a ∇·U*,
+  // ∇²φ = rhs_ (3-10), face_u_ = U* − G_f φ / a (exact) and w −= G φ / a (averaged face
+  // gradients). φ is left in phi_.
+  void project(grid::VectorField<dim, Real>& w, Real a) {
+    faces_from_cells(w, face_star_);
+    ops::divergence(face_star_, grid_, rhs_);
+    for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) {
+      rhs_[m] *= a;
+      work_[m] = -rhs_[m];
+    }
+    const auto start = std::chrono::steady_clock::now();
     poisson_.solve(work_.data(), work_.data());
-    Field& phi = increment ? *increment : phi_;
-    phi.copy_interior_from(work_.data());
-    decomposition_.fill_ghosts(phi, increment_rules_);
+    times_.poisson += seconds_since(start);
+    iterations_ += poisson_.iterations();
+    phi_.copy_interior_from(work_.data());
+    decomposition_.fill_ghosts(phi_, increment_rules_);
     for (int d = 0; d < dim; ++d) {
-      ops::face_gradient(phi, d, grid_.spacing(d), face_grad_[d]);
-      for_each_cell(faces[d].box(), [&](int i, int j, int k) {
-        faces[d](i, j, k) -= face_grad_[d](i, j, k) / a;
+      ops::face_gradient(phi_, d, grid_.spacing(d), face_grad_[d]);
+      for_each_cell(face_star_[d].box(), [&](int i, int j, int k) {
+        face_u_[d](i, j, k) = face_star_[d](i, j, k) - face_grad_[d](i, j, k) / a;
       });
-      restore_prescribed_faces(faces, d);
+      restore_prescribed_faces(face_u_, d);
+      ops::cell_gradient(phi_, d, grid_.spacing(d), grad_p_[d]);
+      const Real* gphi = grad_p_[d].data();
+      std::ptrdiff_t m = 0;
+      for_each_cell(rhs_.box(), [&](int i, int j, int k) { w[d](i, j, k) -= gphi[m++] / a; });
     }
   }
 
@@ -410,7 +422,7 @@ class FractionalStep {
   BoundaryConditions bcs_;
   parallel::Serial<dim, Real> decomposition_;
   Real nu_;
-  Real t_ = 0, dt_old_ = 0;
+  Real t_ = 0, dt_old_ = 0, a_ = 0;
   long steps_ = 0;
   bool have_old_ = false;
   int iterations_ = 0;

@@ -1,0 +1,28 @@
+#pragma once
+// A particle's shape: one of the analytic shapes, chosen at run time (a scene names it) and
+// dispatched once per particle, never per cell (std::visit outside the cell loop).
+#include <variant>
+
+#include "dfsi/geometry/block.hpp"
+#include "dfsi/geometry/ellipsoid.hpp"
+#include "dfsi/geometry/sphere.hpp"
+
+namespace dfsi::geometry {
+
+template <int dim, class Real = double>
+using Shape = std::variant<Sphere<dim, Real>, Ellipsoid<dim, Real>, Block<dim, Real>>;
+
+template <int dim, class Real>
+Real volume(const Shape<dim, Real>& s) {
+  return std::visit([](const auto& shape) { return shape.volume(); }, s);
+}
+template <int dim, class Real>
+Vec<dim, Real> half_extent(const Shape<dim, Real>& s) {
+  return std::visit([](const auto& shape) { return shape.half_extent(); }, s);
+}
+template <int dim, class Real>
+Inertia<dim, Real> principal_inertia(const Shape<dim, Real>& s, Real density) {
+  return std::visit([&](const auto& shape) { return shape.principal_inertia(density); }, s);
+}
+
+}  // namespace dfsi::geometry

@@ -1,0 +1,52 @@
+#pragma once
+// The smoothed profile: the indicator φ_i of a particle from its surface function (3-27) or
+// its signed distance (3-15), the cells a particle touches (its bounding box widened by the
+// interface band, DESIGN decision 5), and the interface-thickness correlation (3-29).
+#include <algorithm>
+#include <cmath>
+
+#include "dfsi/core/box.hpp"
+#include "dfsi/core/error.hpp"
+#include "dfsi/grid/grid.hpp"
+
+namespace dfsi::spm {
+
+// (3-15)/(3-27): φ = ½ (tanh(s/ξ) + 1) for s = f or s = d, positive inside.
+template <class Real>
+Real profile(Real s, Real xi) {
+  return Real(0.5) * (std::tanh(s / xi) + 1);
+}
+
+// Where tanh(s/ξ) is within 1e-9 of ±1: |s| > 10.4 ξ. The band of cells outside a body whose
+// indicator is not negligible.
+template <class Real>
+Real band_width(Real xi) {
+  return Real(10.4) * xi;
+}
+
+// (3-29): ξ from Δx, the particle Reynolds number and the CFL number (fitted for CFL ≤ 0.5,
+// Re < 100), in the units of Δx. For SPM with one projection the default is 1.3 times this.
+template <class Real>
+Real interface_thickness(Real dx, Real reynolds, Real cfl) {
+  if (!(dx > 0) || !(reynolds > 0) || !(cfl > 0))
+    fail("spm: the interface-thickness correlation (3-29) needs Δx, Re and CFL > 0 (got {}, {}, {})", dx, reynolds, cfl);
+  return std::pow(dx, Real(0.1)) * (Real(0.17) + Real(1.44) * std::pow(reynolds, Real(-0.35))) *
+         std::pow(10 * cfl, Real(0.4) + Real(0.1) / reynolds) * std::pow(reynolds, Real(-0.2)) * dx;
+}
+constexpr double one_projection_thickness_factor = 1.3;
+
+// Cells whose centres lie within the world-frame box centre ± (half + band), clipped to the grid.
+template <int dim, class Real>
+Box<dim> cells_near(const grid::Grid<dim, Real>& g, const Vec<dim, Real>& centre, const Vec<dim, Real>& half,
+                    Real band) {
+  Box<dim> b;
+  for (int d = 0; d < dim; ++d) {
+    const Real lo = centre[d] - half[d] - band, hi = centre[d] + half[d] + band;
+    b.lo[d] = std::max(0, int(std::floor((lo - g.lower(d)) / g.spacing(d) - Real(0.5))));
+    b.hi[d] = std::min(g.cells(d), int(std::ceil((hi - g.lower(d)) / g.spacing(d) - Real(0.5))) + 1);
+    if (b.hi[d] < b.lo[d]) b.hi[d] = b.lo[d];
+  }
+  return b;
+}
+
+}  // namespace dfsi::spm
