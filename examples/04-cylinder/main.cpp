@@ -1,0 +1,23 @@
+// Steady flow past a fixed cylinder with SPM (two projections): drag against Dennis & Chang
+// (1970).   usage: cylinder [Re = 20] [cells per diameter = 16] [CFL = 0.5] [xi/dx, 0 = (3-29)]
+#include <cstdlib>
+
+#include "cylinder.hpp"
+
+int main(int argc, char** argv) try {
+  cylinder::Case c;
+  if (argc > 1) c.reynolds = std::atof(argv[1]);
+  if (argc > 2) c.cells_per_diameter = std::atoi(argv[2]);
+  if (argc > 3) c.cfl = std::atof(argv[3]);
+  if (argc > 4) c.xi_over_dx = std::atof(argv[4]);
+  const auto r = cylinder::run(c);
+  const double ref = cylinder::reference_cd(c.reynolds);
+  fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}, xi/dx = {:.3f}: C_D = {:.4f} (Dennis & Chang {:.3f}, {:+.1f}%), "
+             "C_L = {:.1e}, {} steps in {:.1f} s\n",
+             c.reynolds, c.cells_per_diameter, c.cfl, r.xi_over_dx, r.cd, ref, 100 * (r.cd / ref - 1), r.cl, r.steps,
+             r.wall_seconds);
+  return 0;
+} catch (const dfsi::Error& e) {
+  fmt::print(stderr, "error: {}\n", e.what());
+  return 1;
+}

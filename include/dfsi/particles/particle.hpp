@@ -1,0 +1,62 @@
+#pragma once
+// A rigid particle: its shape, density, how it moves, and its rigid-body integrator (which
+// holds the state). surface() evaluates the shape's f at a world point through the
+// particle's position and orientation.
+#include <variant>
+
+#include "dfsi/geometry/shape.hpp"
+#include "dfsi/rigid/integrator.hpp"
+
+namespace dfsi::particles {
+
+enum class Motion { Free, Fixed };
+
+template <int dim, class Real = double>
+class Particle {
+ public:
+  using Shape = geometry::Shape<dim, Real>;
+  using State = rigid::State<dim, Real>;
+
+  Particle(int id, const Shape& shape, Real density, const State& initial, Motion motion = Motion::Free,
+           rigid::Scheme scheme = rigid::Scheme::Bdf3)
+      : id_(id), shape_(shape), density_(density), motion_(motion),
+        body_(scheme, rigid::MassProperties<dim, Real>{density * geometry::volume(shape),
+                                                      geometry::principal_inertia(shape, density)},
+              initial) {
+    if (!(density > 0)) fail("particle {}: the density must be positive, got {}", id, density);
+  }
+
+  int id() const { return id_; }
+  const Shape& shape() const { return shape_; }
+  Real density() const { return density_; }
+  Motion motion() const { return motion_; }
+  const State& state() const { return body_.current(); }
+  rigid::Integrator<dim, Real>& body() { return body_; }
+  const rigid::Integrator<dim, Real>& body() const { return body_; }
+
+  // Half-extents of a world-axis box that contains the particle in its current orientation.
+  Vec<dim, Real> world_half_extent() const {
+    const Vec<dim, Real> h = geometry::half_extent(shape_);
+    Vec<dim, Real> w = Vec<dim, Real>::Zero();
+    for (int d = 0; d < dim; ++d) {
+      Vec<dim, Real> axis = Vec<dim, Real>::Zero();
+      axis[d] = h[d];
+      w += state().orientation.to_world(axis).cwiseAbs();
+    }
+    return w;
+  }
+  // Rigid-body velocity at a world point: V + ω × r.
+  Vec<dim, Real> velocity_at(const Vec<dim, Real>& x) const {
+    const State& s = state();
+    return s.velocity + geometry::cross(s.orientation.to_world(s.angular_velocity), Vec<dim, Real>(x - s.position));
+  }
+
+ private:
+  int id_;
+  Shape shape_;
+  Real density_;
+  Motion motion_;
+  rigid::Integrator<dim, Real> body_;
+};
+
+}  // namespace dfsi::particles

@@ -1,0 +1,70 @@
+#include <catch2/catch.hpp>
+
+#include "dfsi/flow/fractional_step.hpp"
+#include "dfsi/spm/two_projection.hpp"
+
+using namespace dfsi;
+
+TEMPLATE_TEST_CASE_SIG("Indicator volume integrals approach the shape volumes as dx and xi shrink", "[spm]",
+                       ((int D), D), 2, 3) {
+  geometry::Ellipsoid<D> e;
+  for (int d = 0; d < D; ++d) e.semi_axes[d] = 0.3 + 0.1 * d;
+  const std::vector<geometry::Shape<D>> shapes{geometry::Sphere<D>{0.35}, e};
+  for (const auto& shape : shapes) {
+    rigid::State<D> s;
+    s.position = Vec<D>::Constant(0.03);  // off the grid's symmetry
+    if constexpr (D == 3) s.orientation = rigid::Orientation<3>::from_euler(0.3, 0.4, 0.5);
+    else s.orientation = rigid::Orientation<2>(0.3);
+    particles::Particle<D> p(0, shape, 1.0, s, particles::Motion::Fixed);
+    std::vector<double> errors;
+    for (int n : (D == 2 ? std::vector<int>{32, 64, 128} : std::vector<int>{16, 32, 64})) {
+      std::array<int, D> cells;
+      cells.fill(n);
+      grid::Grid<D> g(cells, Vec<D>::Constant(-0.5), Vec<D>::Constant(0.5));
+      const double xi = 0.5 * g.spacing(0);
+      errors.push_back(std::abs(spm::TwoProjection<D>::indicator_volume(g, p, xi) - geometry::volume(shape)) /
+                       geometry::volume(shape));
+    }
+    INFO("relative volume errors " << errors[0] << " " << errors[1] << " " << errors[2]);
+    CHECK(errors[2] < errors[0]);
+    CHECK(errors[2] < 0.02);
+  }
+}
+
+TEST_CASE("A neutrally buoyant particle moving with a uniform stream feels no force", "[spm]") {
+  grid::Grid<2> g({48, 32}, Vec<2>(0, 0), Vec<2>(3, 2));
+  grid::BoundaryConditions<2> bc;
+  bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
+  flow::FractionalStep<2> flow(g, bc, 0.01);
+  const Vec<2> U(0.7, 0.2);
+  flow.set_initial([&](const Vec<2>&) { return U; });
+  rigid::State<2> s;
+  s.position = Vec<2>(1.2, 1.0);
+  s.velocity = U;
+  std::vector<particles::Particle<2>> ps;
+  ps.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(0.3, 0.2)}, 1.0, s);
+  spm::Parameters<2> prm;
+  prm.interface_thickness = g.spacing(0);
+  spm::TwoProjection<2> coupling(g, prm);
+  for (int i = 0; i < 40; ++i) {
+    coupling.step(flow, ps, 0.02);
+    REQUIRE(coupling.loads()[0].force.norm() < 1e-10);
+    REQUIRE(std::abs(coupling.loads()[0].torque[0]) < 1e-10);
+  }
+  CHECK((ps[0].state().velocity - U).norm() < 1e-12);
+  CHECK((ps[0].state().position - (Vec<2>(1.2, 1.0) + 0.8 * U)).norm() < 1e-10);
+  double deviation = 0;
+  for (int c = 0; c < 2; ++c)
+    for_each_cell(g.box(), [&](int i, int j, int k) { deviation = std::max(deviation, std::abs(flow.velocity(c)(i, j, k) - U[c])); });
+  CHECK(deviation < 1e-10);
+}
+
+TEST_CASE("The interface-thickness correlation (3-29) and its checks", "[spm]") {
+  // Δx = 0.125, Re = 100, CFL = 0.4 (the thesis's sphere set-up)
+  const double xi = spm::interface_thickness(0.125, 100.0, 0.4);
+  const double expected = std::pow(0.125, 0.1) * (0.17 + 1.44 * std::pow(100.0, -0.35)) *
+                          std::pow(4.0, 0.4 + 0.001) * std::pow(100.0, -0.2) * 0.125;
+  CHECK(xi == Approx(expected));
+  CHECK(spm::interface_thickness(0.125, 10.0, 0.4) > xi);  // thicker at lower Re
+  CHECK_THROWS_WITH(spm::interface_thickness(0.125, -1.0, 0.4), Catch::Contains("(3-29)"));
+}

@@ -1,0 +1,51 @@
+// Fixed cylinder at Re 20 and 40 with SPM (two projections): drag at three resolutions against
+// Dennis & Chang (1970), and the trends of the thesis's Figures 3-3b (drag grows with ξ) and
+// 3-5 (drag falls with CFL), written as tables.
+#include <catch2/catch.hpp>
+
+#include "04-cylinder/cylinder.hpp"
+
+TEST_CASE("Cylinder drag with SPM 2P at three resolutions is within 8 percent of Dennis and Chang (1970)", "[validation][cylinder]") {
+  dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm2p_drag.csv",
+                          {"reynolds", "cells_per_diameter", "dx", "dt", "xi_over_dx", "cd", "cd_reference", "relative_error"});
+  for (double re : {20.0, 40.0}) {
+    std::vector<double> errors;
+    for (int ppd : {8, 12, 16}) {
+      cylinder::Case c;
+      c.reynolds = re;
+      c.cells_per_diameter = ppd;
+      const auto r = cylinder::run(c);
+      const double ref = cylinder::reference_cd(re), error = r.cd / ref - 1;
+      csv.row({re, double(ppd), 1.0 / ppd, c.cfl / ppd, r.xi_over_dx, r.cd, ref, error});
+      fmt::print("cylinder Re {:g} D/dx {:2d}: C_D {:.4f} (reference {:.3f}, {:+.1f}%)\n", re, ppd, r.cd, ref, 100 * error);
+      errors.push_back(std::abs(error));
+    }
+    CHECK(errors.back() < 0.08);  // confined by the lateral free-stream boundaries at ±8 D
+  }
+}
+
+TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL number", "[validation][cylinder]") {
+  dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm2p_trends.csv", {"study", "reynolds", "cfl", "xi_over_dx", "cd"});
+  std::vector<double> by_xi, by_cfl;
+  for (double xi : {0.25, 0.5, 1.0, 2.0}) {
+    cylinder::Case c;
+    c.cells_per_diameter = 10;
+    c.end_time = 25;
+    c.xi_over_dx = xi;
+    by_xi.push_back(cylinder::run(c).cd);
+    csv.row({0, c.reynolds, c.cfl, xi, by_xi.back()});
+    fmt::print("xi/dx {:.2f}: C_D {:.4f}\n", xi, by_xi.back());
+  }
+  for (double cfl : {0.1, 0.2, 0.4, 0.8}) {
+    cylinder::Case c;
+    c.cells_per_diameter = 10;
+    c.end_time = 25;
+    c.cfl = cfl;
+    c.xi_over_dx = 1.0;
+    by_cfl.push_back(cylinder::run(c).cd);
+    csv.row({1, c.reynolds, cfl, 1.0, by_cfl.back()});
+    fmt::print("CFL {:.2f}: C_D {:.4f}\n", cfl, by_cfl.back());
+  }
+  for (std::size_t i = 1; i < by_xi.size(); ++i) CHECK(by_xi[i] > by_xi[i - 1]);
+  CHECK(by_cfl.back() < by_cfl.front());
+}
