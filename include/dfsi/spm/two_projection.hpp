@@ -68,6 +68,7 @@ class TwoProjection {
     profiles_.resize(particles.size());
     for (std::size_t n = 0; n < particles.size(); ++n) {
       Particle& p = particles[n];
+      check_inside(p, flow.time());
       profiles_[n].evaluate(grid_, p, parameters_.interface_thickness);  // φ^n
       loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], a);
       if (p.motion() == particles::Motion::Free) {
@@ -99,6 +100,15 @@ class TwoProjection {
   }
 
  private:
+  void check_inside(const Particle& p, Real t) const {
+    const Vec<dim, Real>& x = p.state().position;
+    for (int d = 0; d < dim; ++d)
+      if (!(x[d] > grid_.lower(d) && x[d] < grid_.upper(d)))
+        fail("spm: particle {} is outside the domain at t = {:.6g} (centre coordinate {} = {:.6g}, domain "
+             "[{:.6g}, {:.6g}]); the coupling diverged or the particle left through a boundary",
+             p.id(), t, "xyz"[d], x[d], grid_.lower(d), grid_.upper(d));
+  }
+
   // (3-22)/(3-23): F = a ρ ∫ φ_i (u* − u_p) dV − ∫ φ_i ρ g dV, with a = α/Δt (the force that
   // the BDF momentum equation associates with the velocity change) and T likewise about X_i.
   template <class Flow>

@@ -68,3 +68,18 @@ TEST_CASE("The interface-thickness correlation (3-29) and its checks", "[spm]") 
   CHECK(spm::interface_thickness(0.125, 10.0, 0.4) > xi);  // thicker at lower Re
   CHECK_THROWS_WITH(spm::interface_thickness(0.125, -1.0, 0.4), Catch::Contains("(3-29)"));
 }
+
+TEST_CASE("A particle outside the domain stops the coupling with its id", "[spm]") {
+  grid::Grid<2> g({16, 16}, Vec<2>(0, 0), Vec<2>(1, 1));
+  grid::BoundaryConditions<2> bc;
+  flow::FractionalStep<2> flow(g, bc, 0.1);
+  flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
+  rigid::State<2> s;
+  s.position = Vec<2>(1.5, 0.5);
+  std::vector<particles::Particle<2>> ps;
+  ps.emplace_back(7, geometry::Sphere<2>{0.1}, 2.0, s);
+  spm::Parameters<2> prm;
+  prm.interface_thickness = 0.05;
+  spm::TwoProjection<2> coupling(g, prm);
+  CHECK_THROWS_WITH(coupling.step(flow, ps, 0.01), Catch::Contains("particle 7 is outside the domain"));
+}
