@@ -64,8 +64,11 @@ class FractionalStep {
       conv_[c] = Field(box, 0);
       conv_old_[c] = Field(box, 0);
       grad_p_[c] = Field(box, 0);
+      history_[c] = Field(box, 0);
+      convection_[c] = Field(box, 0);
     }
     p_ = Field(box, ghost_layers);
+    p_iter_ = Field(box, ghost_layers);
     phi_ = Field(box, ghost_layers);
     rhs_ = Field(box, 0);
     work_ = Field(box, 0);
@@ -98,91 +101,119 @@ class FractionalStep {
     phi_.fill(0);
   }
 
+  // One time step: begin_step(), one iterate(), accept().
   void step(Real dt) {
+    begin_step(dt);
+    iterate();
+    accept();
+  }
+
+  // Starts the step to t + dt: BDF and extrapolation coefficients, boundary values at t + dt,
+  // the history terms and the Adams–Bashforth convection of (3-5).
+  void begin_step(Real dt) {
     if (!(dt > 0)) fail("flow: the time step must be positive, got {}", dt);
-    const int order = have_old_ ? 2 : 1;
+    if (in_step_) fail("flow: begin_step() again before accept(): a step is already open");
+    order_ = have_old_ ? 2 : 1;
     const Real steps[2] = {dt, dt_old_};
-    const auto c = bdf::derivative(order, steps);
-    const auto e = bdf::extrapolation(order, steps);
-    const Real a = c[0], t_new = t_ + dt;
+    c_ = bdf::derivative(order_, steps);
+    e_ = bdf::extrapolation(order_, steps);
+    a_ = c_[0];
+    dt_ = dt;
     iterations_ = 0;
-
-    update_boundary_values(t_new, dt);
-    for (int comp = 0; comp < dim; ++comp) ops::convection(u_[comp], face_u_, grid_, conv_[comp]);
-    decomposition_.fill_ghosts(p_, pressure_rules_);
-    for (int d = 0; d < dim; ++d) ops::cell_gradient(p_, d, grid_.spacing(d), grad_p_[d]);
-
-    for (int comp = 0; comp < dim; ++comp) {  // (3-5)
-      Real* r = rhs_.data();
-      const Real* N = conv_[comp].data();
-      const Real* N_old = conv_old_[comp].data();
-      const Real* gp = grad_p_[comp].data();
+    subiteration_ = 0;
+    in_step_ = true;
+    update_boundary_values(t_ + dt, dt);
+    for (int comp = 0; comp < dim; ++comp) {
+      ops::convection(u_[comp], face_u_, grid_, conv_[comp]);
       std::ptrdiff_t m = 0;
       for_each_cell(rhs_.box(), [&](int i, int j, int k) {
-        Real history = c[1] * u_[comp](i, j, k);
-        Real convection = e[0] * N[m];
-        if (order == 2) {
-          history += c[2] * u_old_[comp](i, j, k);
-          convection += e[1] * N_old[m];
+        Real history = c_[1] * u_[comp](i, j, k), convection = e_[0] * conv_[comp][m];
+        if (order_ == 2) {
+          history += c_[2] * u_old_[comp](i, j, k);
+          convection += e_[1] * conv_old_[comp][m];
         }
-        r[m] = -history - convection - gp[m];
+        history_[comp][m] = -history;
+        convection_[comp][m] = convection;
         ++m;
       });
+    }
+    p_iter_ = p_;
+  }
+
+  // One sub-iteration of (4-1): the momentum step (3-5) with the extrapolated convection on the
+  // first, the convection of the latest iterate afterwards, and the latest pressure; then the
+  // projection (3-7)–(3-12). The iterate is trial_velocity() and trial_pressure().
+  void iterate() {
+    if (!in_step_) fail("flow: iterate() needs begin_step() first");
+    if (subiteration_ > 0)
+      for (int comp = 0; comp < dim; ++comp) ops::convection(w_[comp], face_u_, grid_, convection_[comp]);
+    decomposition_.fill_ghosts(p_iter_, pressure_rules_);
+    for (int d = 0; d < dim; ++d) ops::cell_gradient(p_iter_, d, grid_.spacing(d), grad_p_[d]);
+    for (int comp = 0; comp < dim; ++comp) {  // (3-5)/(4-1)
+      Real* r = rhs_.data();
+      const Real *history = history_[comp].data(), *convection = convection_[comp].data(), *gp = grad_p_[comp].data();
+      for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] = history[m] - convection[m] - gp[m];
       add_dirichlet_lifting(comp, r);
-      u_[comp].copy_interior_to(work_.data());  // initial guess for iterative backends
+      (subiteration_ == 0 ? u_ : w_)[comp].copy_interior_to(work_.data());  // guess for iterative backends
       const auto start = std::chrono::steady_clock::now();
-      helmholtz_[comp].set_coefficients(a, nu_);
+      helmholtz_[comp].set_coefficients(a_, nu_);
       helmholtz_[comp].solve(r, work_.data());
       times_.helmholtz += seconds_since(start);
       iterations_ += helmholtz_[comp].iterations();
       w_[comp].copy_interior_from(work_.data());
     }
-
     fill_velocity_ghosts(w_);
-    project(w_, a);  // (3-7)–(3-10): u^{n+1} = u* − G φ / a
+    project(w_, a_);  // (3-7)–(3-10): u^{k+1} = u* − G φ / a
+    // (3-12) p^{k+1} = p^k + φ − ν ∇·U*  (rhs_ holds a ∇·U*)
+    std::ptrdiff_t m = 0;
+    const Real rotational = nu_ / a_;
+    for_each_cell(rhs_.box(), [&](int i, int j, int k) { p_iter_(i, j, k) += phi_(i, j, k) - rotational * rhs_[m++]; });
+    fill_velocity_ghosts(w_);
+    ++subiteration_;
+  }
 
-    // (3-12) p^{n+1} = p^n + φ − ν ∇·U*  (rhs_ holds a ∇·U*)
-    {
-      std::ptrdiff_t m = 0;
-      const Real rotational = nu_ / a;
-      for_each_cell(rhs_.box(), [&](int i, int j, int k) {
-        p_(i, j, k) += phi_(i, j, k) - rotational * rhs_[m++];
-      });
-    }
+  // Adds the cell-velocity increment δ to the latest iterate and projects the result; the
+  // pressure gains the projection's potential. This is the second projection of SPM with two
+  // projections, (3-20)/(3-21)/(3-24)–(3-25), where δ = φ (u_p − u*).
+  void add_and_project(const grid::VectorField<dim, Real>& delta) {
+    if (!in_step_ || subiteration_ == 0) fail("flow: add_and_project() needs an iterate() of an open step");
+    for (int comp = 0; comp < dim; ++comp)
+      for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) { w_[comp](i, j, k) += delta[comp](i, j, k); });
+    fill_velocity_ghosts(w_);
+    project(w_, a_);
+    for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) { p_iter_(i, j, k) += phi_(i, j, k); });
+    fill_velocity_ghosts(w_);
+  }
 
+  // The latest iterate becomes the solution at t + dt.
+  void accept() {
+    if (!in_step_ || subiteration_ == 0) fail("flow: accept() needs an iterate() of an open step");
     for (int comp = 0; comp < dim; ++comp) {
       std::swap(u_old_[comp], u_[comp]);
       std::swap(u_[comp], w_[comp]);
       std::swap(conv_old_[comp], conv_[comp]);
     }
+    std::swap(p_, p_iter_);
     fill_velocity_ghosts(u_);
-    dt_old_ = dt;
-    a_ = a;
+    dt_old_ = dt_;
     have_old_ = true;
-    t_ = t_new;
+    t_ += dt_;
     ++steps_;
+    in_step_ = false;
   }
 
-  // Adds the cell-velocity increment δ to the velocity of the current time level and projects
-  // the result with the implicit coefficient of the last step; the pressure gains the
-  // projection's potential. This is the second projection of SPM with two projections,
-  // (3-20)/(3-21)/(3-24)–(3-25), where δ = φ (u_p − u*).
-  void add_and_project(const grid::VectorField<dim, Real>& delta) {
-    if (steps_ == 0) fail("flow: add_and_project needs a step first (it uses that step's α/Δt)");
-    for (int comp = 0; comp < dim; ++comp) {
-      for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) {
-        w_[comp](i, j, k) = u_[comp](i, j, k) + delta[comp](i, j, k);
-      });
-    }
-    fill_velocity_ghosts(w_);
-    project(w_, a_);
-    for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) { p_(i, j, k) += phi_(i, j, k); });
-    for (int comp = 0; comp < dim; ++comp) std::swap(u_[comp], w_[comp]);
-    fill_velocity_ghosts(u_);
-  }
+  const Field& trial_velocity(int comp) const { return w_[comp]; }
+  // The open step's BDF coefficients c_0 … c_order (c_0 = α/Δt).
+  const std::array<Real, bdf::max_order + 1>& bdf_coefficients() const { return c_; }
+  int bdf_order() const { return order_; }
+  // −Σ_{j≥1} c_j u^{n+1−j} of the open step (ghost-free cells).
+  const Field& history_term(int comp) const { return history_[comp]; }
+  const grid::VectorField<dim, Real>& trial_velocity() const { return w_; }
+  const Field& trial_pressure() const { return p_iter_; }
+  int subiterations() const { return subiteration_; }
 
-  // α/Δt of the last step: the factor between a velocity change and the force density that
-  // made it in the BDF momentum equation.
+  // α/Δt of the open (or last) step: the factor between a velocity change and the force
+  // density that made it in the BDF momentum equation.
   Real implicit_coefficient() const { return a_; }
 
   Real time() const { return t_; }
@@ -422,14 +453,19 @@ class FractionalStep {
   BoundaryConditions bcs_;
   parallel::Serial<dim, Real> decomposition_;
   Real nu_;
-  Real t_ = 0, dt_old_ = 0, a_ = 0;
+  Real t_ = 0, dt_old_ = 0, dt_ = 0, a_ = 0;
   long steps_ = 0;
-  bool have_old_ = false;
+  bool have_old_ = false, in_step_ = false;
+  int order_ = 1, subiteration_ = 0;
+  std::array<Real, bdf::max_order + 1> c_{};
+  std::array<Real, bdf::max_order> e_{};
   int iterations_ = 0;
   SolveTimes times_;
 
-  grid::VectorField<dim, Real> u_, u_old_, w_, conv_, conv_old_, grad_p_;
-  Field p_, phi_, rhs_, work_;
+  // u_ = u^n, u_old_ = u^{n−1}, w_ the iterate; conv_ = N(u^n), conv_old_ = N(u^{n−1});
+  // history_ and convection_ the explicit terms of the open step
+  grid::VectorField<dim, Real> u_, u_old_, w_, conv_, conv_old_, grad_p_, history_, convection_;
+  Field p_, p_iter_, phi_, rhs_, work_;
   FaceField face_u_, face_star_, face_grad_;
   std::array<std::array<std::vector<Real>, dim>, 2 * dim> values_;
   std::array<parallel::GhostRules<dim, Real>, dim> velocity_rules_;

@@ -45,13 +45,17 @@ class Particle {
     }
     return w;
   }
-  // Rigid-body velocity at a world point: V + ω × r.
-  Vec<dim, Real> velocity_at(const Vec<dim, Real>& x) const {
-    const State& s = state();
+  // Rigid-body velocity at a world point, V + ω × r, of the accepted state and of the
+  // coupling's latest trial state.
+  Vec<dim, Real> velocity_at(const Vec<dim, Real>& x) const { return velocity_at(state(), x); }
+  Vec<dim, Real> trial_velocity_at(const Vec<dim, Real>& x) const { return velocity_at(body_.trial(), x); }
+  Vec<dim, Real> past_velocity_at(int level, const Vec<dim, Real>& x) const { return velocity_at(body_.past(level), x); }
+
+ private:
+  static Vec<dim, Real> velocity_at(const State& s, const Vec<dim, Real>& x) {
     return s.velocity + geometry::cross(s.orientation.to_world(s.angular_velocity), Vec<dim, Real>(x - s.position));
   }
 
- private:
   int id_;
   Shape shape_;
   Real density_;

@@ -40,46 +40,51 @@ class Integrator {
     if (!(dt > 0)) fail("rigid: the time step must be positive, got {}", dt);
     const StateType& now = history_.front();
     if (scheme_ == Scheme::SymplecticEuler) {
-      // velocity by explicit Euler, position by the trapezoidal rule
-      trial_.velocity = now.velocity + dt * force / mass_.mass;
-      trial_.position = now.position + Real(0.5) * dt * (now.velocity + trial_.velocity);
       const Angular torque = now.orientation.to_body(torque_world);
-      trial_.angular_velocity = now.angular_velocity + dt * angular_acceleration(mass_, torque, now.angular_velocity);
-      const auto q = now.orientation.coefficients();
-      const auto w_mid = Real(0.5) * (now.angular_velocity + trial_.angular_velocity);
-      trial_.orientation = Orientation<dim, Real>::from_coefficients(q + dt * Orientation<dim, Real>::rate(q, w_mid));
-      return trial_;
+      return move(dt, now.velocity + dt * force / mass_.mass,
+                  now.angular_velocity + dt * angular_acceleration(mass_, torque, now.angular_velocity));
     }
-    const int order = std::min<int>(int(scheme_), int(history_.size()));
-    std::array<Real, bdf::max_order> steps{dt};
-    for (int j = 1; j < order; ++j) steps[j] = steps_[j - 1];
-    const auto c = bdf::derivative(order, steps.data());
-    // y^{n+1} = (g − Σ_{j≥1} c_j y^{n+1−j}) / c0 for dy/dt = g
-    auto history_sum = [&](auto get) {
-      auto s = (c[1] * get(history_[0])).eval();
-      for (int j = 2; j <= order; ++j) s += c[j] * get(history_[j - 1]);
-      return s;
-    };
-    const auto v_hist = history_sum([](const StateType& s) { return s.velocity; });
-    const auto x_hist = history_sum([](const StateType& s) { return s.position; });
-    const auto w_hist = history_sum([](const StateType& s) { return s.angular_velocity; });
-    const auto q_hist = history_sum([](const StateType& s) { return s.orientation.coefficients(); });
-
-    trial_.velocity = (force / mass_.mass - v_hist) / c[0];
-    trial_.position = (trial_.velocity - x_hist) / c[0];
-    // Gyroscopic term and the orientation depend on the unknowns: fixed-point iteration,
-    // a contraction for |ω| Δt well below c0 Δt ~ 1.
-    auto q = trial_.orientation.coefficients();
+    const auto c = coefficients(dt);
+    const auto v_hist = history_sum(c, [](const StateType& s) { return s.velocity; });
+    const auto w_hist = history_sum(c, [](const StateType& s) { return s.angular_velocity; });
+    // The gyroscopic term and the body-frame torque depend on the unknowns: fixed-point
+    // iteration, a contraction for |ω| Δt well below c0 Δt ~ 1.
+    Angular w = trial_.angular_velocity;
     for (int it = 0; it < 50; ++it) {
-      const Angular torque = Orientation<dim, Real>::from_coefficients(q).to_body(torque_world);
-      const Angular w = (angular_acceleration(mass_, torque, trial_.angular_velocity) - w_hist) / c[0];
-      const auto q_new = ((Orientation<dim, Real>::rate(q, w) - q_hist) / c[0]).eval();
-      const Real change = (w - trial_.angular_velocity).norm() + (q_new - q).norm();
-      trial_.angular_velocity = w;
-      q = q_new;
+      const Angular torque = trial_.orientation.to_body(torque_world);
+      const Angular w_new = (angular_acceleration(mass_, torque, w) - w_hist) / c[0];
+      const Real change = (w_new - w).norm();
+      w = w_new;
+      move(dt, (force / mass_.mass - v_hist) / c[0], w);
       if (change < Real(1e-15) * (1 + w.norm())) break;
     }
-    trial_.orientation = Orientation<dim, Real>::from_coefficients(q);
+    return trial_;
+  }
+
+  // Kinematics alone: position and orientation at t + dt for given velocities at t + dt (a
+  // relaxed sub-iterate of the coupling), by the same scheme.
+  const StateType& move(Real dt, const Vec<dim, Real>& velocity, const Angular& angular_velocity_body) {
+    const StateType& now = history_.front();
+    trial_.velocity = velocity;
+    trial_.angular_velocity = angular_velocity_body;
+    using O = Orientation<dim, Real>;
+    if (scheme_ == Scheme::SymplecticEuler) {  // velocity by explicit Euler, position by the trapezoidal rule
+      trial_.position = now.position + Real(0.5) * dt * (now.velocity + velocity);
+      const auto q = now.orientation.coefficients();
+      trial_.orientation = O::from_coefficients(q + dt * O::rate(q, Angular(Real(0.5) * (now.angular_velocity + angular_velocity_body))));
+      return trial_;
+    }
+    const auto c = coefficients(dt);
+    trial_.position = (velocity - history_sum(c, [](const StateType& s) { return s.position; })) / c[0];
+    const auto q_hist = history_sum(c, [](const StateType& s) { return s.orientation.coefficients(); });
+    auto q = trial_.orientation.coefficients();
+    for (int it = 0; it < 50; ++it) {  // (4-24) is linear in q: a contraction for |ω| Δt < 2 c0 Δt
+      const auto q_new = ((O::rate(q, angular_velocity_body) - q_hist) / c[0]).eval();
+      const Real change = (q_new - q).norm();
+      q = q_new;
+      if (change < Real(1e-15)) break;
+    }
+    trial_.orientation = O::from_coefficients(q);
     return trial_;
   }
 
@@ -92,11 +97,31 @@ class Integrator {
   }
 
   const StateType& current() const { return history_.front(); }
+  // Accepted level j (0 = current); the oldest stored one where fewer are kept.
+  const StateType& past(int j) const { return history_[std::min<std::size_t>(std::size_t(j), history_.size() - 1)]; }
   const StateType& trial() const { return trial_; }
   const MassProperties<dim, Real>& mass() const { return mass_; }
   Scheme scheme() const { return scheme_; }
 
  private:
+  std::array<Real, bdf::max_order + 1> coefficients(Real dt) const {
+    const int order = std::min<int>(int(scheme_), int(history_.size()));
+    std::array<Real, bdf::max_order> steps{dt};
+    for (int j = 1; j < order; ++j) steps[j] = steps_[j - 1];
+    return bdf::derivative(order, steps.data());
+  }
+  int order_of(const std::array<Real, bdf::max_order + 1>&) const {
+    return std::min<int>(int(scheme_), int(history_.size()));
+  }
+  // Σ_{j≥1} c_j y^{n+1−j} over the stored levels
+  template <class Get>
+  auto history_sum(const std::array<Real, bdf::max_order + 1>& c, Get get) const {
+    const int order = order_of(c);
+    auto s = (c[1] * get(history_[0])).eval();
+    for (int j = 2; j <= order; ++j) s += c[j] * get(history_[j - 1]);
+    return s;
+  }
+
   Scheme scheme_;
   MassProperties<dim, Real> mass_;
   std::deque<StateType> history_;  // newest first

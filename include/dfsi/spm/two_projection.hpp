@@ -1,11 +1,12 @@
 #pragma once
 // The Smoothed Profile Method with two projections (the original method, (3-19)–(3-25)),
-// explicitly coupled: after the particle-free flow step gives u*, the hydrodynamic force and
-// torque come from the volume integrals (3-22)/(3-23) with the indicator and particle velocity
-// of the old time level, the bodies are advanced, and the blended velocity
-// u* + φ (u_p^{n+1} − u*) is projected again. Every particle works on its own cell box.
+// coupled explicitly or by sub-iterations (chapter 4): after the particle-free flow step gives
+// u*, the hydrodynamic force and torque come from the volume integrals (3-22)/(3-23), the
+// bodies are advanced, and the blended velocity u* + φ (u_p − u*) is projected again. Every
+// particle works on its own cell box.
 #include <vector>
 
+#include "dfsi/coupling/relaxation.hpp"
 #include "dfsi/grid/field.hpp"
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/spm/indicator.hpp"
@@ -59,32 +60,54 @@ class TwoProjection {
     for (int c = 0; c < dim; ++c) delta_[c] = grid::Field<dim, Real>(g.box(), 0);
   }
 
-  // One time step of flow and particles.
+  // One time step of flow and particles, explicitly coupled or by sub-iterations: each
+  // sub-iteration runs the particle-free flow step (4-1), takes the loads from its velocity
+  // u*, advances the bodies (relaxed), and projects the blended velocity again. Returns the
+  // number of sub-iterations.
   template <class Flow>
-  void step(Flow& flow, std::vector<Particle>& particles, Real dt) {
-    flow.step(dt);
-    const Real a = flow.implicit_coefficient();
+  int step(Flow& flow, std::vector<Particle>& particles, Real dt,
+           const coupling::Options& options = {coupling::Method::Explicit}) {
+    for (const Particle& p : particles) check_inside(p, flow.time());
     loads_.resize(particles.size());
     profiles_.resize(particles.size());
-    for (std::size_t n = 0; n < particles.size(); ++n) {
-      Particle& p = particles[n];
-      check_inside(p, flow.time());
-      profiles_[n].evaluate(grid_, p, parameters_.interface_thickness);  // φ^n
-      loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], a);
-      if (p.motion() == particles::Motion::Free) {
-        const Real mass = p.body().mass().mass;
-        p.body().solve(dt, loads_[n].force + mass * parameters_.gravity, loads_[n].torque);
-        p.body().accept(dt);
+    relaxation_.assign(particles.size(), coupling::Relaxation(options));
+    for (auto& r : relaxation_) r.reset();
+    flow.begin_step(dt);
+    // φ^n for the first loads; later sub-iterations use the φ^k of their forcing
+    for (std::size_t n = 0; n < particles.size(); ++n)
+      profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
+    const int max_k = options.method == coupling::Method::Explicit ? 1 : options.max_subiterations;
+    const Real tolerance = Real(options.velocity_tolerance(dt));
+    int k = 0;
+    for (; k < max_k; ++k) {
+      if (k > 0) remember_iterate(flow, particles);
+      flow.iterate();
+      Real body_change = 0;
+      for (std::size_t n = 0; n < particles.size(); ++n) {
+        Particle& p = particles[n];
+        loads_[n] = hydrodynamic_loads(flow, p, profiles_[n]);
+        if (p.motion() != particles::Motion::Free) continue;
+        body_change = std::max(body_change, advance(p, relaxation_[n], dt, loads_[n]));
+      }
+      // (3-24): u = u* + φ (u_p − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17)
+      for (std::size_t n = 0; n < particles.size(); ++n) {
+        profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
+        add_forcing(flow, particles[n], profiles_[n]);
+      }
+      flow.add_and_project(delta_);
+      clear_forcing();
+      if (k > 0 && body_change < tolerance && (!options.converge_fluid || flow_converged(flow, options, dt))) {
+        ++k;
+        break;
       }
     }
-    // (3-24): u^{n+1} = u* + φ (u_p^{n+1} − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17)
-    for (std::size_t n = 0; n < particles.size(); ++n) {
-      profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);  // φ^{n+1}
-      add_forcing(flow, particles[n], profiles_[n]);
-    }
-    flow.add_and_project(delta_);
-    for (const auto& prof : profiles_)
-      for (int c = 0; c < dim; ++c) for_each_cell(prof.box, [&](int i, int j, int k) { delta_[c](i, j, k) = 0; });
+    if (options.method != coupling::Method::Explicit && k >= max_k)
+      fail("spm: the coupling did not converge in {} sub-iterations at t = {:.6g} (velocity tolerance {:.3e}); "
+           "raise max_subiterations or epsilon, or lower the time step", max_k, flow.time(), tolerance);
+    flow.accept();
+    for (Particle& p : particles)
+      if (p.motion() == particles::Motion::Free) p.body().accept(dt);
+    return k;
   }
 
   const std::vector<Loads<dim, Real>>& loads() const { return loads_; }
@@ -109,31 +132,74 @@ class TwoProjection {
              p.id(), t, "xyz"[d], x[d], grid_.lower(d), grid_.upper(d));
   }
 
-  // (3-22)/(3-23): F = a ρ ∫ φ_i (u* − u_p) dV − ∫ φ_i ρ g dV, with a = α/Δt (the force that
-  // the BDF momentum equation associates with the velocity change) and T likewise about X_i.
+  // (3-22)/(3-23): F = ρ ∫ φ_i (a u* + Σ_{j≥1} c_j u_p^{n+1−j}) dV − ∫ φ_i ρ g dV, the
+  // momentum the particle-free step (BDF coefficients c_j, a = c_0 = α/Δt) gives the fluid in
+  // the particle's cells, measured against the particle's own velocity history. With BDF1
+  // this is the thesis's (1/Δt) ρ ∫ φ_i (u* − u_p^n) dV; with BDF2 it keeps the force right
+  // while the particle accelerates. Measuring against u_p rather than the fluid's history
+  // there keeps the pressure impulse of the second projection, which carries the added mass.
+  // T likewise about X_i.
   template <class Flow>
-  Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof,
-                                      Real a) const {
+  Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof) const {
     Loads<dim, Real> l;
     Real phi_volume = 0;
     std::size_t m = 0;
-    const Vec<dim, Real> centre = p.state().position;
+    const auto& c = flow.bdf_coefficients();
+    const int order = flow.bdf_order();
+    const Vec<dim, Real> centre = p.body().current().position;
     for_each_cell(prof.box, [&](int i, int j, int k) {
       const Real phi = prof.phi[m++];
       if (phi < Real(1e-12)) return;
       const Vec<dim, Real> x = grid_.cell_centre(i, j, k);
-      Vec<dim, Real> du;
-      for (int c = 0; c < dim; ++c) du[c] = flow.velocity(c)(i, j, k);
-      du -= p.velocity_at(x);
-      const Vec<dim, Real> f = phi * du;
+      Vec<dim, Real> f;
+      for (int d = 0; d < dim; ++d) f[d] = c[0] * flow.trial_velocity(d)(i, j, k);
+      for (int level = 1; level <= order; ++level) f += c[level] * p.past_velocity_at(level - 1, x);
+      f *= phi;
       l.force += f;
       l.torque += geometry::moment(Vec<dim, Real>(x - centre), f);
       phi_volume += phi;
     });
     const Real dv = grid_.cell_volume(), rho = parameters_.fluid_density;
-    l.force = a * rho * dv * l.force - rho * phi_volume * dv * parameters_.gravity;
-    l.torque = a * rho * dv * l.torque;  // buoyancy acts through the centre of a uniform body
+    l.force = rho * dv * l.force - rho * phi_volume * dv * parameters_.gravity;
+    l.torque = rho * dv * l.torque;  // buoyancy acts through the centre of a uniform body
     return l;
+  }
+
+  // Advances a free body for the loads (with gravity) and relaxes its velocities; returns the
+  // change of velocity and angular velocity from the previous sub-iterate.
+  Real advance(Particle& p, coupling::Relaxation& relaxation, Real dt, const Loads<dim, Real>& l) {
+    auto& body = p.body();
+    const auto previous = body.trial();
+    body.solve(dt, l.force + body.mass().mass * parameters_.gravity, l.torque);
+    constexpr int nv = dim, nw = geometry::rotational_dofs<dim>;
+    Eigen::VectorXd old(nv + nw), fresh(nv + nw);
+    old << previous.velocity.template cast<double>(), previous.angular_velocity.template cast<double>();
+    fresh << body.trial().velocity.template cast<double>(), body.trial().angular_velocity.template cast<double>();
+    const Eigen::VectorXd relaxed = relaxation.relax(old, fresh);
+    body.move(dt, relaxed.head(nv).template cast<Real>(), relaxed.tail(nw).template cast<Real>());
+    return Real((relaxed - old).cwiseAbs().maxCoeff());
+  }
+
+  template <class Flow>
+  void remember_iterate(const Flow& flow, const std::vector<Particle>&) {
+    previous_u_ = flow.trial_velocity();
+    previous_p_ = flow.trial_pressure();
+  }
+  // (4-27) for the fluid: the largest changes of velocity and pressure since the previous
+  // sub-iterate, against their tolerances.
+  template <class Flow>
+  bool flow_converged(const Flow& flow, const coupling::Options& o, Real dt) const {
+    Real du = 0, dp = 0;
+    for_each_cell(grid_.box(), [&](int i, int j, int k) {
+      for (int c = 0; c < dim; ++c) du = std::max(du, std::abs(flow.trial_velocity(c)(i, j, k) - previous_u_[c](i, j, k)));
+      dp = std::max(dp, std::abs(flow.trial_pressure()(i, j, k) - previous_p_(i, j, k)));
+    });
+    return du < Real(o.velocity_tolerance(dt)) && dp < Real(o.pressure_tolerance(dt));
+  }
+
+  void clear_forcing() {
+    for (const auto& prof : profiles_)
+      for (int c = 0; c < dim; ++c) for_each_cell(prof.box, [&](int i, int j, int k) { delta_[c](i, j, k) = 0; });
   }
 
   template <class Flow>
@@ -142,8 +208,8 @@ class TwoProjection {
     for_each_cell(prof.box, [&](int i, int j, int k) {
       const Real phi = prof.phi[m++];
       if (phi < Real(1e-12)) return;
-      const Vec<dim, Real> up = p.velocity_at(grid_.cell_centre(i, j, k));
-      for (int c = 0; c < dim; ++c) delta_[c](i, j, k) += phi * (up[c] - flow.velocity(c)(i, j, k));
+      const Vec<dim, Real> up = p.trial_velocity_at(grid_.cell_centre(i, j, k));
+      for (int c = 0; c < dim; ++c) delta_[c](i, j, k) += phi * (up[c] - flow.trial_velocity(c)(i, j, k));
     });
   }
 
@@ -152,6 +218,9 @@ class TwoProjection {
   grid::VectorField<dim, Real> delta_;
   std::vector<ParticleProfile<dim, Real>> profiles_;
   std::vector<Loads<dim, Real>> loads_;
+  std::vector<coupling::Relaxation> relaxation_;
+  grid::VectorField<dim, Real> previous_u_;
+  grid::Field<dim, Real> previous_p_;
 };
 
 }  // namespace dfsi::spm
