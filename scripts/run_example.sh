@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Sets up (Debian packages, build) and runs the main example: the lid-driven cavity at
-# Re = 1000 on 128² cells, compared with Ghia, Ghia & Shin (1982). Writes VTI frames, the
-# centreline profiles (CSV) and a PNG of them under build/results/cavity.
+# Sets up (Debian packages, build) and runs the main example: the settling disk of Glowinski
+# et al. (2001) with SPM and Aitken-coupled sub-iterations, against Bergmann et al. (2014).
+# Writes VTI frames, the trajectory (CSV) and a PNG under build/results/settling_disk.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/setup.sh" "$here/build"
-"$here/build/examples/lid_driven_cavity" 1000 128 "$here/build/results/cavity"
-/usr/bin/python3 "$here/scripts/plot_cavity.py" "$here/build/results/cavity" 1000
+"$here/build/examples/settling_disk" 16 aitken "$here/build/results/settling_disk"
+/usr/bin/python3 "$here/scripts/plot_settling_disk.py" "$here/build/results/settling_disk"

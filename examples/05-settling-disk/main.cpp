@@ -1,0 +1,43 @@
+// The settling disk of Glowinski et al. (2001): writes VTI frames, the trajectory as CSV, and
+// prints the largest deviation of its height from Bergmann et al. (2014).
+//   usage: settling_disk [cells per diameter = 16] [aitken|constant|explicit] [output folder]
+#include <cstdlib>
+#include <cstring>
+
+#include "settling_disk.hpp"
+
+int main(int argc, char** argv) try {
+  settling_disk::Case c;
+  if (argc > 1) c.cells_per_diameter = std::atoi(argv[1]);
+  if (argc > 2) {
+    const std::string m = argv[2];
+    if (m == "aitken") c.method = dfsi::coupling::Method::Aitken;
+    else if (m == "constant") c.method = dfsi::coupling::Method::Constant;
+    else if (m == "explicit") c.method = dfsi::coupling::Method::Explicit;
+    else dfsi::fail("settling_disk: the coupling is aitken, constant or explicit, not '{}'", m);
+  }
+  const std::filesystem::path out = argc > 3 ? std::filesystem::path(argv[3]) : dfsi::io::results_dir() / "settling_disk";
+  std::unique_ptr<dfsi::io::VtiWriter<2>> vti;
+  auto frame = [&](const dfsi::flow::FractionalStep<2>& flow, int n) {
+    if (!vti) vti = std::make_unique<dfsi::io::VtiWriter<2>>(flow.grid());
+    vti->clear();
+    vti->add("velocity", flow.velocity()).add("pressure", flow.pressure());
+    vti->write(out / fmt::format("settling_disk_{:04d}.vti", n), flow.time());
+  };
+  const auto r = settling_disk::run(c, frame);
+  {
+    dfsi::io::CsvWriter csv(out / "settling_disk_trajectory.csv", {"t", "x", "y", "vx", "vy"});
+    for (const auto& s : r.trajectory) csv.row({s.t, s.x, s.y, s.vx, s.vy});
+  }
+  const auto d = settling_disk::compare(r);
+  fmt::print("settling disk, d/dx = {}: reached y = {:.3f} at t = {:.4f} s; peak fall speed {:.2f} cm/s "
+             "(Re = {:.0f}); {:.1f} sub-iterations per step; largest |y - y_Bergmann| = {:.4f} cm at t = {:.3f} s "
+             "over {} reference points; {:.0f} s; output in {}\n",
+             c.cells_per_diameter, r.trajectory.back().y, r.trajectory.back().t, r.peak_fall_speed,
+             r.peak_fall_speed * settling_disk::diameter / settling_disk::nu, r.mean_subiterations, d.max_dy, d.at,
+             d.points, r.wall_seconds, out.string());
+  return 0;
+} catch (const dfsi::Error& e) {
+  fmt::print(stderr, "error: {}\n", e.what());
+  return 1;
+}

@@ -1,0 +1,115 @@
+#pragma once
+// A disk (d = 0.25 cm, ρs/ρf = 1.5) released from rest at (1, 4) in a closed 2 × 6 cm box of
+// fluid (ν = 0.01 cm²/s, g = 980 cm/s²): the set-up of Glowinski et al. (2001) and of thesis
+// section 4.2.4, compared with the trajectory of Bergmann, Hovnanian & Iollo (2014) for the
+// same box. SPM with two projections, strongly coupled with Aitken relaxation.
+#include <functional>
+#include <vector>
+
+#include "dfsi/dfsi.hpp"
+#include "dfsi/spm/two_projection.hpp"
+
+namespace settling_disk {
+
+using namespace dfsi;
+
+struct Case {
+  int cells_per_diameter = 16;
+  double cfl = 0.5;
+  coupling::Method method = coupling::Method::Aitken;
+  rigid::Scheme scheme = rigid::Scheme::Bdf3;
+  double stop_height = 0.3;  // no collision model yet: stop before the disk touches the bottom
+  double end_time = 0.5;
+};
+
+struct Sample {
+  double t, x, y, vx, vy;
+};
+
+struct Result {
+  std::vector<Sample> trajectory;
+  double mean_subiterations = 0, peak_fall_speed = 0, wall_seconds = 0;
+};
+
+constexpr double diameter = 0.25, nu = 0.01, density_ratio = 1.5, gravity = 980;
+
+inline Result run(const Case& c, const std::function<void(const flow::FractionalStep<2>&, int)>& frame = {},
+                  double frame_interval = 0.05) {
+  const double h = diameter / c.cells_per_diameter;
+  grid::Grid<2> g({int(2 / h + 0.5), int(6 / h + 0.5)}, Vec<2>(0, 0), Vec<2>(2, 6));
+  flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, nu);  // closed box, no-slip walls
+  flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
+
+  rigid::State<2> start;
+  start.position = Vec<2>(1, 4);
+  std::vector<particles::Particle<2>> disk;
+  disk.emplace_back(0, geometry::Sphere<2>{diameter / 2}, density_ratio, start, particles::Motion::Free, c.scheme);
+  spm::Parameters<2> parameters;
+  parameters.gravity = Vec<2>(0, -gravity);
+  // (3-29) in units of the diameter, at the particle Reynolds number of the fall (~300; the
+  // correlation was fitted below 100, so this is its extrapolation)
+  parameters.interface_thickness = spm::interface_thickness(h / diameter, 300.0, c.cfl) * diameter;
+  spm::TwoProjection<2> coupling(g, parameters);
+
+  coupling::Options options;
+  options.method = c.method;
+  options.velocity_scale = 10;         // cm/s, the order of the fall speed
+  options.length_scale = diameter;
+  options.converge_fluid = false;      // see coupling::Options: the particle converges first
+
+  Result r;
+  Progress progress(c.end_time, 5.0);
+  long subiterations = 0;
+  int frames = 0;
+  double next_frame = 0;
+  auto record = [&] {
+    const auto& s = disk[0].state();
+    r.trajectory.push_back({flow.time(), s.position[0], s.position[1], s.velocity[0], s.velocity[1]});
+    r.peak_fall_speed = std::max(r.peak_fall_speed, -s.velocity[1]);
+    if (frame && flow.time() >= next_frame - 1e-12) {
+      frame(flow, frames++);
+      next_frame += frame_interval;
+    }
+  };
+  record();
+  while (disk[0].state().position[1] > c.stop_height && flow.time() < c.end_time) {
+    const double speed = std::max(1.0, disk[0].state().velocity.norm());
+    const double dt = std::min(c.cfl * h / speed, 1e-3);
+    subiterations += coupling.step(flow, disk, dt, options);
+    record();
+    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+  }
+  r.mean_subiterations = double(subiterations) / double(flow.steps());
+  r.wall_seconds = progress.elapsed();
+  return r;
+}
+
+// Largest |y − y_Bergmann| over the reference times the run covers, and its time.
+struct Deviation {
+  double max_dy = 0, at = 0;
+  int points = 0;
+};
+
+inline Deviation compare(const Result& r) {
+  Deviation d;
+  const auto ref = io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) /
+                                  "examples/05-settling-disk/bergmann2014_fig19_falling_disk_2x6_y_vs_t.csv");
+  const auto& tr = r.trajectory;
+  for (const auto& row : ref) {
+    const double t = row[0], y = row[1];
+    if (t > tr.back().t || y < 0.3) continue;  // only the fall, before the contact
+    std::size_t i = 1;
+    while (i < tr.size() && tr[i].t < t) ++i;
+    if (i >= tr.size()) break;
+    const double w = (t - tr[i - 1].t) / (tr[i].t - tr[i - 1].t);
+    const double dy = std::abs((1 - w) * tr[i - 1].y + w * tr[i].y - y);
+    if (dy > d.max_dy) {
+      d.max_dy = dy;
+      d.at = t;
+    }
+    ++d.points;
+  }
+  return d;
+}
+
+}  // namespace settling_disk

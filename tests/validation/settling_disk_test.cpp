@@ -1,0 +1,26 @@
+// The settling disk (thesis section 4.2.4) with SPM 2P: strongly coupled with Aitken
+// relaxation it follows Bergmann et al. (2014); explicitly coupled it diverges.
+#include <catch2/catch.hpp>
+
+#include "05-settling-disk/settling_disk.hpp"
+
+TEST_CASE("The settling disk with Aitken coupling follows Bergmann et al. (2014)", "[validation][settling-disk]") {
+  settling_disk::Case c;
+  const auto r = settling_disk::run(c);
+  const auto d = settling_disk::compare(r);
+  dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "settling_disk_spm2p.csv",
+                          {"cells_per_diameter", "max_dy_cm", "at_t", "peak_fall_speed", "peak_reynolds", "mean_subiterations", "wall_seconds"});
+  csv.row({double(c.cells_per_diameter), d.max_dy, d.at, r.peak_fall_speed, r.peak_fall_speed * 25, r.mean_subiterations, r.wall_seconds});
+  fmt::print("settling disk: max |y - y_B| {:.4f} cm at t = {:.3f}, peak fall speed {:.2f} cm/s, {:.1f} sub-iterations\n",
+             d.max_dy, d.at, r.peak_fall_speed, r.mean_subiterations);
+  CHECK(d.points > 40);
+  CHECK(d.max_dy < 0.25);                     // of a 3.7 cm fall
+  CHECK(r.peak_fall_speed > 12.0);            // Bergmann's curve: 13.5-14.2 cm/s
+  CHECK(r.peak_fall_speed < 15.0);
+}
+
+TEST_CASE("The settling disk diverges with explicit coupling", "[validation][settling-disk]") {
+  settling_disk::Case c;
+  c.method = dfsi::coupling::Method::Explicit;
+  CHECK_THROWS_WITH(settling_disk::run(c), Catch::Contains("outside the domain"));
+}
