@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dfsi/dfsi.hpp"
+#include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
 
 namespace cylinder {
@@ -15,7 +16,8 @@ struct Case {
   double reynolds = 20;
   int cells_per_diameter = 16;
   double cfl = 0.5;
-  double xi_over_dx = 0;  // 0: the correlation (3-29)
+  double xi_over_dx = 0;  // 0: the correlation (3-29) (× 1.3 for one projection)
+  bool one_projection = false;
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
 };
@@ -25,7 +27,8 @@ struct Result {
   long steps = 0;
 };
 
-inline Result run(const Case& c) {
+template <class Form>
+Result run_with(const Case& c) {
   const double h = 1.0 / c.cells_per_diameter;
   const int nx = int((c.upstream + c.downstream) * c.cells_per_diameter + 0.5);
   const int ny = int(2 * c.half_height * c.cells_per_diameter + 0.5);
@@ -39,8 +42,9 @@ inline Result run(const Case& c) {
   std::vector<particles::Particle<2>> body;
   body.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, rigid::State<2>{}, particles::Motion::Fixed);
   spm::Parameters<2> parameters;
-  parameters.interface_thickness = c.xi_over_dx > 0 ? c.xi_over_dx * h : spm::interface_thickness(h, c.reynolds, c.cfl);
-  spm::TwoProjection<2> coupling(g, parameters);
+  const double factor = c.one_projection ? spm::one_projection_thickness_factor : 1.0;
+  parameters.interface_thickness = c.xi_over_dx > 0 ? c.xi_over_dx * h : factor * spm::interface_thickness(h, c.reynolds, c.cfl);
+  Form coupling(g, parameters);
 
   const double dt = c.cfl * h;  // U = 1
   const long steps = long(c.end_time / dt + 0.5);
@@ -56,6 +60,10 @@ inline Result run(const Case& c) {
   r.wall_seconds = progress.elapsed();
   r.steps = steps;
   return r;
+}
+
+inline Result run(const Case& c) {
+  return c.one_projection ? run_with<spm::OneProjection<2>>(c) : run_with<spm::TwoProjection<2>>(c);
 }
 
 // C_D of Dennis & Chang (1970) at Re 20 or 40, from the table beside this file.

@@ -1,6 +1,7 @@
 // Steady flow past a fixed cylinder with SPM (two projections): drag against Dennis & Chang
 // (1970).   usage: cylinder [Re = 20] [cells per diameter = 16] [CFL = 0.5] [xi/dx, 0 = (3-29)]
 #include <cstdlib>
+#include <string>
 
 #include "cylinder.hpp"
 
@@ -10,6 +11,7 @@ int main(int argc, char** argv) try {
   if (argc > 2) c.cells_per_diameter = std::atoi(argv[2]);
   if (argc > 3) c.cfl = std::atof(argv[3]);
   if (argc > 4) c.xi_over_dx = std::atof(argv[4]);
+  if (argc > 5) c.one_projection = std::string(argv[5]) == "1p";
   const auto r = cylinder::run(c);
   const double ref = cylinder::reference_cd(c.reynolds);
   fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}, xi/dx = {:.3f}: C_D = {:.4f} (Dennis & Chang {:.3f}, {:+.1f}%), "

@@ -1,6 +1,6 @@
 // The settling disk of Glowinski et al. (2001): writes VTI frames, the trajectory as CSV, and
 // prints the largest deviation of its height from Bergmann et al. (2014).
-//   usage: settling_disk [cells per diameter = 16] [aitken|constant|explicit] [output folder]
+//   usage: settling_disk [cells per diameter = 16] [aitken|constant|explicit] [output folder] [2p|1p]
 #include <cstdlib>
 #include <cstring>
 
@@ -16,6 +16,7 @@ int main(int argc, char** argv) try {
     else if (m == "explicit") c.method = dfsi::coupling::Method::Explicit;
     else dfsi::fail("settling_disk: the coupling is aitken, constant or explicit, not '{}'", m);
   }
+  if (argc > 4) c.one_projection = std::string(argv[4]) == "1p";
   const std::filesystem::path out = argc > 3 ? std::filesystem::path(argv[3]) : dfsi::io::results_dir() / "settling_disk";
   std::unique_ptr<dfsi::io::VtiWriter<2>> vti;
   auto frame = [&](const dfsi::flow::FractionalStep<2>& flow, int n) {

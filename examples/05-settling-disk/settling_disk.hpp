@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dfsi/dfsi.hpp"
+#include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
 
 namespace settling_disk {
@@ -20,6 +21,7 @@ struct Case {
   rigid::Scheme scheme = rigid::Scheme::Bdf3;
   double stop_height = 0.3;  // no collision model yet: stop before the disk touches the bottom
   double end_time = 0.5;
+  bool one_projection = false;
 };
 
 struct Sample {
@@ -33,8 +35,8 @@ struct Result {
 
 constexpr double diameter = 0.25, nu = 0.01, density_ratio = 1.5, gravity = 980;
 
-inline Result run(const Case& c, const std::function<void(const flow::FractionalStep<2>&, int)>& frame = {},
-                  double frame_interval = 0.05) {
+template <class Form>
+Result run_with(const Case& c, const std::function<void(const flow::FractionalStep<2>&, int)>& frame, double frame_interval) {
   const double h = diameter / c.cells_per_diameter;
   grid::Grid<2> g({int(2 / h + 0.5), int(6 / h + 0.5)}, Vec<2>(0, 0), Vec<2>(2, 6));
   flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, nu);  // closed box, no-slip walls
@@ -48,8 +50,9 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
   parameters.gravity = Vec<2>(0, -gravity);
   // (3-29) in units of the diameter, at the particle Reynolds number of the fall (~300; the
   // correlation was fitted below 100, so this is its extrapolation)
-  parameters.interface_thickness = spm::interface_thickness(h / diameter, 300.0, c.cfl) * diameter;
-  spm::TwoProjection<2> coupling(g, parameters);
+  parameters.interface_thickness = (c.one_projection ? spm::one_projection_thickness_factor : 1.0) *
+                                   spm::interface_thickness(h / diameter, 300.0, c.cfl) * diameter;
+  Form coupling(g, parameters);
 
   coupling::Options options;
   options.method = c.method;
@@ -82,6 +85,12 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
   r.mean_subiterations = double(subiterations) / double(flow.steps());
   r.wall_seconds = progress.elapsed();
   return r;
+}
+
+inline Result run(const Case& c, const std::function<void(const flow::FractionalStep<2>&, int)>& frame = {},
+                  double frame_interval = 0.05) {
+  return c.one_projection ? run_with<spm::OneProjection<2>>(c, frame, frame_interval)
+                          : run_with<spm::TwoProjection<2>>(c, frame, frame_interval);
 }
 
 // Largest |y − y_Bergmann| over the reference times the run covers, and its time.

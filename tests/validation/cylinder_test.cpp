@@ -5,23 +5,27 @@
 
 #include "04-cylinder/cylinder.hpp"
 
-TEST_CASE("Cylinder drag with SPM 2P at three resolutions is within 8 percent of Dennis and Chang (1970)", "[validation][cylinder]") {
-  dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm2p_drag.csv",
-                          {"reynolds", "cells_per_diameter", "dx", "dt", "xi_over_dx", "cd", "cd_reference", "relative_error"});
-  for (double re : {20.0, 40.0}) {
-    std::vector<double> errors;
-    for (int ppd : {8, 12, 16}) {
-      cylinder::Case c;
-      c.reynolds = re;
-      c.cells_per_diameter = ppd;
-      const auto r = cylinder::run(c);
-      const double ref = cylinder::reference_cd(re), error = r.cd / ref - 1;
-      csv.row({re, double(ppd), 1.0 / ppd, c.cfl / ppd, r.xi_over_dx, r.cd, ref, error});
-      fmt::print("cylinder Re {:g} D/dx {:2d}: C_D {:.4f} (reference {:.3f}, {:+.1f}%)\n", re, ppd, r.cd, ref, 100 * error);
-      errors.push_back(std::abs(error));
+TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 8 percent of Dennis and Chang (1970)", "[validation][cylinder]") {
+  dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm_drag.csv",
+                          {"projections", "reynolds", "cells_per_diameter", "dx", "dt", "xi_over_dx", "cd", "cd_reference",
+                           "relative_error", "wall_seconds"});
+  for (bool one : {false, true})
+    for (double re : {20.0, 40.0}) {
+      std::vector<double> errors;
+      for (int ppd : {8, 12, 16}) {
+        cylinder::Case c;
+        c.reynolds = re;
+        c.cells_per_diameter = ppd;
+        c.one_projection = one;
+        const auto r = cylinder::run(c);
+        const double ref = cylinder::reference_cd(re), error = r.cd / ref - 1;
+        csv.row({one ? 1.0 : 2.0, re, double(ppd), 1.0 / ppd, c.cfl / ppd, r.xi_over_dx, r.cd, ref, error, r.wall_seconds});
+        fmt::print("cylinder SPM {}P Re {:g} D/dx {:2d}: C_D {:.4f} (reference {:.3f}, {:+.1f}%) in {:.1f} s\n", one ? 1 : 2,
+                   re, ppd, r.cd, ref, 100 * error, r.wall_seconds);
+        errors.push_back(std::abs(error));
+      }
+      CHECK(errors.back() < 0.08);  // confined by the lateral free-stream boundaries at ±8 D
     }
-    CHECK(errors.back() < 0.08);  // confined by the lateral free-stream boundaries at ±8 D
-  }
 }
 
 TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL number", "[validation][cylinder]") {

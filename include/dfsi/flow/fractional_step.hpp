@@ -28,10 +28,19 @@
 #include "dfsi/grid/grid.hpp"
 #include "dfsi/linalg/fft.hpp"
 #include "dfsi/linalg/grid_operator.hpp"
+#include "dfsi/linalg/pcg.hpp"
 #include "dfsi/ops/operators.hpp"
 #include "dfsi/parallel/serial.hpp"
 
 namespace dfsi::flow {
+
+// An implicit penalty in the momentum step, (5-3)/(5-4): the coefficient χ ≥ 0 joins α/Δt on
+// the diagonal and χ u_target the right-hand side (cell fields without ghosts).
+template <int dim, class Real>
+struct Penalty {
+  const grid::Field<dim, Real>* coefficient = nullptr;     // χ
+  const grid::VectorField<dim, Real>* forcing = nullptr;   // χ u_target, per component
+};
 
 // Wall time spent in the linear solves since construction (benchmarks read it).
 struct SolveTimes {
@@ -143,7 +152,10 @@ class FractionalStep {
   // One sub-iteration of (4-1): the momentum step (3-5) with the extrapolated convection on the
   // first, the convection of the latest iterate afterwards, and the latest pressure; then the
   // projection (3-7)–(3-12). The iterate is trial_velocity() and trial_pressure().
-  void iterate() {
+  // With a penalty, the momentum step solves (a + χ − ν∇²) u* = … + χ u_target by conjugate
+  // gradients preconditioned with the constant-coefficient solver, and keeps u* (before the
+  // projection) as provisional_velocity().
+  void iterate(const Penalty<dim, Real>* penalty = nullptr) {
     if (!in_step_) fail("flow: iterate() needs begin_step() first");
     if (subiteration_ > 0)
       for (int comp = 0; comp < dim; ++comp) ops::convection(w_[comp], face_u_, grid_, convection_[comp]);
@@ -157,10 +169,19 @@ class FractionalStep {
       (subiteration_ == 0 ? u_ : w_)[comp].copy_interior_to(work_.data());  // guess for iterative backends
       const auto start = std::chrono::steady_clock::now();
       helmholtz_[comp].set_coefficients(a_, nu_);
-      helmholtz_[comp].solve(r, work_.data());
+      if (penalty) {
+        const Real* f = (*penalty->forcing)[comp].data();
+        for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] += f[m];
+        auto& solver = helmholtz_[comp];
+        iterations_ += pcg_.solve(solver.op(), penalty->coefficient->data(), r, work_.data(),
+                                  [&solver](const Real* in, Real* out) { solver.solve(in, out); });
+      } else {
+        helmholtz_[comp].solve(r, work_.data());
+        iterations_ += helmholtz_[comp].iterations();
+      }
       times_.helmholtz += seconds_since(start);
-      iterations_ += helmholtz_[comp].iterations();
       w_[comp].copy_interior_from(work_.data());
+      if (penalty) provisional_[comp] = w_[comp];
     }
     fill_velocity_ghosts(w_);
     project(w_, a_);  // (3-7)–(3-10): u^{k+1} = u* − G φ / a
@@ -203,6 +224,8 @@ class FractionalStep {
   }
 
   const Field& trial_velocity(int comp) const { return w_[comp]; }
+  // u* of the last penalised iterate, before its projection.
+  const Field& provisional_velocity(int comp) const { return provisional_[comp]; }
   // The open step's BDF coefficients c_0 … c_order (c_0 = α/Δt).
   const std::array<Real, bdf::max_order + 1>& bdf_coefficients() const { return c_; }
   int bdf_order() const { return order_; }
@@ -471,6 +494,8 @@ class FractionalStep {
   std::array<parallel::GhostRules<dim, Real>, dim> velocity_rules_;
   parallel::GhostRules<dim, Real> pressure_rules_, increment_rules_;
   std::array<LinearSolver, dim> helmholtz_;
+  linalg::Pcg<Real> pcg_;
+  grid::VectorField<dim, Real> provisional_;
   LinearSolver poisson_;
 };
 

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "dfsi/flow/fractional_step.hpp"
+#include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
 
 using namespace dfsi;

@@ -1,0 +1,88 @@
+#pragma once
+// Preconditioned conjugate gradients for diagonal·I + χ(x) − laplacian·L_h, the Helmholtz
+// operator of SPM with one projection ((5-4): the forcing φ/Δt adds to the diagonal where the
+// particles are). The constant-coefficient solver (the FFT one by default) preconditions it:
+// the spectrum of the preconditioned operator lies in [1, 1 + max χ / diagonal], about
+// [1, 1.7] for χ = φ/Δt, so a few iterations suffice (DESIGN decision 4).
+#include <cmath>
+
+#include "dfsi/linalg/grid_operator.hpp"
+#include "dfsi/linalg/matrix_solver.hpp"
+
+namespace dfsi::linalg {
+
+// y = (diagonal + extra) x − laplacian L_h x on contiguous arrays, with the conditions of op
+// (the same operator assemble() builds).
+template <int dim, class Real>
+void apply(const GridOperator<dim, Real>& op, const Real* extra, const Real* x, Real* y) {
+  const int nx = op.cells[0], ny = op.cells[1], nz = dim == 3 ? op.cells[dim - 1] : 1;
+  const std::ptrdiff_t sy = nx, sz = std::ptrdiff_t(nx) * ny;
+  const std::array<std::ptrdiff_t, 3> stride{1, sy, sz};
+  const std::array<int, 3> n{nx, ny, nz};
+  std::array<Real, 3> w{};
+  for (int d = 0; d < dim; ++d) w[d] = op.laplacian / (op.spacing[d] * op.spacing[d]);
+  std::ptrdiff_t m = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i, ++m) {
+        const int idx[3] = {i, j, k};
+        Real sum = (op.diagonal + (extra ? extra[m] : Real(0))) * x[m];
+        for (int d = 0; d < dim; ++d)
+          for (int s = 0; s < 2; ++s) {
+            const bool at_boundary = s == 0 ? idx[d] == 0 : idx[d] == n[d] - 1;
+            const Side side = op.side_of(d, s);
+            if (!at_boundary || side == Side::Periodic) {
+              std::ptrdiff_t nb = m + (s == 0 ? -stride[d] : stride[d]);
+              if (at_boundary) nb += (s == 0 ? 1 : -1) * std::ptrdiff_t(n[d]) * stride[d];
+              sum += w[d] * (x[m] - x[nb]);
+            } else if (side == Side::Dirichlet) {
+              sum += 2 * w[d] * x[m];  // ghost = −x
+            }
+          }
+        y[m] = sum;
+      }
+}
+
+// Work vectors kept between solves, so that a time step allocates nothing.
+template <class Real>
+class Pcg {
+ public:
+  // Solves (op + diag(extra)) x = b, x holding the initial guess; precondition(r, z) applies the
+  // constant-coefficient inverse. Returns the number of iterations.
+  template <int dim, class Precondition>
+  int solve(const GridOperator<dim, Real>& op, const Real* extra, const Real* b, Real* x, Precondition&& precondition,
+            Real tolerance = Real(1e-10), int max_iterations = 200) {
+    const std::ptrdiff_t n = op.size();
+    r_.resize(n);
+    z_.resize(n);
+    p_.resize(n);
+    q_.resize(n);
+    Eigen::Map<Vector<Real>> xv(x, n);
+    const Eigen::Map<const Vector<Real>> bv(b, n);
+    apply(op, extra, x, q_.data());
+    r_ = bv - q_;
+    const Real norm_b = std::max(bv.norm(), std::numeric_limits<Real>::min());
+    if (r_.norm() <= tolerance * norm_b) return 0;
+    precondition(r_.data(), z_.data());
+    p_ = z_;
+    Real rz = r_.dot(z_);
+    for (int it = 1; it <= max_iterations; ++it) {
+      apply(op, extra, p_.data(), q_.data());
+      const Real alpha = rz / p_.dot(q_);
+      xv += alpha * p_;
+      r_ -= alpha * q_;
+      if (r_.norm() <= tolerance * norm_b) return it;
+      precondition(r_.data(), z_.data());
+      const Real rz_new = r_.dot(z_);
+      p_ = z_ + (rz_new / rz) * p_;
+      rz = rz_new;
+    }
+    fail("pcg: no convergence in {} iterations (relative residual {:.3e}, tolerance {:.1e})", max_iterations,
+         double(r_.norm() / norm_b), double(tolerance));
+  }
+
+ private:
+  Vector<Real> r_, z_, p_, q_;
+};
+
+}  // namespace dfsi::linalg
