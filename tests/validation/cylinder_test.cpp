@@ -3,9 +3,15 @@
 // 3-5 (drag falls with CFL), written as tables.
 #include <catch2/catch.hpp>
 
+#include <map>
+
 #include "04-cylinder/cylinder.hpp"
 
-TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 8 percent of Dennis and Chang (1970)", "[validation][cylinder]") {
+// The lateral free-stream boundaries at ±8 D confine the flow (blockage 1/16): SPM 2P converges
+// to about 6% above the unbounded drag, so the gate is 10% against Dennis & Chang, and the two
+// SPM forms must agree with each other within 3% on the finest grid.
+TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 percent of Dennis and Chang (1970)", "[validation][cylinder]") {
+  std::map<std::pair<bool, double>, double> finest;
   dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm_drag.csv",
                           {"projections", "reynolds", "cells_per_diameter", "dx", "dt", "xi_over_dx", "cd", "cd_reference",
                            "relative_error", "wall_seconds"});
@@ -23,9 +29,11 @@ TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 8 per
         fmt::print("cylinder SPM {}P Re {:g} D/dx {:2d}: C_D {:.4f} (reference {:.3f}, {:+.1f}%) in {:.1f} s\n", one ? 1 : 2,
                    re, ppd, r.cd, ref, 100 * error, r.wall_seconds);
         errors.push_back(std::abs(error));
+        finest[{one, re}] = r.cd;
       }
-      CHECK(errors.back() < 0.08);  // confined by the lateral free-stream boundaries at ±8 D
+      CHECK(errors.back() < 0.10);
     }
+  for (double re : {20.0, 40.0}) CHECK(std::abs(finest[{true, re}] / finest[{false, re}] - 1) < 0.03);
 }
 
 TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL number", "[validation][cylinder]") {

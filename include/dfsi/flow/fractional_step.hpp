@@ -123,9 +123,9 @@ class FractionalStep {
     if (!(dt > 0)) fail("flow: the time step must be positive, got {}", dt);
     if (in_step_) fail("flow: begin_step() again before accept(): a step is already open");
     order_ = have_old_ ? 2 : 1;
-    const Real steps[2] = {dt, dt_old_};
-    c_ = bdf::derivative(order_, steps);
-    e_ = bdf::extrapolation(order_, steps);
+    const std::array<Real, bdf::max_order> steps{dt, dt_old_, Real(0)};
+    c_ = bdf::derivative(order_, steps.data());
+    e_ = bdf::extrapolation(order_, steps.data());
     a_ = c_[0];
     dt_ = dt;
     iterations_ = 0;

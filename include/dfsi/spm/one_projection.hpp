@@ -65,22 +65,11 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   template <class Flow>
   Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof,
                                       Real dt) const {
-    Loads<dim, Real> l;
-    Real phi_sum = 0;
-    std::size_t m = 0;
-    const Vec<dim, Real> centre = p.body().current().position;
-    for_each_cell(prof.box, [&](int i, int j, int k) {
-      const Real phi = prof.phi[m++];
-      if (phi < Real(1e-12)) return;
-      const Vec<dim, Real> x = grid_.cell_centre(i, j, k);
+    return this->integrate_loads(p, prof, [&](int i, int j, int k, const Vec<dim, Real>& x) {
       Vec<dim, Real> f;
       for (int c = 0; c < dim; ++c) f[c] = flow.provisional_velocity(c)(i, j, k);
-      f = phi / dt * (f - p.trial_velocity_at(x));
-      l.force += f;
-      l.torque += geometry::moment(Vec<dim, Real>(x - centre), f);
-      phi_sum += phi;
+      return Vec<dim, Real>((f - p.trial_velocity_at(x)) / dt);
     });
-    return this->finish_loads(l, phi_sum);
   }
 
   grid::Field<dim, Real> coefficient_;

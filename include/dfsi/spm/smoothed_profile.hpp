@@ -145,8 +145,24 @@ class SmoothedProfile {
     return du < Real(o.velocity_tolerance(dt)) && dp < Real(o.pressure_tolerance(dt));
   }
 
-  // Buoyancy −∫ φ_i ρ g dV of (3-22), and the loads' scaling by ρ dV.
-  Loads<dim, Real> finish_loads(Loads<dim, Real> l, Real phi_sum) const {
+  // F = ρ ∫ φ_i f dV − ∫ φ_i ρ g dV (3-22) and T = ρ ∫ r × φ_i f dV (3-23) over the particle's
+  // box, for the form's force density f(i, j, k, x) per unit mass.
+  template <class ForceDensity>
+  Loads<dim, Real> integrate_loads(const Particle& p, const ParticleProfile<dim, Real>& prof,
+                                   ForceDensity&& force_density) const {
+    Loads<dim, Real> l;
+    Real phi_sum = 0;
+    std::size_t m = 0;
+    const Vec<dim, Real> centre = p.body().current().position;
+    for_each_cell(prof.box, [&](int i, int j, int k) {
+      const Real phi = prof.phi[m++];
+      if (phi < Real(1e-12)) return;
+      const Vec<dim, Real> x = grid_.cell_centre(i, j, k);
+      const Vec<dim, Real> f = phi * force_density(i, j, k, x);
+      l.force += f;
+      l.torque += geometry::moment(Vec<dim, Real>(x - centre), f);
+      phi_sum += phi;
+    });
     const Real dv = grid_.cell_volume(), rho = parameters_.fluid_density;
     l.force = rho * dv * l.force - rho * phi_sum * dv * parameters_.gravity;
     l.torque = rho * dv * l.torque;  // buoyancy acts through the centre of a uniform body

@@ -56,25 +56,14 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
   // T likewise about X_i.
   template <class Flow>
   Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof) const {
-    Loads<dim, Real> l;
-    Real phi_volume = 0;
-    std::size_t m = 0;
     const auto& c = flow.bdf_coefficients();
     const int order = flow.bdf_order();
-    const Vec<dim, Real> centre = p.body().current().position;
-    for_each_cell(prof.box, [&](int i, int j, int k) {
-      const Real phi = prof.phi[m++];
-      if (phi < Real(1e-12)) return;
-      const Vec<dim, Real> x = grid_.cell_centre(i, j, k);
+    return this->integrate_loads(p, prof, [&](int i, int j, int k, const Vec<dim, Real>& x) {
       Vec<dim, Real> f;
       for (int d = 0; d < dim; ++d) f[d] = c[0] * flow.trial_velocity(d)(i, j, k);
       for (int level = 1; level <= order; ++level) f += c[level] * p.past_velocity_at(level - 1, x);
-      f *= phi;
-      l.force += f;
-      l.torque += geometry::moment(Vec<dim, Real>(x - centre), f);
-      phi_volume += phi;
+      return f;
     });
-    return this->finish_loads(l, phi_volume);
   }
 
   template <class Flow>

@@ -32,7 +32,8 @@ TEMPLATE_TEST_CASE_SIG("Indicator volume integrals approach the shape volumes as
   }
 }
 
-TEST_CASE("A neutrally buoyant particle moving with a uniform stream feels no force", "[spm]") {
+TEMPLATE_TEST_CASE("A neutrally buoyant particle moving with a uniform stream feels no force", "[spm]",
+                   spm::TwoProjection<2>, spm::OneProjection<2>) {
   grid::Grid<2> g({48, 32}, Vec<2>(0, 0), Vec<2>(3, 2));
   grid::BoundaryConditions<2> bc;
   bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
@@ -46,7 +47,7 @@ TEST_CASE("A neutrally buoyant particle moving with a uniform stream feels no fo
   ps.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(0.3, 0.2)}, 1.0, s);
   spm::Parameters<2> prm;
   prm.interface_thickness = g.spacing(0);
-  spm::TwoProjection<2> coupling(g, prm);
+  TestType coupling(g, prm);
   for (int i = 0; i < 40; ++i) {
     coupling.step(flow, ps, 0.02);
     REQUIRE(coupling.loads()[0].force.norm() < 1e-10);
@@ -68,6 +69,30 @@ TEST_CASE("The interface-thickness correlation (3-29) and its checks", "[spm]") 
   CHECK(xi == Approx(expected));
   CHECK(spm::interface_thickness(0.125, 10.0, 0.4) > xi);  // thicker at lower Re
   CHECK_THROWS_WITH(spm::interface_thickness(0.125, -1.0, 0.4), Catch::Contains("(3-29)"));
+}
+
+TEST_CASE("Sub-iterations with Aitken relaxation converge for a heavy and a light particle", "[spm]") {
+  for (double density : {10.0, 0.5}) {
+    grid::Grid<2> g({32, 64}, Vec<2>(0, 0), Vec<2>(1, 2));
+    flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, 0.05);
+    flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
+    rigid::State<2> s;
+    s.position = Vec<2>(0.5, 1.0);
+    std::vector<particles::Particle<2>> ps;
+    ps.emplace_back(0, geometry::Sphere<2>{0.15}, density, s);
+    spm::Parameters<2> prm;
+    prm.interface_thickness = g.spacing(0);
+    prm.gravity = Vec<2>(0, -1);
+    spm::TwoProjection<2> coupling(g, prm);
+    coupling::Options o;  // Aitken, ε = 0.01
+    o.converge_fluid = false;
+    int most = 0;
+    for (int i = 0; i < 20; ++i) most = std::max(most, coupling.step(flow, ps, 0.01, o));
+    INFO("density " << density << ": at most " << most << " sub-iterations");
+    CHECK(most < 30);
+    // heavy particles sink, light ones rise
+    CHECK((density > 1 ? -1.0 : 1.0) * ps[0].state().velocity[1] > 0);
+  }
 }
 
 TEST_CASE("A particle outside the domain stops the coupling with its id", "[spm]") {
