@@ -9,7 +9,8 @@
 
 namespace dfsi::particles {
 
-enum class Motion { Free, Fixed };
+// Free: translates and rotates; Fixed: held in place; Rotating: centre held, rotation free.
+enum class Motion { Free, Fixed, Rotating };
 
 template <int dim, class Real = double>
 class Particle {

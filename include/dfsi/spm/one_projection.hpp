@@ -47,7 +47,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     for (std::size_t n = 0; n < particles.size(); ++n) {
       Particle& p = particles[n];
       loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], dt);
-      if (p.motion() == particles::Motion::Free)
+      if (p.motion() != particles::Motion::Fixed)
         body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n]));
     }
     for (auto& prof : profiles_)

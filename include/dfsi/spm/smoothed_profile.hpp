@@ -87,7 +87,7 @@ class SmoothedProfile {
            "raise max_subiterations or epsilon, or lower the time step", max_k, flow.time(), tolerance);
     flow.accept();
     for (Particle& p : particles)
-      if (p.motion() == particles::Motion::Free) p.body().accept(dt);
+      if (p.motion() != particles::Motion::Fixed) p.body().accept(dt);
     return k;
   }
 
@@ -118,7 +118,9 @@ class SmoothedProfile {
   Real advance(Particle& p, coupling::Relaxation& relaxation, Real dt, const Loads<dim, Real>& l) {
     auto& body = p.body();
     const auto previous = body.trial();
-    body.solve(dt, l.force + body.mass().mass * parameters_.gravity, l.torque);
+    const bool translates = p.motion() == particles::Motion::Free;
+    body.solve(dt, translates ? Vec<dim, Real>(l.force + body.mass().mass * parameters_.gravity) : Vec<dim, Real>::Zero(),
+               l.torque);
     constexpr int nv = dim, nw = geometry::rotational_dofs<dim>;
     Eigen::VectorXd old(nv + nw), fresh(nv + nw);
     old << previous.velocity.template cast<double>(), previous.angular_velocity.template cast<double>();

@@ -1,0 +1,103 @@
+// An ellipse (axes 2.5 × 0.7) held at its centre but free to rotate in a uniform stream,
+// Re = 100 on the major axis (thesis section 4.2.5): from θ0 = π/4 it turns towards the flow,
+// overshoots and settles. With ρs/ρf = 0.1 the added mass is large; the study records when
+// (if) each of BDF1, BDF2 and BDF3 fails, then the angle histories for density ratios 1e-6 to
+// 100, and Aitken against constant relaxation (sub-iterations and wall time).
+//   usage: rotating_ellipse [bdf|density|relaxation|all] [cells per unit length = 12] [end time = 10]
+#include <cstdlib>
+#include <string>
+
+#include "dfsi/dfsi.hpp"
+#include "dfsi/spm/two_projection.hpp"
+
+namespace {
+
+using namespace dfsi;
+
+struct Run {
+  double failed_at = -1;  // < 0: ran to the end
+  double final_angle = 0, mean_subiterations = 0, wall_seconds = 0;
+  std::string failure;
+};
+
+Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int cells_per_unit, double end_time,
+        io::CsvWriter* history, double label) {
+  const double cfl = 0.2, h = 1.0 / cells_per_unit;
+  grid::Grid<2> g({30 * cells_per_unit, 10 * cells_per_unit}, Vec<2>(0, 0), Vec<2>(30, 10));
+  grid::BoundaryConditions<2> bc;
+  const auto stream = grid::BoundaryCondition<2>::dirichlet([](const Vec<2>&, double) { return Vec<2>(1, 0); });
+  bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<2>::zero_gradient()).set_axis(1, stream);
+  flow::FractionalStep<2> flow(g, bc, 2.5 / 100);  // Re = U a / ν with the major axis a = 2.5
+  flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
+  rigid::State<2> s;
+  s.position = Vec<2>(5, 5);
+  s.orientation = rigid::Orientation<2>(M_PI / 4);
+  std::vector<particles::Particle<2>> ellipse;
+  ellipse.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(1.25, 0.35)}, density_ratio, s, particles::Motion::Rotating, scheme);
+  spm::Parameters<2> parameters;
+  parameters.interface_thickness = spm::interface_thickness(h, 100.0, cfl);
+  spm::TwoProjection<2> coupling(g, parameters);
+  coupling::Options options;
+  options.method = method;
+  options.converge_fluid = false;
+  options.max_subiterations = 200;
+  Run r;
+  Progress progress(end_time, 10.0);
+  const double dt = cfl * h;
+  long subiterations = 0;
+  try {
+    while (flow.time() < end_time - 1e-12) {
+      subiterations += coupling.step(flow, ellipse, dt, options);
+      const double theta = ellipse[0].state().orientation.angle();
+      const double omega = ellipse[0].state().angular_velocity[0];
+      if (!std::isfinite(theta) || std::abs(omega) > 100)
+        fail("rotating ellipse: the rotation diverged (ω = {:.3g}) at t = {:.4g}", omega, flow.time());
+      if (history && flow.steps() % 5 == 0) history->row({label, flow.time(), theta, omega});
+      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+    }
+  } catch (const dfsi::Error& e) {
+    r.failed_at = flow.time();
+    r.failure = e.what();
+  }
+  r.final_angle = ellipse[0].state().orientation.angle();
+  r.mean_subiterations = flow.steps() ? double(subiterations) / double(flow.steps()) : 0;
+  r.wall_seconds = progress.elapsed();
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const std::string study = argc > 1 ? argv[1] : "all";
+  const int cells = argc > 2 ? std::atoi(argv[2]) : 12;
+  const double end_time = argc > 3 ? std::atof(argv[3]) : 10;
+  const auto out = io::results_dir() / "rotating_ellipse";
+  io::CsvWriter summary(out / "rotating_ellipse_summary.csv",
+                        {"study", "density_ratio", "bdf_order", "coupling", "failed_at", "final_angle", "mean_subiterations",
+                         "wall_seconds"});
+  io::CsvWriter history(out / "rotating_ellipse_history.csv", {"run", "t", "theta", "omega"});
+  auto report = [&](int study_id, double gamma, rigid::Scheme scheme, coupling::Method method, const Run& r) {
+    summary.row({double(study_id), gamma, double(int(scheme)), double(int(method)), r.failed_at, r.final_angle,
+                 r.mean_subiterations, r.wall_seconds});
+    fmt::print("ρs/ρf {:g}, BDF{}, {}: {} final angle {:.4f}, {:.1f} sub-iterations, {:.0f} s\n", gamma, int(scheme),
+               method == coupling::Method::Aitken ? "Aitken" : method == coupling::Method::Constant ? "constant" : "explicit",
+               r.failed_at < 0 ? std::string("stable;") : fmt::format("fails at T = {:.3f} ({});", r.failed_at, r.failure),
+               r.final_angle, r.mean_subiterations, r.wall_seconds);
+  };
+  int label = 0;
+  if (study == "bdf" || study == "all")
+    for (auto scheme : {rigid::Scheme::Bdf1, rigid::Scheme::Bdf2, rigid::Scheme::Bdf3})
+      report(0, 0.1, scheme, coupling::Method::Aitken, run(0.1, scheme, coupling::Method::Aitken, cells, end_time, &history, label++));
+  if (study == "density" || study == "all")
+    for (double gamma : {1e-6, 0.1, 1.0, 10.0, 100.0})
+      report(1, gamma, rigid::Scheme::Bdf3, coupling::Method::Aitken,
+             run(gamma, rigid::Scheme::Bdf3, coupling::Method::Aitken, cells, end_time, &history, label++));
+  if (study == "relaxation" || study == "all")
+    for (auto method : {coupling::Method::Aitken, coupling::Method::Constant, coupling::Method::Explicit})
+      report(2, 1.0, rigid::Scheme::Bdf3, method, run(1.0, rigid::Scheme::Bdf3, method, cells, end_time, &history, label++));
+  fmt::print("CSV in {}\n", out.string());
+  return 0;
+} catch (const dfsi::Error& e) {
+  fmt::print(stderr, "error: {}\n", e.what());
+  return 1;
+}
