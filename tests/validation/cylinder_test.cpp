@@ -5,7 +5,7 @@
 
 #include <map>
 
-#include "04-cylinder/cylinder.hpp"
+#include "04-cylinder/bluff_body.hpp"
 
 // The lateral free-stream boundaries at ±8 D confine the flow (blockage 1/16): SPM 2P converges
 // to about 6% above the unbounded drag, so the gate is 10% against Dennis & Chang, and the two
@@ -19,12 +19,12 @@ TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 pe
     for (double re : {20.0, 40.0}) {
       std::vector<double> errors;
       for (int ppd : {8, 12, 16}) {
-        cylinder::Case c;
+        bluff_body::Case c;
         c.reynolds = re;
         c.cells_per_diameter = ppd;
         c.one_projection = one;
-        const auto r = cylinder::run(c);
-        const double ref = cylinder::reference_cd(re), error = r.cd / ref - 1;
+        const auto r = bluff_body::run(c);
+        const double ref = bluff_body::reference_cd(re), error = r.cd / ref - 1;
         csv.row({one ? 1.0 : 2.0, re, double(ppd), 1.0 / ppd, c.cfl / ppd, r.xi_over_dx, r.cd, ref, error, r.wall_seconds});
         fmt::print("cylinder SPM {}P Re {:g} D/dx {:2d}: C_D {:.4f} (reference {:.3f}, {:+.1f}%) in {:.1f} s\n", one ? 1 : 2,
                    re, ppd, r.cd, ref, 100 * error, r.wall_seconds);
@@ -40,21 +40,21 @@ TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL nu
   dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm2p_trends.csv", {"study", "reynolds", "cfl", "xi_over_dx", "cd"});
   std::vector<double> by_xi, by_cfl;
   for (double xi : {0.25, 0.5, 1.0, 2.0}) {
-    cylinder::Case c;
+    bluff_body::Case c;
     c.cells_per_diameter = 10;
     c.end_time = 25;
     c.xi_over_dx = xi;
-    by_xi.push_back(cylinder::run(c).cd);
+    by_xi.push_back(bluff_body::run(c).cd);
     csv.row({0, c.reynolds, c.cfl, xi, by_xi.back()});
     fmt::print("xi/dx {:.2f}: C_D {:.4f}\n", xi, by_xi.back());
   }
   for (double cfl : {0.1, 0.2, 0.4, 0.8}) {
-    cylinder::Case c;
+    bluff_body::Case c;
     c.cells_per_diameter = 10;
     c.end_time = 25;
     c.cfl = cfl;
     c.xi_over_dx = 1.0;
-    by_cfl.push_back(cylinder::run(c).cd);
+    by_cfl.push_back(bluff_body::run(c).cd);
     csv.row({1, c.reynolds, cfl, 1.0, by_cfl.back()});
     fmt::print("CFL {:.2f}: C_D {:.4f}\n", cfl, by_cfl.back());
   }

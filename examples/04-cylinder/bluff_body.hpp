@@ -1,0 +1,90 @@
+#pragma once
+// A fixed cylinder (2D) or sphere (3D) of diameter D = 1 in a uniform stream U = 1,
+// Re = U D / ν, resolved with the Smoothed Profile Method in either form: inflow and lateral
+// boundaries carry the free stream, the outflow is convective (the set-up of thesis section
+// 3.2.1). One template for both dimensions.
+#include <vector>
+
+#include "dfsi/dfsi.hpp"
+#include "dfsi/spm/one_projection.hpp"
+#include "dfsi/spm/two_projection.hpp"
+
+namespace bluff_body {
+
+using namespace dfsi;
+
+struct Case {
+  double reynolds = 20;
+  int cells_per_diameter = 16;
+  double cfl = 0.5;
+  double xi_over_dx = 0;  // 0: the correlation (3-29) (× 1.3 for one projection)
+  bool one_projection = false;
+  double upstream = 8, downstream = 24, half_height = 8;
+  double end_time = 40;
+};
+
+struct Result {
+  double cd = 0, cl = 0, xi_over_dx = 0, wall_seconds = 0;
+  long steps = 0;
+};
+
+template <int dim, class Form>
+Result run_with(const Case& c) {
+  const double h = 1.0 / c.cells_per_diameter;
+  std::array<int, dim> cells;
+  cells.fill(int(2 * c.half_height * c.cells_per_diameter + 0.5));
+  cells[0] = int((c.upstream + c.downstream) * c.cells_per_diameter + 0.5);
+  Vec<dim> lower = Vec<dim>::Constant(-c.half_height), upper = Vec<dim>::Constant(c.half_height);
+  lower[0] = -c.upstream;
+  upper[0] = c.downstream;
+  grid::Grid<dim> g(cells, lower, upper);
+  const Vec<dim> U = Vec<dim>::UnitX();
+  grid::BoundaryConditions<dim> bc;
+  const auto stream = grid::BoundaryCondition<dim>::dirichlet([U](const Vec<dim>&, double) { return U; });
+  bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<dim>::convective_outflow());
+  for (int d = 1; d < dim; ++d) bc.set_axis(d, stream);
+  flow::FractionalStep<dim> flow(g, bc, 1.0 / c.reynolds);
+  flow.set_initial([U](const Vec<dim>&) { return U; });
+
+  std::vector<particles::Particle<dim>> body;
+  body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, rigid::State<dim>{}, particles::Motion::Fixed);
+  spm::Parameters<dim> parameters;
+  const double factor = c.one_projection ? spm::one_projection_thickness_factor : 1.0;
+  parameters.interface_thickness = c.xi_over_dx > 0 ? c.xi_over_dx * h : factor * spm::interface_thickness(h, c.reynolds, c.cfl);
+  Form coupling(g, parameters);
+
+  const double dt = c.cfl * h;  // U = 1
+  const long steps = long(c.end_time / dt + 0.5);
+  Progress progress(c.end_time, 5.0);
+  for (long n = 0; n < steps; ++n) {
+    coupling.step(flow, body, dt);
+    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
+  }
+  Result r;
+  const double area = dim == 2 ? 1.0 : M_PI / 4;  // frontal area for D = 1
+  r.cd = 2 * coupling.loads()[0].force[0] / area;  // ρ = U = 1
+  r.cl = 2 * coupling.loads()[0].force[1] / area;
+  r.xi_over_dx = parameters.interface_thickness / h;
+  r.wall_seconds = progress.elapsed();
+  r.steps = steps;
+  return r;
+}
+
+template <int dim = 2>
+Result run(const Case& c) {
+  return c.one_projection ? run_with<dim, spm::OneProjection<dim>>(c) : run_with<dim, spm::TwoProjection<dim>>(c);
+}
+
+// (3-28): the empirical sphere drag the thesis compares with.
+inline double sphere_cd_correlation(double re) {
+  return 24 / re * std::pow(1 + 0.27 * re, 0.43) + 0.47 * (1 - std::exp(-0.04 * std::pow(re, 0.38)));
+}
+
+// C_D of Dennis & Chang (1970) at Re 20 or 40, from the table beside this file.
+inline double reference_cd(double reynolds) {
+  for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder/cylinder_drag_references.csv"))
+    if (row[0] == reynolds) return row[1];
+  fail("cylinder: no reference drag for Re = {}", reynolds);
+}
+
+}  // namespace bluff_body
