@@ -2,6 +2,7 @@
 // A rigid particle: its shape, density, how it moves, and its rigid-body integrator (which
 // holds the state). surface() evaluates the shape's f at a world point through the
 // particle's position and orientation.
+#include <functional>
 #include <variant>
 
 #include "dfsi/geometry/shape.hpp"
@@ -9,14 +10,23 @@
 
 namespace dfsi::particles {
 
-// Free: translates and rotates; Fixed: held in place; Rotating: centre held, rotation free.
-enum class Motion { Free, Fixed, Rotating };
+// Free: translates and rotates; Fixed: held in place; Rotating: centre held, rotation free;
+// Prescribed: follows a given state history (oscillation (3-30)/(3-31), plunging, …).
+enum class Motion { Free, Fixed, Rotating, Prescribed };
 
 template <int dim, class Real = double>
 class Particle {
  public:
   using Shape = geometry::Shape<dim, Real>;
   using State = rigid::State<dim, Real>;
+
+  using Trajectory = std::function<State(Real t)>;
+
+  // A particle moving as `trajectory` prescribes (its loads are still measured).
+  Particle(int id, const Shape& shape, Real density, Trajectory trajectory, Real t0 = 0)
+      : Particle(id, shape, density, trajectory(t0), Motion::Prescribed) {
+    trajectory_ = std::move(trajectory);
+  }
 
   Particle(int id, const Shape& shape, Real density, const State& initial, Motion motion = Motion::Free,
            rigid::Scheme scheme = rigid::Scheme::Bdf3)
@@ -28,6 +38,10 @@ class Particle {
   }
 
   int id() const { return id_; }
+  State prescribed_state(Real t) const {
+    if (!trajectory_) fail("particle {}: no prescribed trajectory", id_);
+    return trajectory_(t);
+  }
   const Shape& shape() const { return shape_; }
   Real density() const { return density_; }
   Motion motion() const { return motion_; }
@@ -62,6 +76,7 @@ class Particle {
   Real density_;
   Motion motion_;
   rigid::Integrator<dim, Real> body_;
+  Trajectory trajectory_;
 };
 
 }  // namespace dfsi::particles

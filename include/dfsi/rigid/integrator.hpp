@@ -88,6 +88,9 @@ class Integrator {
     return trial_;
   }
 
+  // A state given from outside (prescribed motion) as the trial.
+  void set_trial(const StateType& s) { trial_ = s; }
+
   // The last solved state becomes the newest level.
   void accept(Real dt) {
     history_.push_front(trial_);

@@ -48,7 +48,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
       Particle& p = particles[n];
       loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], dt);
       if (p.motion() != particles::Motion::Fixed)
-        body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n]));
+        body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n], flow.time() + dt));
     }
     for (auto& prof : profiles_)
       for_each_cell(prof.box, [&](int i, int j, int k) {

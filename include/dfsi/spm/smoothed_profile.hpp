@@ -115,8 +115,12 @@ class SmoothedProfile {
 
   // Advances a free body for the loads (with gravity) and relaxes its velocities; returns the
   // change of velocity and angular velocity from the previous sub-iterate.
-  Real advance(Particle& p, coupling::Relaxation& relaxation, Real dt, const Loads<dim, Real>& l) {
+  Real advance(Particle& p, coupling::Relaxation& relaxation, Real dt, const Loads<dim, Real>& l, Real t_new) {
     auto& body = p.body();
+    if (p.motion() == particles::Motion::Prescribed) {
+      body.set_trial(p.prescribed_state(t_new));
+      return 0;
+    }
     const auto previous = body.trial();
     const bool translates = p.motion() == particles::Motion::Free;
     body.solve(dt, translates ? Vec<dim, Real>(l.force + body.mass().mass * parameters_.gravity) : Vec<dim, Real>::Zero(),

@@ -34,7 +34,7 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
       Particle& p = particles[n];
       loads_[n] = hydrodynamic_loads(flow, p, profiles_[n]);
       if (p.motion() != particles::Motion::Fixed)
-        body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n]));
+        body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n], flow.time() + dt));
     }
     // (3-24): u = u* + φ (u_p − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17)
     for (std::size_t n = 0; n < particles.size(); ++n) {

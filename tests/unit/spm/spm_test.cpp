@@ -109,3 +109,27 @@ TEST_CASE("A particle outside the domain stops the coupling with its id", "[spm]
   spm::TwoProjection<2> coupling(g, prm);
   CHECK_THROWS_WITH(coupling.step(flow, ps, 0.01), Catch::Contains("particle 7 is outside the domain"));
 }
+
+TEST_CASE("A prescribed particle follows its trajectory and, moving with the stream, feels no force", "[spm]") {
+  grid::Grid<2> g({48, 32}, Vec<2>(0, 0), Vec<2>(3, 2));
+  grid::BoundaryConditions<2> bc;
+  bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
+  flow::FractionalStep<2> flow(g, bc, 0.01);
+  const Vec<2> U(0.5, -0.25);
+  flow.set_initial([&](const Vec<2>&) { return U; });
+  std::vector<particles::Particle<2>> ps;
+  ps.emplace_back(3, geometry::Sphere<2>{0.25}, 5.0, [&](double t) {
+    rigid::State<2> s;
+    s.position = Vec<2>(1.5, 1.0) + t * U;
+    s.velocity = U;
+    return s;
+  });
+  spm::Parameters<2> prm;
+  prm.interface_thickness = g.spacing(0);
+  spm::TwoProjection<2> coupling(g, prm);
+  for (int i = 0; i < 25; ++i) {
+    coupling.step(flow, ps, 0.02);
+    REQUIRE(coupling.loads()[0].force.norm() < 1e-10);
+  }
+  CHECK((ps[0].state().position - (Vec<2>(1.5, 1.0) + 0.5 * U)).norm() < 1e-12);
+}
