@@ -57,6 +57,15 @@ if(DFSI_WITH_PETSC)
   list(APPEND _dfsi_targets dfsi_petsc)
 endif()
 
+# The scene-file runner: toml++ is needed only here.
+find_package(tomlplusplus 3 REQUIRED)
+add_library(dfsi_scene STATIC src/scene/scene.cpp src/scene/scene_run.cpp)
+target_include_directories(dfsi_scene PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/scene>)
+target_link_libraries(dfsi_scene PUBLIC dfsi PRIVATE tomlplusplus::tomlplusplus)
+add_executable(dfsi-run src/scene/dfsi_run.cpp)
+target_link_libraries(dfsi-run PRIVATE dfsi_scene)
+install(TARGETS dfsi-run)
+
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS ${_dfsi_targets} EXPORT dfsiTargets)
 set(_dfsi_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/dfsi)

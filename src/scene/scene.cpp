@@ -1,0 +1,306 @@
+#include "scene.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "dfsi/core/error.hpp"
+
+namespace dfsi::scene {
+
+namespace {
+
+// One TOML table with the keys read from it; finish() refuses the rest.
+class Section {
+ public:
+  Section(const toml::table& t, std::string name, const std::filesystem::path& file)
+      : table_(t), name_(std::move(name)), file_(file) {}
+
+  [[noreturn]] void error(const toml::node* n, const std::string& key, const std::string& reason) const {
+    const auto line = n ? n->source().begin.line : table_.source().begin.line;
+    fail("{}:{}: [{}] {}: {}", file_.string(), line, name_, key, reason);
+  }
+  const toml::node* node(const std::string& key) {
+    used_.insert(key);
+    return table_.get(key);
+  }
+  bool has(const std::string& key) const { return table_.contains(key); }
+
+  double number(const std::string& key, std::optional<double> fallback = {}, double lo = -1e300, double hi = 1e300) {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (fallback) return *fallback;
+      error(nullptr, key, "missing (a number is required)");
+    }
+    const auto v = n->value<double>();
+    if (!v) error(n, key, "must be a number");
+    if (*v < lo || *v > hi) error(n, key, fmt::format("{} is out of range [{}, {}]", *v, lo, hi));
+    return *v;
+  }
+  std::string text(const std::string& key, std::optional<std::string> fallback, const std::set<std::string>& allowed) {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (fallback) return *fallback;
+      error(nullptr, key, "missing");
+    }
+    const auto v = n->value<std::string>();
+    if (!v) error(n, key, "must be a string");
+    if (!allowed.empty() && !allowed.count(*v)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      error(n, key, fmt::format("'{}' is not one of {}", *v, list));
+    }
+    return *v;
+  }
+  std::array<double, 3> vector(const std::string& key, int dim, std::optional<std::array<double, 3>> fallback = {}) {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (fallback) return *fallback;
+      error(nullptr, key, fmt::format("missing (an array of {} numbers)", dim));
+    }
+    const toml::array* a = n->as_array();
+    if (!a || int(a->size()) != dim) error(n, key, fmt::format("must be an array of {} numbers", dim));
+    std::array<double, 3> out{};
+    for (int d = 0; d < dim; ++d) {
+      const auto v = (*a)[d].value<double>();
+      if (!v) error(n, key, "must hold numbers only");
+      out[d] = *v;
+    }
+    return out;
+  }
+  const toml::table& table() const { return table_; }
+  void finish() const {
+    for (const auto& [k, v] : table_)
+      if (!used_.count(std::string(k.str()))) error(&v, std::string(k.str()), "unknown key");
+  }
+
+ private:
+  const toml::table& table_;
+  std::string name_;
+  std::filesystem::path file_;
+  std::set<std::string> used_;
+};
+
+const toml::table& sub_table(const toml::table& root, const std::string& name, const std::filesystem::path& file, bool required) {
+  static const toml::table empty;
+  const toml::node* n = root.get(name);
+  if (!n) {
+    if (required) fail("{}: section [{}] is missing", file.string(), name);
+    return empty;
+  }
+  if (!n->is_table()) fail("{}:{}: {} must be a table", file.string(), n->source().begin.line, name);
+  return *n->as_table();
+}
+
+ParticleSpec read_particle(Section& s, int dim) {
+  ParticleSpec p;
+  p.shape = s.text("shape", {}, dim == 2 ? std::set<std::string>{"disk", "ellipse", "rectangle"}
+                                        : std::set<std::string>{"sphere", "ellipsoid", "block"});
+  if (p.shape == "disk" || p.shape == "sphere") p.size[0] = s.number("radius", {}, 1e-300);
+  else p.size = s.vector(p.shape == "ellipse" || p.shape == "ellipsoid" ? "semi_axes" : "half_extents", dim);
+  for (int d = 0; d < dim; ++d)
+    if (!(p.size[d] > 0) && !(p.shape == "disk" || p.shape == "sphere")) s.error(nullptr, "size", "must be positive");
+  p.density = s.number("density", {}, 1e-300);
+  p.position = s.vector("position", dim);
+  p.velocity = s.vector("velocity", dim, std::array<double, 3>{});
+  if (dim == 2) p.euler[0] = s.number("angle", 0.0);
+  else p.euler = s.vector("euler", 3, std::array<double, 3>{});
+  p.motion = s.text("motion", std::string("free"), {"free", "fixed", "rotating"});
+  return p;
+}
+
+// CSV particles: a header naming the columns, then one particle a line. Columns: shape,
+// size1[, size2, size3], density, x, y[, z][, vx, vy, vz][, angle | phi, theta, psi].
+std::vector<ParticleSpec> read_particle_csv(const std::filesystem::path& file, int dim) {
+  std::ifstream in(file);
+  if (!in) fail("{}: cannot open the particle file", file.string());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> columns;
+  {
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) columns.push_back(c);
+  }
+  std::vector<ParticleSpec> out;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string cell;
+    toml::table t;
+    for (std::size_t i = 0; i < columns.size() && std::getline(ss, cell, ','); ++i) {
+      if (columns[i] == "shape" || columns[i] == "motion") t.insert(columns[i], cell);
+      else {
+        try {
+          t.insert(columns[i], std::stod(cell));
+        } catch (const std::exception&) {
+          fail("{}:{}: column {}: '{}' is not a number", file.string(), number, columns[i], cell);
+        }
+      }
+    }
+    // gather the vector columns the inline form has as arrays
+    auto pack = [&](const std::string& key, std::vector<std::string> names) {
+      toml::array a;
+      bool any = false;
+      for (int d = 0; d < int(names.size()); ++d)
+        if (auto v = t.get(names[d])) {
+          a.push_back(*v->value<double>());
+          t.erase(names[d]);
+          any = true;
+        }
+      if (any) t.insert(key, a);
+    };
+    const std::vector<std::string> xyz{"x", "y", "z"}, v{"vx", "vy", "vz"}, size{"size1", "size2", "size3"};
+    pack("position", std::vector<std::string>(xyz.begin(), xyz.begin() + dim));
+    pack("velocity", std::vector<std::string>(v.begin(), v.begin() + dim));
+    const std::string shape = t.get("shape") ? *t.get("shape")->value<std::string>() : std::string();
+    if (shape == "disk" || shape == "sphere") {
+      if (auto r = t.get("size1")) {
+        t.insert("radius", *r->value<double>());
+        t.erase("size1");
+      }
+    } else {
+      pack(shape == "ellipse" || shape == "ellipsoid" ? "semi_axes" : "half_extents",
+           std::vector<std::string>(size.begin(), size.begin() + dim));
+    }
+    if (dim == 3) pack("euler", {"phi", "theta", "psi"});
+    Section s(t, fmt::format("particles line {}", number), file);
+    out.push_back(read_particle(s, dim));
+    s.finish();
+  }
+  return out;
+}
+
+}  // namespace
+
+Scene read(const std::filesystem::path& file) {
+  toml::table root;
+  try {
+    root = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    fail("{}:{}: {}", file.string(), e.source().begin.line, std::string(e.description()));
+  }
+  Scene sc;
+  sc.file = file;
+  const auto dir = file.parent_path();
+  for (const auto& [k, v] : root) {
+    static const std::set<std::string> known{"domain", "fluid", "boundary", "method", "time", "output", "particle", "particles"};
+    if (!known.count(std::string(k.str())))
+      fail("{}:{}: unknown section [{}]", file.string(), v.source().begin.line, std::string(k.str()));
+  }
+  {
+    Section s(sub_table(root, "domain", file, true), "domain", file);
+    sc.dimension = int(s.number("dimension", {}, 2, 3));
+    const int dim = sc.dimension;
+    const auto cells = s.vector("cells", dim);
+    for (int d = 0; d < dim; ++d) {
+      if (cells[d] < 2 || cells[d] != std::floor(cells[d])) s.error(s.node("cells"), "cells", "entries must be integers >= 2");
+      sc.cells[d] = int(cells[d]);
+    }
+    sc.lower = s.vector("lower", dim);
+    sc.upper = s.vector("upper", dim);
+    for (int d = 0; d < dim; ++d)
+      if (!(sc.upper[d] > sc.lower[d])) s.error(s.node("upper"), "upper", "must exceed lower on every axis");
+    s.finish();
+  }
+  const int dim = sc.dimension;
+  {
+    Section s(sub_table(root, "fluid", file, true), "fluid", file);
+    sc.viscosity = s.number("viscosity", {}, 1e-300);
+    sc.fluid_density = s.number("density", 1.0, 1e-300);
+    sc.gravity = s.vector("gravity", dim, std::array<double, 3>{});
+    s.finish();
+  }
+  {
+    Section s(sub_table(root, "boundary", file, false), "boundary", file);
+    const char* names[6] = {"x_low", "x_high", "y_low", "y_high", "z_low", "z_high"};
+    for (int f = 0; f < 2 * dim; ++f) {
+      const toml::node* n = s.node(names[f]);
+      if (!n) continue;
+      if (auto kind = n->value<std::string>()) {
+        static const std::set<std::string> plain{"wall", "slip", "periodic", "zero_gradient", "convective_outflow"};
+        if (!plain.count(*kind)) s.error(n, names[f], fmt::format("'{}' is not wall, slip, periodic, zero_gradient or convective_outflow (moving_wall and inflow need a table with a velocity)", *kind));
+        sc.faces[f].kind = *kind;
+      } else if (const toml::table* t = n->as_table()) {
+        Section face(*t, std::string("boundary.") + names[f], file);
+        sc.faces[f].kind = face.text("type", {}, {"moving_wall", "inflow"});
+        sc.faces[f].velocity = face.vector("velocity", dim);
+        face.finish();
+      } else {
+        s.error(n, names[f], "must be a string or a table");
+      }
+    }
+    s.finish();
+  }
+  {
+    Section s(sub_table(root, "method", file, false), "method", file);
+    sc.interface = s.text("interface", std::string("spm-2p"), {"spm-1p", "spm-2p"});
+    sc.interface_thickness = s.number("interface_thickness", 0.0, 0);
+    sc.reynolds = s.number("reynolds", 0.0, 0);
+    if (sc.interface_thickness == 0 && sc.reynolds == 0 && (root.get("particle") || root.get("particles")))
+      s.error(nullptr, "interface_thickness", "give it, or the particle Reynolds number 'reynolds' for the correlation (3-29)");
+    sc.coupling = s.text("coupling", std::string("aitken"), {"explicit", "constant", "aitken"});
+    sc.integrator = s.text("integrator", std::string("bdf3"), {"bdf1", "bdf2", "bdf3", "symplectic_euler"});
+    sc.relaxation = s.number("relaxation", 0.5, -2, 2);
+    sc.epsilon = s.number("epsilon", 0.01, 1e-300);
+    sc.velocity_scale = s.number("velocity_scale", 1.0, 1e-300);
+    sc.length_scale = s.number("length_scale", 1.0, 1e-300);
+    sc.max_subiterations = int(s.number("max_subiterations", 100.0, 1, 100000));
+    if (const toml::node* n = s.node("converge_fluid")) {
+      const auto b = n->value<bool>();
+      if (!b) s.error(n, "converge_fluid", "must be true or false");
+      sc.converge_fluid = *b;
+    }
+    s.finish();
+  }
+  {
+    Section s(sub_table(root, "time", file, true), "time", file);
+    sc.end_time = s.number("end", {}, 1e-300);
+    sc.cfl = s.number("cfl", 0.5, 1e-6, 2);
+    sc.dt_max = s.number("dt_max", 1e30, 1e-300);
+    s.finish();
+  }
+  {
+    Section s(sub_table(root, "output", file, false), "output", file);
+    if (const toml::node* n = s.node("folder")) {
+      const auto v = n->value<std::string>();
+      if (!v) s.error(n, "folder", "must be a string");
+      sc.output = std::filesystem::path(*v).is_absolute() ? std::filesystem::path(*v) : dir / *v;
+    } else {
+      sc.output = dir / "results";
+    }
+    sc.vti_interval = s.number("vti_interval", 0.0, 0);
+    s.finish();
+  }
+  if (const toml::node* n = root.get("particle")) {
+    const toml::array* a = n->as_array();
+    if (!a) fail("{}:{}: particle entries are written [[particle]]", file.string(), n->source().begin.line);
+    for (const auto& e : *a) {
+      if (!e.is_table()) fail("{}:{}: a [[particle]] must be a table", file.string(), e.source().begin.line);
+      Section s(*e.as_table(), "particle", file);
+      sc.particles.push_back(read_particle(s, dim));
+      s.finish();
+    }
+  }
+  {
+    Section s(sub_table(root, "particles", file, false), "particles", file);
+    if (s.has("file")) {
+      const auto name = s.text("file", {}, {});
+      const auto more = read_particle_csv(std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dir / name, dim);
+      sc.particles.insert(sc.particles.end(), more.begin(), more.end());
+    }
+    s.finish();
+  }
+  for (const auto& p : sc.particles)
+    for (int d = 0; d < dim; ++d)
+      if (!(p.position[d] > sc.lower[d] && p.position[d] < sc.upper[d]))
+        fail("{}: a {} particle at coordinate {} = {} lies outside the domain [{}, {}]", file.string(), p.shape, "xyz"[d],
+             p.position[d], sc.lower[d], sc.upper[d]);
+  return sc;
+}
+
+}  // namespace dfsi::scene

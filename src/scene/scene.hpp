@@ -1,0 +1,53 @@
+#pragma once
+// A scene file (TOML): domain, fluid, boundaries, particles (inline or from a CSV file), method
+// (SPM with one or two projections), coupling, integrator, time and output. Every key is
+// checked: an unknown key, a missing one or a value out of range stops with the file, line,
+// key and reason (DESIGN decision 6).
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace dfsi::scene {
+
+struct Face {
+  std::string kind = "wall";  // wall, moving_wall, inflow, slip, periodic, zero_gradient, convective_outflow
+  std::array<double, 3> velocity{0, 0, 0};
+};
+
+struct ParticleSpec {
+  std::string shape;            // disk/sphere, ellipse/ellipsoid, rectangle/block
+  std::array<double, 3> size{}; // radius, or semi-axes, or half-extents
+  double density = 1;
+  std::array<double, 3> position{}, velocity{};
+  std::array<double, 3> euler{};  // angle in 2D (first entry), Euler angles (φ, θ, ψ) in 3D
+  std::string motion = "free";
+};
+
+struct Scene {
+  std::filesystem::path file;
+  int dimension = 2;
+  std::array<int, 3> cells{1, 1, 1};
+  std::array<double, 3> lower{}, upper{};
+  double viscosity = 0, fluid_density = 1;
+  std::array<double, 3> gravity{};
+  std::array<Face, 6> faces;  // x_low, x_high, y_low, y_high, z_low, z_high
+  std::string interface = "spm-2p";
+  double interface_thickness = 0, reynolds = 0;  // ξ = 0: (3-29) from Δx, Re and CFL
+  std::string coupling = "aitken", integrator = "bdf3";
+  double relaxation = 0.5, epsilon = 0.01, velocity_scale = 1, length_scale = 1;
+  int max_subiterations = 100;
+  bool converge_fluid = false;
+  double end_time = 1, cfl = 0.5, dt_max = 1e30;
+  std::filesystem::path output = "results";
+  double vti_interval = 0;
+  std::vector<ParticleSpec> particles;
+};
+
+// Reads and checks a scene; relative paths (particle CSV, output) are relative to the file.
+Scene read(const std::filesystem::path& file);
+
+// Composes the solver the scene names and runs it, with the progress line; returns 0.
+int run(const Scene& scene);
+
+}  // namespace dfsi::scene

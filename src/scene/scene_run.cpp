@@ -1,0 +1,130 @@
+// Composes the solver a scene names and runs it: the runtime choice happens here, once, by
+// dispatching to run_scene<dim, Form>() (DESIGN: "runtime choice at the edge").
+#include <memory>
+
+#include "dfsi/dfsi.hpp"
+#include "dfsi/diagnostics/trajectory.hpp"
+#include "dfsi/spm/one_projection.hpp"
+#include "dfsi/spm/two_projection.hpp"
+#include "scene.hpp"
+
+namespace dfsi::scene {
+
+namespace {
+
+template <int dim>
+Vec<dim> vec(const std::array<double, 3>& a) {
+  Vec<dim> v;
+  for (int d = 0; d < dim; ++d) v[d] = a[d];
+  return v;
+}
+
+template <int dim>
+grid::BoundaryConditions<dim> boundary_conditions(const Scene& s) {
+  grid::BoundaryConditions<dim> bc;
+  using B = grid::BoundaryCondition<dim>;
+  for (int f = 0; f < 2 * dim; ++f) {
+    const Face& face = s.faces[f];
+    const Vec<dim> u = vec<dim>(face.velocity);
+    B c = B::no_slip();
+    if (face.kind == "moving_wall") c = B::moving_wall(u);
+    else if (face.kind == "inflow") c = B::dirichlet([u](const Vec<dim>&, double) { return u; });
+    else if (face.kind == "slip") c = B::slip();
+    else if (face.kind == "periodic") c = B::periodic();
+    else if (face.kind == "zero_gradient") c = B::zero_gradient();
+    else if (face.kind == "convective_outflow") c = B::convective_outflow();
+    bc.set(f / 2, f % 2, c);
+  }
+  return bc;
+}
+
+template <int dim>
+particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Scheme scheme) {
+  geometry::Shape<dim> shape = geometry::Sphere<dim>{p.size[0]};
+  if (p.shape == "ellipse" || p.shape == "ellipsoid") shape = geometry::Ellipsoid<dim>{vec<dim>(p.size)};
+  if (p.shape == "rectangle" || p.shape == "block") shape = geometry::Block<dim>{vec<dim>(p.size)};
+  rigid::State<dim> s;
+  s.position = vec<dim>(p.position);
+  s.velocity = vec<dim>(p.velocity);
+  if constexpr (dim == 2) s.orientation = rigid::Orientation<2>(p.euler[0]);
+  else s.orientation = rigid::Orientation<3>::from_euler(p.euler[0], p.euler[1], p.euler[2]);
+  const auto motion = p.motion == "fixed" ? particles::Motion::Fixed
+                      : p.motion == "rotating" ? particles::Motion::Rotating : particles::Motion::Free;
+  return particles::Particle<dim>(id, shape, p.density, s, motion, scheme);
+}
+
+template <int dim, class Form>
+int run_scene(const Scene& s) {
+  std::array<int, dim> cells;
+  for (int d = 0; d < dim; ++d) cells[d] = s.cells[d];
+  grid::Grid<dim> g(cells, vec<dim>(s.lower), vec<dim>(s.upper));
+  flow::FractionalStep<dim> flow(g, boundary_conditions<dim>(s), s.viscosity);
+  flow.set_initial([](const Vec<dim>&) { return Vec<dim>::Zero(); });
+
+  const rigid::Scheme scheme = s.integrator == "bdf1" ? rigid::Scheme::Bdf1
+                               : s.integrator == "bdf2" ? rigid::Scheme::Bdf2
+                               : s.integrator == "bdf3" ? rigid::Scheme::Bdf3 : rigid::Scheme::SymplecticEuler;
+  std::vector<particles::Particle<dim>> ps;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) ps.push_back(make_particle<dim>(int(i), s.particles[i], scheme));
+
+  const double h = g.min_spacing();
+  spm::Parameters<dim> parameters;
+  parameters.fluid_density = s.fluid_density;
+  parameters.gravity = vec<dim>(s.gravity);
+  const double factor = std::is_same<Form, spm::OneProjection<dim>>::value ? spm::one_projection_thickness_factor : 1.0;
+  parameters.interface_thickness =
+      s.interface_thickness > 0 ? s.interface_thickness : factor * spm::interface_thickness(h, s.reynolds > 0 ? s.reynolds : 1.0, s.cfl);
+  Form coupling(g, parameters);
+  coupling::Options options;
+  options.method = s.coupling == "explicit" ? coupling::Method::Explicit
+                   : s.coupling == "constant" ? coupling::Method::Constant : coupling::Method::Aitken;
+  options.relaxation = s.relaxation;
+  options.epsilon = s.epsilon;
+  options.velocity_scale = s.velocity_scale;
+  options.length_scale = s.length_scale;
+  options.density_scale = s.fluid_density;
+  options.max_subiterations = s.max_subiterations;
+  options.converge_fluid = s.converge_fluid;
+
+  diagnostics::TrajectoryWriter<dim> trajectory(s.output / "trajectory.csv");
+  io::VtiWriter<dim> vti(g);
+  int frame = 0;
+  double next_frame = 0;
+  auto write_frame = [&] {
+    if (s.vti_interval <= 0 || flow.time() < next_frame - 1e-12) return;
+    vti.clear();
+    vti.add("velocity", flow.velocity()).add("pressure", flow.pressure());
+    vti.write(s.output / fmt::format("frame_{:04d}.vti", frame++), flow.time());
+    next_frame += s.vti_interval;
+  };
+  trajectory.write(0, ps);
+  write_frame();
+  Progress progress(s.end_time, 2.0);
+  long subiterations = 0;
+  while (flow.time() < s.end_time - 1e-12) {
+    double speed = std::max(flow.speed_over_spacing() * h, s.velocity_scale);  // the scale bounds Δt from rest
+    for (const auto& p : ps) speed = std::max(speed, double(p.state().velocity.norm()));
+    const double dt = std::min({s.cfl * h / speed, s.dt_max, s.end_time - flow.time()});
+    subiterations += coupling.step(flow, ps, dt, options);
+    if (!std::isfinite(flow.speed_over_spacing()))
+      fail("{}: the flow became NaN at step {} (t = {:.6g}); the last frame is kept", s.file.string(), flow.steps(), flow.time());
+    trajectory.write(flow.time(), ps);
+    write_frame();
+    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+  }
+  progress.update(flow.steps(), flow.time(), 0, 0, 0, true);
+  fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), flow.time(),
+             flow.steps(), double(subiterations) / double(std::max(1L, flow.steps())), s.output.string());
+  return 0;
+}
+
+template <int dim>
+int run_dim(const Scene& s) {
+  return s.interface == "spm-1p" ? run_scene<dim, spm::OneProjection<dim>>(s) : run_scene<dim, spm::TwoProjection<dim>>(s);
+}
+
+}  // namespace
+
+int run(const Scene& s) { return s.dimension == 2 ? run_dim<2>(s) : run_dim<3>(s); }
+
+}  // namespace dfsi::scene

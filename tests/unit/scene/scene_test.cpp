@@ -1,0 +1,144 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "dfsi/core/error.hpp"
+#include "scene.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+const char* base_scene = R"(
+[domain]
+dimension = 2
+cells = [16, 24]
+lower = [0.0, 0.0]
+upper = [1.0, 1.5]
+
+[fluid]
+viscosity = 0.05
+gravity = [0.0, -1.0]
+
+[boundary]
+x_low = "periodic"
+x_high = "periodic"
+y_high = { type = "moving_wall", velocity = [0.5, 0.0] }
+
+[method]
+interface = "spm-1p"
+interface_thickness = 0.05
+coupling = "constant"
+
+[time]
+end = 0.1
+cfl = 0.4
+
+[output]
+folder = "out"
+)";
+
+fs::path write(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "dfsi_scene_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+}  // namespace
+
+TEST_CASE("A scene file is read with every section", "[scene]") {
+  const auto file = write("good.toml", std::string(base_scene) + R"(
+[[particle]]
+shape = "ellipse"
+semi_axes = [0.1, 0.05]
+density = 2.0
+position = [0.5, 0.75]
+angle = 0.3
+)");
+  const auto s = dfsi::scene::read(file);
+  CHECK(s.dimension == 2);
+  CHECK(s.cells[1] == 24);
+  CHECK(s.viscosity == 0.05);
+  CHECK(s.faces[0].kind == "periodic");
+  CHECK(s.faces[3].kind == "moving_wall");
+  CHECK(s.faces[3].velocity[0] == 0.5);
+  CHECK(s.faces[2].kind == "wall");
+  CHECK(s.interface == "spm-1p");
+  CHECK(s.coupling == "constant");
+  REQUIRE(s.particles.size() == 1);
+  CHECK(s.particles[0].size[1] == 0.05);
+  CHECK(s.particles[0].euler[0] == 0.3);
+  CHECK(s.output == file.parent_path() / "out");
+}
+
+TEST_CASE("Scene errors name the file, line, key and reason", "[scene]") {
+  SECTION("unknown key") {
+    std::string text = base_scene;
+    text.replace(text.find("coupling = \"constant\""), 0, "colour = \"red\"\n");
+    const auto file = write("unknown.toml", text);
+    CHECK_THROWS_WITH(dfsi::scene::read(file), Catch::Contains("unknown.toml:20: [method] colour: unknown key"));
+  }
+  SECTION("missing key") {
+    std::string text = base_scene;
+    text.erase(text.find("end = 0.1"), 9);
+    CHECK_THROWS_WITH(dfsi::scene::read(write("missing.toml", text)), Catch::Contains("[time] end: missing"));
+  }
+  SECTION("value out of range") {
+    std::string text = base_scene;
+    text.replace(text.find("viscosity = 0.05"), 16, "viscosity = -1.0");
+    CHECK_THROWS_WITH(dfsi::scene::read(write("range.toml", text)),
+                      Catch::Contains("[fluid] viscosity: -1 is out of range"));
+  }
+  SECTION("a choice that does not exist") {
+    std::string text = base_scene;
+    text.replace(text.find("\"spm-1p\""), 8, "\"ibm\"");
+    CHECK_THROWS_WITH(dfsi::scene::read(write("choice.toml", text)),
+                      Catch::Contains("[method] interface: 'ibm' is not one of spm-1p, spm-2p"));
+  }
+  SECTION("a particle outside the domain") {
+    const auto file = write("outside.toml", std::string(base_scene) + R"(
+[[particle]]
+shape = "disk"
+radius = 0.1
+density = 2.0
+position = [0.5, 2.0]
+)");
+    CHECK_THROWS_WITH(dfsi::scene::read(file), Catch::Contains("lies outside the domain"));
+  }
+}
+
+TEST_CASE("Particles come from a CSV file, one line each", "[scene]") {
+  write("particles.csv", "shape,size1,density,x,y,vx,vy\ndisk,0.05,2.0,0.3,0.4,0.0,0.1\ndisk,0.05,1.5,0.7,0.4,0.0,0.0\n"
+                         "disk,0.04,3.0,0.5,1.0,0.1,0.0\n");
+  const auto file = write("csv.toml", std::string(base_scene) + "\n[particles]\nfile = \"particles.csv\"\n");
+  const auto s = dfsi::scene::read(file);
+  REQUIRE(s.particles.size() == 3);
+  CHECK(s.particles[1].density == 1.5);
+  CHECK(s.particles[2].size[0] == 0.04);
+  CHECK(s.particles[0].velocity[1] == 0.1);
+  write("bad.csv", "shape,size1,density,x,y\ndisk,0.05,heavy,0.3,0.4\n");
+  const auto bad = write("bad.toml", std::string(base_scene) + "\n[particles]\nfile = \"bad.csv\"\n");
+  CHECK_THROWS_WITH(dfsi::scene::read(bad), Catch::Contains("bad.csv:2: column density: 'heavy' is not a number"));
+}
+
+TEST_CASE("dfsi-run runs the solver a scene names", "[scene]") {
+  const auto file = write("run.toml", std::string(base_scene) + R"(
+[[particle]]
+shape = "disk"
+radius = 0.1
+density = 2.0
+position = [0.5, 0.75]
+)");
+  const auto s = dfsi::scene::read(file);
+  CHECK(dfsi::scene::run(s) == 0);
+  std::ifstream in(s.output / "trajectory.csv");
+  std::string header, line, last;
+  std::getline(in, header);
+  int rows = 0;
+  while (std::getline(in, line)) {
+    last = line;
+    ++rows;
+  }
+  CHECK(rows > 2);
+  CHECK(header.rfind("t,id,x,y,vx,vy", 0) == 0);
+}
