@@ -5,6 +5,7 @@
 // the spectrum of the preconditioned operator lies in [1, 1 + max χ / diagonal], about
 // [1, 1.7] for χ = φ/Δt, so a few iterations suffice (DESIGN decision 4).
 #include <cmath>
+#include <limits>
 
 #include "dfsi/linalg/grid_operator.hpp"
 #include "dfsi/linalg/matrix_solver.hpp"

@@ -107,19 +107,17 @@ class Integrator {
   Scheme scheme() const { return scheme_; }
 
  private:
+  // The order in use: the scheme's, or less while the history fills up.
+  int order() const { return std::min<int>(int(scheme_), int(history_.size())); }
   std::array<Real, bdf::max_order + 1> coefficients(Real dt) const {
-    const int order = std::min<int>(int(scheme_), int(history_.size()));
     std::array<Real, bdf::max_order> steps{dt};
-    for (int j = 1; j < order; ++j) steps[j] = steps_[j - 1];
-    return bdf::derivative(order, steps.data());
-  }
-  int order_of(const std::array<Real, bdf::max_order + 1>&) const {
-    return std::min<int>(int(scheme_), int(history_.size()));
+    for (int j = 1; j < order(); ++j) steps[j] = steps_[j - 1];
+    return bdf::derivative(order(), steps.data());
   }
   // Σ_{j≥1} c_j y^{n+1−j} over the stored levels
   template <class Get>
   auto history_sum(const std::array<Real, bdf::max_order + 1>& c, Get get) const {
-    const int order = order_of(c);
+    const int order = this->order();
     auto s = (c[1] * get(history_[0])).eval();
     for (int j = 2; j <= order; ++j) s += c[j] * get(history_[j - 1]);
     return s;
