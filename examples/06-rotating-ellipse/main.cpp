@@ -3,11 +3,12 @@
 // overshoots and settles. With ρs/ρf = 0.1 the added mass is large; the study records when
 // (if) each of BDF1, BDF2 and BDF3 fails, then the angle histories for density ratios 1e-6 to
 // 100, and Aitken against constant relaxation (sub-iterations and wall time).
-//   usage: rotating_ellipse [bdf|density|relaxation|all] [cells per unit length = 12] [end time = 10]
+//   usage: rotating_ellipse [bdf|density|relaxation|all] [cells per unit length = 12] [end time = 10] [2p|1p]
 #include <cstdlib>
 #include <string>
 
 #include "dfsi/dfsi.hpp"
+#include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
 
 namespace {
@@ -20,8 +21,9 @@ struct Run {
   std::string failure;
 };
 
-Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int cells_per_unit, double end_time,
-        io::CsvWriter* history, double label) {
+template <class Form>
+Run run_with(double density_ratio, rigid::Scheme scheme, coupling::Method method, int cells_per_unit, double end_time,
+             io::CsvWriter* history, double label) {
   const double cfl = 0.2, h = 1.0 / cells_per_unit;
   grid::Grid<2> g({30 * cells_per_unit, 10 * cells_per_unit}, Vec<2>(0, 0), Vec<2>(30, 10));
   grid::BoundaryConditions<2> bc;
@@ -35,8 +37,9 @@ Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int
   std::vector<particles::Particle<2>> ellipse;
   ellipse.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(1.25, 0.35)}, density_ratio, s, particles::Motion::Rotating, scheme);
   spm::Parameters<2> parameters;
-  parameters.interface_thickness = spm::interface_thickness(h, 100.0, cfl);
-  spm::TwoProjection<2> coupling(g, parameters);
+  const double factor = std::is_same<Form, spm::OneProjection<2>>::value ? spm::one_projection_thickness_factor : 1.0;
+  parameters.interface_thickness = factor * spm::interface_thickness(h, 100.0, cfl);
+  Form coupling(g, parameters);
   coupling::Options options;
   options.method = method;
   options.converge_fluid = false;
@@ -65,17 +68,27 @@ Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int
   return r;
 }
 
+bool one_projection = false;
+
+Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int cells_per_unit, double end_time,
+        io::CsvWriter* history, double label) {
+  return one_projection ? run_with<spm::OneProjection<2>>(density_ratio, scheme, method, cells_per_unit, end_time, history, label)
+                        : run_with<spm::TwoProjection<2>>(density_ratio, scheme, method, cells_per_unit, end_time, history, label);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
   const std::string study = argc > 1 ? argv[1] : "all";
   const int cells = argc > 2 ? std::atoi(argv[2]) : 12;
   const double end_time = argc > 3 ? std::atof(argv[3]) : 10;
+  one_projection = argc > 4 && std::string(argv[4]) == "1p";
   const auto out = io::results_dir() / "rotating_ellipse";
-  io::CsvWriter summary(out / "rotating_ellipse_summary.csv",
+  const std::string form = one_projection ? "1p" : "2p";
+  io::CsvWriter summary(out / ("rotating_ellipse_summary_" + form + ".csv"),
                         {"study", "density_ratio", "bdf_order", "coupling", "failed_at", "final_angle", "mean_subiterations",
                          "wall_seconds"});
-  io::CsvWriter history(out / "rotating_ellipse_history.csv", {"run", "t", "theta", "omega"});
+  io::CsvWriter history(out / ("rotating_ellipse_history_" + form + ".csv"), {"run", "t", "theta", "omega"});
   auto report = [&](int study_id, double gamma, rigid::Scheme scheme, coupling::Method method, const Run& r) {
     summary.row({double(study_id), gamma, double(int(scheme)), double(int(method)), r.failed_at, r.final_angle,
                  r.mean_subiterations, r.wall_seconds});
