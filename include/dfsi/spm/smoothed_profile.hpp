@@ -77,7 +77,7 @@ class SmoothedProfile {
     int k = 0;
     bool converged = options.method == coupling::Method::Explicit;
     while (k < max_k && !(k > 1 && converged)) {
-      if (k > 0) remember_iterate(flow, particles);
+      if (k > 0 && options.converge_fluid) remember_iterate(flow);  // only the fluid test needs it
       const Real body_change = static_cast<Derived&>(*this).sub_iteration(flow, particles, dt);
       ++k;
       if (k > 1) converged = body_change < tolerance && (!options.converge_fluid || flow_converged(flow, options, dt));
@@ -135,7 +135,7 @@ class SmoothedProfile {
   }
 
   template <class Flow>
-  void remember_iterate(const Flow& flow, const std::vector<Particle>&) {
+  void remember_iterate(const Flow& flow) {
     previous_u_ = flow.trial_velocity();
     previous_p_ = flow.trial_pressure();
   }
