@@ -6,3 +6,6 @@ if(DFSI_WITH_CHOLMOD)
     target_compile_definitions(flow_step PRIVATE DFSI_HAVE_PETSC)
   endif()
 endif()
+
+add_executable(particle_terms particle_terms.cpp)
+target_link_libraries(particle_terms PRIVATE dfsi_dev)

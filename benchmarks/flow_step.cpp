@@ -18,19 +18,14 @@
 #ifdef DFSI_HAVE_PETSC
 #include "dfsi/linalg/petsc/petsc.hpp"
 #endif
+#include "timing.hpp"
 
 namespace {
 
 using namespace dfsi;
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bench::Clock;
+using bench::median;
+using bench::seconds;
 
 double peak_rss_mb() {
   rusage u{};

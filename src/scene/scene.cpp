@@ -96,8 +96,16 @@ const toml::table& sub_table(const toml::table& root, const std::string& name, c
 
 ParticleSpec read_particle(Section& s, int dim) {
   ParticleSpec p;
-  p.shape = s.text("shape", {}, dim == 2 ? std::set<std::string>{"disk", "ellipse", "rectangle"}
-                                        : std::set<std::string>{"sphere", "ellipsoid", "block"});
+  p.shape = s.text("shape", {}, dim == 2 ? std::set<std::string>{"disk", "ellipse", "rectangle", "gaussian_bump"}
+                                        : std::set<std::string>{"sphere", "ellipsoid", "block", "gaussian_bump"});
+  if (p.shape == "gaussian_bump") {  // (7-1): a fixed body, its origin may lie outside the domain
+    p.bump = {s.number("height", {}, 1e-300), s.number("width", {}, 1e-300), s.number("half_length", {}, 1e-300),
+              s.number("depth", 1.0, 0.0)};
+    p.density = 1;
+    p.position = s.vector("position", dim);
+    p.motion = s.text("motion", std::string("fixed"), {"fixed"});
+    return p;
+  }
   if (p.shape == "disk" || p.shape == "sphere") p.size[0] = s.number("radius", {}, 1e-300);
   else p.size = s.vector(p.shape == "ellipse" || p.shape == "ellipsoid" ? "semi_axes" : "half_extents", dim);
   for (int d = 0; d < dim; ++d)
@@ -296,7 +304,7 @@ Scene read(const std::filesystem::path& file) {
     s.finish();
   }
   for (const auto& p : sc.particles)
-    for (int d = 0; d < dim; ++d)
+    for (int d = 0; d < dim && p.motion != "fixed"; ++d)
       if (!(p.position[d] > sc.lower[d] && p.position[d] < sc.upper[d]))
         fail("{}: a {} particle at coordinate {} = {} lies outside the domain [{}, {}]", file.string(), p.shape, "xyz"[d],
              p.position[d], sc.lower[d], sc.upper[d]);

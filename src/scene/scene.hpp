@@ -16,8 +16,9 @@ struct Face {
 };
 
 struct ParticleSpec {
-  std::string shape;            // disk/sphere, ellipse/ellipsoid, rectangle/block
+  std::string shape;            // disk/sphere, ellipse/ellipsoid, rectangle/block, gaussian_bump
   std::array<double, 3> size{}; // radius, or semi-axes, or half-extents
+  std::array<double, 4> bump{10, 0.2, 10, 1};  // height, width, half_length, depth of (7-1)
   double density = 1;
   std::array<double, 3> position{}, velocity{};
   std::array<double, 3> euler{};  // angle in 2D (first entry), Euler angles (φ, θ, ψ) in 3D

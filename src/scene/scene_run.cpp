@@ -43,6 +43,7 @@ particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Sch
   geometry::Shape<dim> shape = geometry::Sphere<dim>{p.size[0]};
   if (p.shape == "ellipse" || p.shape == "ellipsoid") shape = geometry::Ellipsoid<dim>{vec<dim>(p.size)};
   if (p.shape == "rectangle" || p.shape == "block") shape = geometry::Block<dim>{vec<dim>(p.size)};
+  if (p.shape == "gaussian_bump") shape = geometry::GaussianBump<dim>{p.bump[0], p.bump[1], p.bump[2], p.bump[3]};
   rigid::State<dim> s;
   s.position = vec<dim>(p.position);
   s.velocity = vec<dim>(p.velocity);

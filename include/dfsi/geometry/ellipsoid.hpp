@@ -32,16 +32,41 @@ struct Ellipsoid {
     };
     // outside: t in (0, a_max |x|]; inside: t in (−a_min², 0)
     Real lo = s < 0 ? Real(0) : -a_min * a_min, hi = s < 0 ? a_max * x.norm() + a_max : Real(0);
-    for (int it = 0; it < 200 && hi - lo > Real(1e-15) * (a_max * a_max); ++it) {
-      const Real mid = Real(0.5) * (lo + hi);
-      (g(mid) > 0 ? lo : hi) = mid;
-    }
-    const Real t = Real(0.5) * (lo + hi);
     Vec<dim, Real> y;
-    for (int i = 0; i < dim; ++i) y[i] = semi_axes[i] * semi_axes[i] * x[i] / (semi_axes[i] * semi_axes[i] + t);
-    if (s > 0 && x.squaredNorm() < Real(1e-30)) return a_min;  // the centre
+    if (s > 0 && g(lo * (1 - Real(1e-12))) < 0) {
+      // Inside with no root: x is in the plane of the smallest axes (the centre, or an axis), and
+      // the nearest points are off that plane. With G the smallest axes, y_i = a_i² x_i /
+      // (a_i² − a_min²) off G, and y on G completes the surface along x's direction within G.
+      Real rest = 1;
+      Vec<dim, Real> in_group = Vec<dim, Real>::Zero();
+      for (int i = 0; i < dim; ++i) {
+        const Real a2 = semi_axes[i] * semi_axes[i];
+        if (semi_axes[i] - a_min > Real(1e-12) * a_max) {
+          y[i] = a2 * x[i] / (a2 - a_min * a_min);
+          rest -= y[i] * y[i] / a2;
+        } else {
+          in_group[i] = x[i];
+        }
+      }
+      if (in_group.squaredNorm() == 0)
+        for (int i = 0; i < dim; ++i)
+          if (semi_axes[i] - a_min <= Real(1e-12) * a_max) {
+            in_group[i] = 1;
+            break;
+          }
+      in_group.normalize();
+      for (int i = 0; i < dim; ++i)
+        if (semi_axes[i] - a_min <= Real(1e-12) * a_max) y[i] = a_min * std::sqrt(std::max(Real(0), rest)) * in_group[i];
+    } else {
+      for (int it = 0; it < 200 && hi - lo > Real(1e-15) * (a_max * a_max); ++it) {
+        const Real mid = Real(0.5) * (lo + hi);
+        (g(mid) > 0 ? lo : hi) = mid;
+      }
+      const Real t = Real(0.5) * (lo + hi);
+      for (int i = 0; i < dim; ++i) y[i] = semi_axes[i] * semi_axes[i] * x[i] / (semi_axes[i] * semi_axes[i] + t);
+    }
     const Real d = (x - y).norm();
-    return s > 0 ? std::min(d, a_min) : -d;
+    return s > 0 ? d : -d;
   }
   Vec<dim, Real> half_extent() const { return semi_axes; }
   Real volume() const {

@@ -4,13 +4,16 @@
 #include <variant>
 
 #include "dfsi/geometry/block.hpp"
+#include "dfsi/geometry/distance_grid.hpp"
 #include "dfsi/geometry/ellipsoid.hpp"
+#include "dfsi/geometry/gaussian_bump.hpp"
 #include "dfsi/geometry/sphere.hpp"
 
 namespace dfsi::geometry {
 
 template <int dim, class Real = double>
-using Shape = std::variant<Sphere<dim, Real>, Ellipsoid<dim, Real>, Block<dim, Real>>;
+using Shape = std::variant<Sphere<dim, Real>, Ellipsoid<dim, Real>, Block<dim, Real>, GaussianBump<dim, Real>,
+                           DistanceGrid<dim, Real>>;
 
 template <int dim, class Real>
 Real volume(const Shape<dim, Real>& s) {

@@ -35,6 +35,8 @@ class Particle {
                                                       geometry::principal_inertia(shape, density)},
               initial) {
     if (!(density > 0)) fail("particle {}: the density must be positive, got {}", id, density);
+    if (std::holds_alternative<geometry::GaussianBump<dim, Real>>(shape) && motion != Motion::Fixed)
+      fail("particle {}: a Gaussian bump is a fixed body (its origin is not its centroid)", id);
   }
 
   int id() const { return id_; }

@@ -30,8 +30,14 @@ template <int dim, class Real>
 struct ParticleProfile {
   Box<dim> box;
   std::vector<Real> phi;  // in for_each_cell order over box
+  Real kept_xi = 0;  // > 0: φ is that of fixed particle kept_id, kept between steps
+  int kept_id = -1;
 
   void evaluate(const grid::Grid<dim, Real>& g, const particles::Particle<dim, Real>& p, Real xi) {
+    const bool fixed = p.motion() == particles::Motion::Fixed;
+    if (fixed && xi == kept_xi && p.id() == kept_id) return;  // a fixed body's φ never changes
+    kept_xi = fixed ? xi : Real(0);
+    kept_id = p.id();
     const auto& s = p.state();
     box = cells_near(g, s.position, p.world_half_extent(), band_width(xi));
     phi.resize(std::size_t(box.count()));  // reuses its capacity: no allocation in steady use
@@ -63,7 +69,8 @@ class SmoothedProfile {
   template <class Flow>
   int step(Flow& flow, std::vector<Particle>& particles, Real dt,
            const coupling::Options& options = {coupling::Method::Explicit}) {
-    for (const Particle& p : particles) check_inside(p, flow.time());
+    for (const Particle& p : particles)
+      if (p.motion() != particles::Motion::Fixed) check_inside(p, flow.time());  // a fixed body may reach past a wall
     loads_.resize(particles.size());
     profiles_.resize(particles.size());
     relaxation_.assign(particles.size(), coupling::Relaxation(options));

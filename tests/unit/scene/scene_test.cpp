@@ -142,3 +142,36 @@ position = [0.5, 0.75]
   CHECK(rows > 2);
   CHECK(header.rfind("t,id,x,y,vx,vy", 0) == 0);
 }
+
+TEST_CASE("A Gaussian bump is a fixed body whose origin may lie below the wall", "[scene]") {
+  const auto file = write("bump.toml", std::string(base_scene) + R"(
+[[particle]]
+shape = "gaussian_bump"
+height = 0.4
+width = 20.0
+half_length = 0.5
+position = [0.5, -0.1]
+
+[[particle]]
+shape = "disk"
+radius = 0.1
+density = 2.0
+position = [0.3, 1.0]
+)");
+  const auto s = dfsi::scene::read(file);
+  REQUIRE(s.particles.size() == 2);
+  CHECK(s.particles[0].motion == "fixed");
+  CHECK(s.particles[0].bump[1] == 20.0);
+  CHECK(s.particles[0].bump[3] == 1.0);  // depth by default
+  CHECK(dfsi::scene::run(s) == 0);
+  const auto moving = write("bump_moving.toml", std::string(base_scene) + R"(
+[[particle]]
+shape = "gaussian_bump"
+height = 0.4
+width = 20.0
+half_length = 0.5
+position = [0.5, -0.1]
+motion = "free"
+)");
+  CHECK_THROWS_WITH(dfsi::scene::read(moving), Catch::Contains("motion"));
+}
