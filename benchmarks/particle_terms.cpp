@@ -1,8 +1,10 @@
 // Cost of the particle terms of SPM at a fixed grid against the number of particles: the
-// median time of an explicitly coupled SPM step with N disks minus that with none, per cell
-// the particles' boxes cover. It must stay flat as N grows (each particle works on its own
-// box, DESIGN decision 5); a loop over all cells per particle would grow it like N.
-//   usage: particle_terms [cells per axis = 256] [csv file]
+// median time per explicitly coupled step spent on the indicators, loads and forcing
+// (spm::ParticleTimes), per cell the particles' boxes cover. It must stay flat as N grows
+// (each particle works on its own box, DESIGN decision 5); a loop over all cells per particle
+// would grow it like N. The whole step is timed beside it, and for one projection the
+// penalised momentum solve's conjugate-gradient iterations, which the particles also cost.
+//   usage: particle_terms [cells per axis = 512] [csv file]
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -29,8 +31,13 @@ std::vector<particles::Particle<2>> disks(int count, double h) {
   return p;
 }
 
+struct Timing {
+  double step = 0, particle_terms = 0, solver_iterations = 0;
+  long covered = 0;
+};
+
 template <class Form>
-double median_step(int n, int count, long& covered) {
+Timing measure_step(int n, int count) {
   grid::Grid<2> g({n, n}, Vec<2>(0, 0), Vec<2>(1, 1));
   grid::BoundaryConditions<2> bc;
   bc.set(1, 1, grid::BoundaryCondition<2>::moving_wall(Vec<2>(1, 0)));
@@ -41,45 +48,49 @@ double median_step(int n, int count, long& covered) {
   spm::Parameters<2> parameters;
   parameters.interface_thickness = spm::interface_thickness(h, 10.0, 0.2);
   Form spm(g, parameters);
-  covered = 0;
+  Timing timing;
   for (const auto& p : particles)
-    covered += spm::cells_near(g, p.state().position, p.world_half_extent(), spm::band_width(parameters.interface_thickness)).count();
+    timing.covered += spm::cells_near(g, p.state().position, p.world_half_extent(), spm::band_width(parameters.interface_thickness)).count();
   for (int warm = 0; warm < 3; ++warm) spm.step(flow, particles, dt);
-  std::vector<double> times;
+  std::vector<double> steps, terms, iterations;
   const auto begin = bench::Clock::now();
-  while (times.size() < 15 || (times.size() < 100 && bench::seconds(begin, bench::Clock::now()) < 3.0)) {
+  while (steps.size() < 15 || (steps.size() < 100 && bench::seconds(begin, bench::Clock::now()) < 3.0)) {
+    const double before = spm.particle_times().total();
     const auto t0 = bench::Clock::now();
     spm.step(flow, particles, dt);
-    times.push_back(bench::seconds(t0, bench::Clock::now()));
+    steps.push_back(bench::seconds(t0, bench::Clock::now()));
+    terms.push_back(spm.particle_times().total() - before);
+    iterations.push_back(flow.last_iterations());
   }
-  return bench::median(times);
+  timing.step = bench::median(steps);
+  timing.particle_terms = bench::median(terms);
+  timing.solver_iterations = bench::median(iterations);
+  return timing;
 }
 
 template <class Form>
 void measure(const char* form, int n, std::FILE* csv) {
-  long none = 0;
-  const double base = median_step<Form>(n, 0, none);
   for (int count : {1, 4, 16, 64, 256}) {
-    long covered = 0;
-    const double t = median_step<Form>(n, count, covered);
-    const double particle = t - base;
-    fmt::print(csv, "{},{},{},{},{:.6e},{:.6e},{:.2f}\n", form, n, count, covered, base, t, 1e9 * particle / double(covered));
-    fmt::print("SPM {} {}²: {:3d} particles cover {:6d} cells ({:4.1f}% of the grid): step {:.3f} ms, {:.3f} ms without "
-               "particles; {:.1f} ns per covered cell\n",
-               form, n, count, covered, 100.0 * double(covered) / (double(n) * n), 1e3 * t, 1e3 * base,
-               1e9 * particle / double(covered));
+    const Timing t = measure_step<Form>(n, count);
+    const double per_cell = 1e9 * t.particle_terms / double(t.covered);
+    fmt::print(csv, "{},{},{},{},{:.6e},{:.6e},{:.2f},{:g}\n", form, n, count, t.covered, t.step, t.particle_terms,
+               per_cell, t.solver_iterations);
+    fmt::print("SPM {} {}²: {:3d} particles cover {:6d} cells ({:4.1f}% of the grid): particle terms {:.3f} ms "
+               "({:.1f} ns per covered cell) of a {:.3f} ms step; {:g} momentum-solve iterations\n",
+               form, n, count, t.covered, 100.0 * double(t.covered) / (double(n) * n), 1e3 * t.particle_terms,
+               per_cell, 1e3 * t.step, t.solver_iterations);
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const int n = argc > 1 ? std::atoi(argv[1]) : 256;
+  const int n = argc > 1 ? std::atoi(argv[1]) : 512;
   const std::string path = argc > 2 ? argv[2] : (io::results_dir() / "particle_terms.csv").string();
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   std::FILE* csv = std::fopen(path.c_str(), "w");
   if (!csv) fail("particle_terms: cannot open {}", path);
-  fmt::print(csv, "form,n,particles,covered_cells,step_without_s,step_with_s,ns_per_covered_cell\n");
+  fmt::print(csv, "form,n,particles,covered_cells,step_s,particle_terms_s,ns_per_covered_cell,momentum_iterations\n");
   measure<spm::TwoProjection<2>>("2P", n, csv);
   measure<spm::OneProjection<2>>("1P", n, csv);
   std::fclose(csv);

@@ -19,12 +19,12 @@ files = sorted(folder.glob("stability_map_*.csv"), key=lambda f: int(f.stem.spli
 for n, f in enumerate(files):
     cells = int(f.stem.split("_")[-1])
     rows = np.atleast_1d(np.genfromtxt(f, delimiter=",", names=True))
-    for r in rows:
+    for m, r in enumerate(rows):
         x = 3 * (2 - int(r["form"])) + int(r["coupling"]) + 0.15 * (n - (len(files) - 1) / 2)
         runs, fails = r["lowest_stable_ratio"], r["highest_unstable_ratio"]
         if runs > 0 and fails > 0:
             ax.plot([x, x], [fails, runs], "-", color=f"C{n}", lw=3)
-        ax.plot(x, runs, "v", color=f"C{n}", label=f"d/dx = {cells}" if r is rows[0] else None)
+        ax.plot(x, runs, "v", color=f"C{n}", label=f"d/dx = {cells}, runs (bar: down to fails)" if m == 0 else None)
 ax.axhline(0.009, color="k", ls="--", lw=1, label="thesis, SPM: 0.009")
 ax.axhline(0.025, color="grey", ls=":", lw=1, label="thesis, SIM: 0.025")
 ticks = [3 * form + c for form in (0, 1) for c in couplings]

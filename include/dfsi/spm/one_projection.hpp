@@ -27,34 +27,45 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   using Base::parameters_;
   using Base::profiles_;
   using Base::relaxation_;
+  using Base::times_;
 
   template <class Flow>
   Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
     // (5-4): χ = φ^k / Δt on the diagonal, χ u_p^k on the right-hand side
-    for (std::size_t n = 0; n < particles.size(); ++n) {
-      std::size_t m = 0;
-      for_each_cell(profiles_[n].box, [&](int i, int j, int k) {
-        const Real chi = profiles_[n].phi[m++] / dt;
-        if (chi == 0) return;
-        const Vec<dim, Real> up = particles[n].trial_velocity_at(grid_.cell_centre(i, j, k));
-        coefficient_(i, j, k) += chi;
-        for (int c = 0; c < dim; ++c) forcing_[c](i, j, k) += chi * up[c];
-      });
+    {
+      ScopedTimer timer(times_.forcing);
+      for (std::size_t n = 0; n < particles.size(); ++n) {
+        std::size_t m = 0;
+        for_each_cell(profiles_[n].box, [&](int i, int j, int k) {
+          const Real chi = profiles_[n].phi[m++] / dt;
+          if (chi == 0) return;
+          const Vec<dim, Real> up = particles[n].trial_velocity_at(grid_.cell_centre(i, j, k));
+          coefficient_(i, j, k) += chi;
+          for (int c = 0; c < dim; ++c) forcing_[c](i, j, k) += chi * up[c];
+        });
+      }
     }
     const flow::Penalty<dim, Real> penalty{&coefficient_, &forcing_};
     flow.iterate(&penalty);
     Real body_change = 0;
-    for (std::size_t n = 0; n < particles.size(); ++n) {
-      Particle& p = particles[n];
-      loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], dt);
-      if (p.motion() != particles::Motion::Fixed)
-        body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n], flow.time() + dt));
+    {
+      ScopedTimer timer(times_.loads);
+      for (std::size_t n = 0; n < particles.size(); ++n) {
+        Particle& p = particles[n];
+        loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], dt);
+        if (p.motion() != particles::Motion::Fixed)
+          body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n], flow.time() + dt));
+      }
     }
-    for (auto& prof : profiles_)
-      for_each_cell(prof.box, [&](int i, int j, int k) {
-        coefficient_(i, j, k) = 0;
-        for (int c = 0; c < dim; ++c) forcing_[c](i, j, k) = 0;
-      });
+    {
+      ScopedTimer timer(times_.forcing);
+      for (auto& prof : profiles_)
+        for_each_cell(prof.box, [&](int i, int j, int k) {
+          coefficient_(i, j, k) = 0;
+          for (int c = 0; c < dim; ++c) forcing_[c](i, j, k) = 0;
+        });
+    }
+    ScopedTimer timer(times_.profiles);
     for (std::size_t n = 0; n < particles.size(); ++n)
       profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);  // φ^{k+1}
     return body_change;

@@ -5,6 +5,7 @@
 // update. The forms (TwoProjection, OneProjection) supply one sub-iteration each.
 #include <vector>
 
+#include "dfsi/core/stopwatch.hpp"
 #include "dfsi/coupling/relaxation.hpp"
 #include "dfsi/grid/field.hpp"
 #include "dfsi/particles/particle.hpp"
@@ -17,6 +18,13 @@ struct Parameters {
   Real interface_thickness = 0;  // ξ of (3-15)/(3-27), in length units
   Real fluid_density = 1;
   Vec<dim, Real> gravity = Vec<dim, Real>::Zero();
+};
+
+// Wall time spent on the particle terms, by phase: the indicators on the particles' boxes, the
+// loads (and the rigid-body update), and the forcing written into the flow's fields.
+struct ParticleTimes {
+  double profiles = 0, loads = 0, forcing = 0;
+  double total() const { return profiles + loads + forcing; }
 };
 
 template <int dim, class Real = double>
@@ -77,8 +85,11 @@ class SmoothedProfile {
     for (auto& r : relaxation_) r.reset();
     flow.begin_step(dt);
     // φ^n for the first loads; later sub-iterations use the φ^k of their forcing
-    for (std::size_t n = 0; n < particles.size(); ++n)
-      profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
+    {
+      ScopedTimer timer(times_.profiles);
+      for (std::size_t n = 0; n < particles.size(); ++n)
+        profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
+    }
     const int max_k = options.method == coupling::Method::Explicit ? 1 : options.max_subiterations;
     const Real tolerance = Real(options.velocity_tolerance(dt));
     int k = 0;
@@ -100,6 +111,7 @@ class SmoothedProfile {
 
   const std::vector<Loads<dim, Real>>& loads() const { return loads_; }
   const Parameters<dim, Real>& parameters() const { return parameters_; }
+  const ParticleTimes& particle_times() const { return times_; }
 
   // Volume of the indicator of a particle (∫ φ_i dV); it approaches the shape's volume as Δx, ξ → 0.
   static Real indicator_volume(const grid::Grid<dim, Real>& g, const Particle& p, Real xi) {
@@ -187,6 +199,7 @@ class SmoothedProfile {
   std::vector<ParticleProfile<dim, Real>> profiles_;
   std::vector<Loads<dim, Real>> loads_;
   std::vector<coupling::Relaxation> relaxation_;
+  ParticleTimes times_;
   grid::VectorField<dim, Real> previous_u_;
   grid::Field<dim, Real> previous_p_;
 };

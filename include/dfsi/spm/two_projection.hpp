@@ -25,23 +25,32 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
   using Base::parameters_;
   using Base::profiles_;
   using Base::relaxation_;
+  using Base::times_;
 
   template <class Flow>
   Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
     flow.iterate();
     Real body_change = 0;
-    for (std::size_t n = 0; n < particles.size(); ++n) {
-      Particle& p = particles[n];
-      loads_[n] = hydrodynamic_loads(flow, p, profiles_[n]);
-      if (p.motion() != particles::Motion::Fixed)
-        body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n], flow.time() + dt));
+    {
+      ScopedTimer timer(times_.loads);
+      for (std::size_t n = 0; n < particles.size(); ++n) {
+        Particle& p = particles[n];
+        loads_[n] = hydrodynamic_loads(flow, p, profiles_[n]);
+        if (p.motion() != particles::Motion::Fixed)
+          body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n], flow.time() + dt));
+      }
     }
     // (3-24): u = u* + φ (u_p − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17)
     for (std::size_t n = 0; n < particles.size(); ++n) {
-      profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
+      {
+        ScopedTimer timer(times_.profiles);
+        profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
+      }
+      ScopedTimer timer(times_.forcing);
       add_forcing(flow, particles[n], profiles_[n]);
     }
     flow.add_and_project(delta_);
+    ScopedTimer timer(times_.forcing);
     for (const auto& prof : profiles_)
       for (int c = 0; c < dim; ++c) for_each_cell(prof.box, [&](int i, int j, int k) { delta_[c](i, j, k) = 0; });
     return body_change;
