@@ -9,3 +9,7 @@ endif()
 
 add_executable(particle_terms particle_terms.cpp)
 target_link_libraries(particle_terms PRIVATE dfsi_dev)
+
+add_executable(accuracy_cost accuracy_cost.cpp)
+target_link_libraries(accuracy_cost PRIVATE dfsi_dev)
+target_include_directories(accuracy_cost PRIVATE ${PROJECT_SOURCE_DIR}/examples)

@@ -42,6 +42,12 @@ class CsvWriter {
       fail("csv: {} expects {} columns, got {}", path_.string(), columns_.size(), values.size());
     out_ << fmt::format("{:.10g}", fmt::join(values, ",")) << '\n' << std::flush;
   }
+  // A row of ready-formatted cells (names beside numbers).
+  void row(const std::vector<std::string>& cells) {
+    if (cells.size() != columns_.size())
+      fail("csv: {} expects {} columns, got {}", path_.string(), columns_.size(), cells.size());
+    out_ << fmt::format("{}", fmt::join(cells, ",")) << '\n' << std::flush;
+  }
   const std::filesystem::path& path() const { return path_; }
 
  private:
