@@ -47,18 +47,8 @@ Row settling_disk_row(const std::string& study, int cells, bool one, coupling::M
 }
 
 Row sphere_row(int cells, bool one, int rep) {
-  bluff_body::Case c;
-  c.reynolds = 50;
-  c.cells_per_diameter = cells;
-  c.cfl = 0.4;
-  c.one_projection = one;
-  c.end_time = 30;
-  c.upstream = 6;
-  c.downstream = 18;
-  c.half_height = 5;
-  double reference = 0;
-  for (const auto& r : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_cd.csv"))
-    if (r[0] == c.reynolds) reference = r[1];
+  const auto c = bluff_body::sphere_case(50, cells, 0.4, one, 30);
+  const double reference = bluff_body::johnson_patel_cd(c.reynolds);
   const auto r = bluff_body::run<3>(c);
   return {"sphere", one ? "1P" : "2P", "fixed", cells, rep, std::abs(r.cd / reference - 1), r.wall_seconds, 1};
 }

@@ -75,6 +75,28 @@ Result run(const Case& c) {
   return c.one_projection ? run_with<dim, spm::OneProjection<dim>>(c) : run_with<dim, spm::TwoProjection<dim>>(c);
 }
 
+// The sphere of thesis section 3.2.1: D = 1 at 6 D from the inflow of a 24 × 10 × 10 box.
+inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, bool one_projection, double end_time) {
+  Case c;
+  c.reynolds = reynolds;
+  c.cells_per_diameter = cells_per_diameter;
+  c.cfl = cfl;
+  c.one_projection = one_projection;
+  c.end_time = end_time;
+  c.upstream = 6;
+  c.downstream = 18;
+  c.half_height = 5;
+  return c;
+}
+
+// Johnson & Patel's (1999) sphere C_D at Re, from the table in examples/07-sphere; 0 where
+// they give none.
+inline double johnson_patel_cd(double reynolds) {
+  for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_cd.csv"))
+    if (row[0] == reynolds) return row[1];
+  return 0;
+}
+
 // (3-28): the empirical sphere drag the thesis compares with.
 inline double sphere_cd_correlation(double re) {
   return 24 / re * std::pow(1 + 0.27 * re, 0.43) + 0.47 * (1 - std::exp(-0.04 * std::pow(re, 0.38)));

@@ -79,6 +79,10 @@ Result run_with(const Case& c, const std::function<void(const flow::FractionalSt
     const double speed = std::max(1.0, disk[0].state().velocity.norm());
     const double dt = std::min(c.cfl * h / speed, 1e-3);
     subiterations += coupling.step(flow, disk, dt, options);
+    const Vec<2> x = disk[0].state().position;
+    if (!(x[0] > 0 && x[0] < 2 && x[1] > 0 && x[1] < 6))  // NaN fails this too
+      fail("settling disk: the disk is outside the domain at t = {:.4g} s (at ({:.3g}, {:.3g})): the coupling diverged",
+           flow.time(), x[0], x[1]);
     record();
     progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
   }

@@ -2,30 +2,50 @@
 // free stream on every boundary but the convective outflow): drag against (3-28) and Johnson &
 // Patel (1999). The same template as the cylinder, instantiated in 3D.
 //   usage: sphere [Re = 50] [cells per diameter = 8] [CFL = 0.4] [2p|1p] [end time = 30]
+//          sphere study [end time = 30]     Re 10, 50, 100 × D/dx 6, 8, 10 × SPM 2P, 1P, as CSV
 #include <cstdlib>
 #include <string>
 
 #include "../04-cylinder/bluff_body.hpp"
 
-int main(int argc, char** argv) try {
-  bluff_body::Case c;
-  c.reynolds = argc > 1 ? std::atof(argv[1]) : 50;
-  c.cells_per_diameter = argc > 2 ? std::atoi(argv[2]) : 8;
-  c.cfl = argc > 3 ? std::atof(argv[3]) : 0.4;
-  c.one_projection = argc > 4 && std::string(argv[4]) == "1p";
-  c.end_time = argc > 5 ? std::atof(argv[5]) : 30;
-  c.upstream = 6;
-  c.downstream = 18;
-  c.half_height = 5;
+namespace {
+
+using namespace dfsi;
+
+bluff_body::Result drag(double re, int cells, double cfl, bool one, double end_time) {
+  const auto c = bluff_body::sphere_case(re, cells, cfl, one, end_time);
   const auto r = bluff_body::run<3>(c);
-  double johnson_patel = 0;
-  for (const auto& row : dfsi::io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_cd.csv"))
-    if (row[0] == c.reynolds) johnson_patel = row[1];
-  const double correlation = bluff_body::sphere_cd_correlation(c.reynolds);
-  fmt::print("sphere Re {:g}, D/dx = {}, SPM {}: C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", c.reynolds, c.cells_per_diameter,
-             c.one_projection ? "1P" : "2P", r.cd, correlation, 100 * (r.cd / correlation - 1));
-  if (johnson_patel > 0) fmt::print("; Johnson & Patel {:.4f} ({:+.1f}%)", johnson_patel, 100 * (r.cd / johnson_patel - 1));
+  const double correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
+  fmt::print("sphere Re {:g}, D/dx = {}, SPM {}: C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", re, cells, one ? "1P" : "2P", r.cd,
+             correlation, 100 * (r.cd / correlation - 1));
+  if (jp > 0) fmt::print("; Johnson & Patel {:.4f} ({:+.1f}%)", jp, 100 * (r.cd / jp - 1));
   fmt::print("; {} steps in {:.0f} s\n", r.steps, r.wall_seconds);
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  if (argc > 1 && std::string(argv[1]) == "study") {
+    const double end_time = argc > 2 ? std::atof(argv[2]) : 30;
+    io::CsvWriter csv(io::results_dir() / "sphere_study.csv",
+                      {"reynolds", "cells_per_diameter", "projections", "cd", "cd_correlation", "cd_johnson_patel",
+                       "xi_over_dx", "wall_seconds"});
+    for (double re : {10.0, 50.0, 100.0})
+      for (int cells : {6, 8, 10})
+        for (bool one : {false, true}) {
+          const auto r = drag(re, cells, 0.4, one, end_time);
+          csv.row({re, double(cells), one ? 1.0 : 2.0, r.cd, bluff_body::sphere_cd_correlation(re), bluff_body::johnson_patel_cd(re),
+                   r.xi_over_dx, r.wall_seconds});
+        }
+    fmt::print("CSV in {}\n", csv.path().string());
+    return 0;
+  }
+  const double re = argc > 1 ? std::atof(argv[1]) : 50;
+  const int cells = argc > 2 ? std::atoi(argv[2]) : 8;
+  const double cfl = argc > 3 ? std::atof(argv[3]) : 0.4;
+  const bool one = argc > 4 && std::string(argv[4]) == "1p";
+  drag(re, cells, cfl, one, argc > 5 ? std::atof(argv[5]) : 30);
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());
