@@ -16,13 +16,6 @@ namespace {
 using namespace dfsi;
 constexpr double U = 1, f = 0.2, period = 1 / f;
 
-rigid::State<2> cylinder_state(double t) {
-  rigid::State<2> s;
-  s.position = Vec<2>(10 - U / (2 * M_PI * f) * (1 - std::cos(2 * M_PI * f * t)), 10);
-  s.velocity = Vec<2>(-U * std::sin(2 * M_PI * f * t), 0);
-  return s;
-}
-
 template <class Form>
 std::vector<std::array<double, 2>> run(int ppd, double cfl, int cycles, double xi_over_dx, double& seconds) {
   const double h = 1.0 / ppd;
@@ -30,7 +23,9 @@ std::vector<std::array<double, 2>> run(int ppd, double cfl, int cycles, double x
   flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, U * 1.0 / 100);
   flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
   std::vector<particles::Particle<2>> body;
-  body.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, cylinder_state);
+  rigid::State<2> centre;
+  centre.position = Vec<2>(10, 10);
+  body.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, particles::inline_oscillation(centre, 0, U, f));
   spm::Parameters<2> parameters;
   const double factor = std::is_same<Form, spm::OneProjection<2>>::value ? spm::one_projection_thickness_factor : 1.0;
   parameters.interface_thickness = xi_over_dx > 0 ? xi_over_dx * h : factor * spm::interface_thickness(h, 100.0, cfl);

@@ -25,7 +25,8 @@ struct Sample {
 };
 
 template <class Form>
-std::vector<Sample> fall(int cells, coupling::Method method, double width, double height, double end_time) {
+std::vector<Sample> fall(int cells, coupling::Method method, double width, double height, double end_time,
+                         io::CsvWriter& csv) {
   const double h = 1.0 / cells, gravity = 0.75 * drag_law(reynolds) / (density_ratio - 1);
   grid::Grid<3> g({int(width * cells), int(width * cells), int(height * cells)}, Vec<3>(0, 0, 0),
                   Vec<3>(width, width, height));
@@ -45,6 +46,7 @@ std::vector<Sample> fall(int cells, coupling::Method method, double width, doubl
   options.converge_fluid = false;
 
   std::vector<Sample> history{{0, s.position[2], 0}};
+  csv.row({0, s.position[2], 0});
   Progress progress(end_time, 10.0);
   long subiterations = 0;
   while (flow.time() < end_time - 1e-12 && sphere[0].state().position[2] > 4) {  // stop 4 d above the floor
@@ -52,6 +54,7 @@ std::vector<Sample> fall(int cells, coupling::Method method, double width, doubl
     subiterations += coupling.step(flow, sphere, dt, options);
     const auto& st = sphere[0].state();
     history.push_back({flow.time(), st.position[2], -st.velocity[2]});
+    csv.row({flow.time(), st.position[2], -st.velocity[2]});  // row by row: a run that dies keeps its history
     progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
   }
   fmt::print("{} steps, {:.1f} sub-iterations a step, {:.0f} s\n", flow.steps(), double(subiterations) / flow.steps(),
@@ -67,14 +70,10 @@ int main(int argc, char** argv) try {
   const auto method = argc > 3 && std::string(argv[3]) == "aitken" ? coupling::Method::Aitken : coupling::Method::Explicit;
   const double width = argc > 4 ? std::atof(argv[4]) : 15, height = argc > 5 ? std::atof(argv[5]) : 40;
   const double end_time = argc > 6 ? std::atof(argv[6]) : 40;
-  const auto history = one ? fall<spm::OneProjection<3>>(cells, method, width, height, end_time)
-                           : fall<spm::TwoProjection<3>>(cells, method, width, height, end_time);
   const auto out = io::results_dir() / "settling_sphere";
-  const std::string tag = fmt::format("{}_{}", cells, one ? "1p" : "2p");
-  {
-    io::CsvWriter csv(out / fmt::format("settling_sphere_{}.csv", tag), {"t", "z", "fall_speed"});
-    for (const auto& s : history) csv.row({s.t, s.z, s.w});
-  }
+  io::CsvWriter csv(out / fmt::format("settling_sphere_{}_{}.csv", cells, one ? "1p" : "2p"), {"t", "z", "fall_speed"});
+  const auto history = one ? fall<spm::OneProjection<3>>(cells, method, width, height, end_time, csv)
+                           : fall<spm::TwoProjection<3>>(cells, method, width, height, end_time, csv);
   // terminal velocity: the speed at the end, with its change over the last 2 time units
   const Sample& last = history.back();
   std::size_t i = history.size() - 1;

@@ -116,6 +116,7 @@ ParticleSpec read_particle(Section& s, int dim) {
   if (dim == 2) p.euler[0] = s.number("angle", 0.0);
   else p.euler = s.vector("euler", 3, std::array<double, 3>{});
   p.motion = s.text("motion", std::string("free"), {"free", "fixed", "rotating"});
+  p.hold_rotation_until = s.number("hold_rotation_until", -1e300);
   return p;
 }
 

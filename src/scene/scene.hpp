@@ -23,6 +23,7 @@ struct ParticleSpec {
   std::array<double, 3> position{}, velocity{};
   std::array<double, 3> euler{};  // angle in 2D (first entry), Euler angles (φ, θ, ψ) in 3D
   std::string motion = "free";
+  double hold_rotation_until = -1e300;  // rotation held (no torque) up to this time
 };
 
 struct Scene {

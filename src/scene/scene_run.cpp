@@ -51,7 +51,9 @@ particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Sch
   else s.orientation = rigid::Orientation<3>::from_euler(p.euler[0], p.euler[1], p.euler[2]);
   const auto motion = p.motion == "fixed" ? particles::Motion::Fixed
                       : p.motion == "rotating" ? particles::Motion::Rotating : particles::Motion::Free;
-  return particles::Particle<dim>(id, shape, p.density, s, motion, scheme);
+  particles::Particle<dim> particle(id, shape, p.density, s, motion, scheme);
+  particle.hold_rotation_until(p.hold_rotation_until);
+  return particle;
 }
 
 template <int dim, class Form>

@@ -3,6 +3,7 @@
 // holds the state). surface() evaluates the shape's f at a world point through the
 // particle's position and orientation.
 #include <functional>
+#include <limits>
 #include <variant>
 
 #include "dfsi/geometry/shape.hpp"
@@ -40,6 +41,10 @@ class Particle {
   }
 
   int id() const { return id_; }
+  // A free body whose rotation is held (no torque, ω stays as it starts) up to time t: the
+  // constraint of a body released to turn only once the flow has developed.
+  void hold_rotation_until(Real t) { rotation_held_until_ = t; }
+  bool rotation_held(Real t) const { return t <= rotation_held_until_; }
   State prescribed_state(Real t) const {
     if (!trajectory_) fail("particle {}: no prescribed trajectory", id_);
     return trajectory_(t);
@@ -79,6 +84,7 @@ class Particle {
   Motion motion_;
   rigid::Integrator<dim, Real> body_;
   Trajectory trajectory_;
+  Real rotation_held_until_ = -std::numeric_limits<Real>::infinity();
 };
 
 }  // namespace dfsi::particles

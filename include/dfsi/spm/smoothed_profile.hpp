@@ -142,8 +142,9 @@ class SmoothedProfile {
     }
     const auto previous = body.trial();
     const bool translates = p.motion() == particles::Motion::Free;
+    const auto torque = p.rotation_held(t_new) ? geometry::AngularVector<dim, Real>::Zero() : l.torque;
     body.solve(dt, translates ? Vec<dim, Real>(l.force + body.mass().mass * parameters_.gravity) : Vec<dim, Real>::Zero(),
-               l.torque);
+               torque);
     constexpr int nv = dim, nw = geometry::rotational_dofs<dim>;
     Eigen::VectorXd old(nv + nw), fresh(nv + nw);
     old << previous.velocity.template cast<double>(), previous.angular_velocity.template cast<double>();

@@ -54,6 +54,7 @@ semi_axes = [0.1, 0.05]
 density = 2.0
 position = [0.5, 0.75]
 angle = 0.3
+hold_rotation_until = 0.05
 )");
   const auto s = dfsi::scene::read(file);
   CHECK(s.dimension == 2);
@@ -68,6 +69,7 @@ angle = 0.3
   REQUIRE(s.particles.size() == 1);
   CHECK(s.particles[0].size[1] == 0.05);
   CHECK(s.particles[0].euler[0] == 0.3);
+  CHECK(s.particles[0].hold_rotation_until == 0.05);
   CHECK(s.output == file.parent_path() / "out");
 }
 

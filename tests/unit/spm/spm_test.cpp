@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "dfsi/flow/fractional_step.hpp"
+#include "dfsi/particles/motion.hpp"
 #include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
 
@@ -132,4 +133,50 @@ TEST_CASE("A prescribed particle follows its trajectory and, moving with the str
     REQUIRE(coupling.loads()[0].force.norm() < 1e-10);
   }
   CHECK((ps[0].state().position - (Vec<2>(1.5, 1.0) + 0.5 * U)).norm() < 1e-12);
+}
+
+TEST_CASE("Prescribed motions: the in-line oscillation (3-30)/(3-31) and plunging with hold and ramp (4-28)-(4-32)", "[spm]") {
+  rigid::State<2> start;
+  start.position = Vec<2>(10, 10);
+  const auto oscillate = particles::inline_oscillation(start, 0, 1.0, 0.2);
+  const auto plunge = particles::plunging(start, 1, 0.5, 0.5, 2.0);
+  CHECK(oscillate(2.5).position[0] == Approx(10 - 2 / (2 * M_PI * 0.2)));  // half a period: farthest
+  CHECK(plunge(1.9).position[1] == 10);                                    // held for one cycle
+  CHECK(plunge(1.9).velocity.norm() == 0);
+  // the velocity is the derivative of the position (central differences, O(δ²))
+  for (double t : {0.3, 1.7, 2.05, 2.4, 3.3}) {
+    const double d = 1e-5;
+    for (const auto& motion : {std::function<rigid::State<2>(double)>(oscillate), std::function<rigid::State<2>(double)>(plunge)}) {
+      const Vec<2> rate = (motion(t + d).position - motion(t - d).position) / (2 * d);
+      CHECK((rate - motion(t).velocity).norm() < 1e-6);
+    }
+  }
+  // the ramp: 99% of h0 in a quarter cycle, (1 − e^{−9.2·0.5}) = 0.990
+  CHECK(plunge(2.5).position[1] - 10 == Approx(0.5 * (1 - std::exp(-9.2 * 0.5)) * std::sin(M_PI / 2)));
+}
+
+TEST_CASE("A free body whose rotation is held does not turn until its release", "[spm]") {
+  // an ellipse at 45° in a uniform stream feels a torque; held until t = 0.1 it must not turn
+  grid::Grid<2> g({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2));
+  grid::BoundaryConditions<2> bc;
+  bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
+  flow::FractionalStep<2> flow(g, bc, 0.02);
+  flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
+  rigid::State<2> s;
+  s.position = Vec<2>(2, 1);
+  s.orientation = rigid::Orientation<2>(M_PI / 4);
+  std::vector<particles::Particle<2>> ps;
+  ps.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(0.4, 0.15)}, 2.0, s, particles::Motion::Rotating);
+  ps[0].hold_rotation_until(0.1);
+  spm::Parameters<2> prm;
+  prm.interface_thickness = g.spacing(0);
+  spm::TwoProjection<2> coupling(g, prm);
+  coupling::Options options;
+  options.converge_fluid = false;
+  while (flow.time() < 0.1 - 1e-12) coupling.step(flow, ps, 0.02, options);
+  CHECK(std::abs(coupling.loads()[0].torque[0]) > 1e-3);  // the flow does push on it
+  CHECK(ps[0].state().angular_velocity[0] == 0);
+  CHECK(ps[0].state().orientation.angle() == Approx(M_PI / 4));
+  for (int n = 0; n < 5; ++n) coupling.step(flow, ps, 0.02, options);
+  CHECK(std::abs(ps[0].state().angular_velocity[0]) > 1e-3);  // released, it turns
 }
