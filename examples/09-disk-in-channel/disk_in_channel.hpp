@@ -1,0 +1,122 @@
+#pragma once
+// A free disk (d = 1) released from rest in a uniform stream (U = 1) between two walls that move
+// with the stream, Re = 400 (thesis section 4.2.3), and the bisection on its density ratio that
+// finds where a coupling stops running.
+#include <cmath>
+#include <string>
+
+#include "dfsi/dfsi.hpp"
+#include "dfsi/spm/one_projection.hpp"
+#include "dfsi/spm/two_projection.hpp"
+
+namespace disk_in_channel {
+
+using namespace dfsi;
+
+struct Run {
+  bool stable = true;
+  double failed_at = -1, mean_subiterations = 0, wall_seconds = 0, final_velocity = 0;
+  std::string failure;
+};
+
+// The channel is 20 × 12 (the thesis's is 50 long; the start-up transient, where the coupling
+// fails if it does, is over long before the disk has moved a few diameters downstream).
+template <class Form>
+Run run_with(double density_ratio, coupling::Method method, int cells, double end_time) {
+  constexpr double length = 20, height = 12, reynolds = 400, cfl = 0.3;
+  const double h = 1.0 / cells;
+  grid::Grid<2> g({int(length * cells), int(height * cells)}, Vec<2>(0, 0), Vec<2>(length, height));
+  const auto stream = grid::BoundaryCondition<2>::dirichlet([](const Vec<2>&, double) { return Vec<2>(1, 0); });
+  grid::BoundaryConditions<2> bc;
+  bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<2>::convective_outflow()).set_axis(1, stream);
+  flow::FractionalStep<2> flow(g, bc, 1.0 / reynolds);
+  const double factor = std::is_same<Form, spm::OneProjection<2>>::value ? spm::one_projection_thickness_factor : 1.0;
+  const double xi = factor * spm::interface_thickness(h, reynolds, cfl);
+  flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });  // the stream everywhere, the disk at rest
+
+  rigid::State<2> s;
+  s.position = Vec<2>(6, 6);
+  std::vector<particles::Particle<2>> disk;
+  disk.emplace_back(0, geometry::Sphere<2>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
+  spm::Parameters<2> parameters;
+  parameters.interface_thickness = xi;
+  Form coupling(g, parameters);
+  coupling::Options options;
+  options.method = method;
+  options.converge_fluid = false;
+  options.max_subiterations = 100;
+
+  Run r;
+  Progress progress(end_time, 10.0);
+  long subiterations = 0;
+  try {
+    while (flow.time() < end_time - 1e-12) {
+      const double dt = cfl / std::max(1.0 / h, flow.speed_over_spacing());
+      subiterations += coupling.step(flow, disk, dt, options);
+      const auto& state = disk[0].state();
+      // the disk is carried up to the stream's speed: anything far beyond it is the coupling's
+      if (!std::isfinite(state.velocity.norm()) || state.velocity.norm() > 3 || std::abs(state.angular_velocity[0]) > 20)
+        fail("disk in channel: the particle velocity diverged (|V| = {:.3g}, ω = {:.3g}) at t = {:.4g}",
+             state.velocity.norm(), state.angular_velocity[0], flow.time());
+      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+    }
+  } catch (const dfsi::Error& e) {
+    r.stable = false;
+    r.failed_at = flow.time();
+    r.failure = e.what();
+  }
+  r.final_velocity = disk[0].state().velocity[0];
+  r.mean_subiterations = flow.steps() ? double(subiterations) / double(flow.steps()) : 0;
+  r.wall_seconds = progress.elapsed();
+  return r;
+}
+
+inline Run run(double density_ratio, coupling::Method method, bool one_projection, int cells, double end_time) {
+  return one_projection ? run_with<spm::OneProjection<2>>(density_ratio, method, cells, end_time)
+                        : run_with<spm::TwoProjection<2>>(density_ratio, method, cells, end_time);
+}
+
+inline coupling::Method parse_method(const std::string& m) {
+  if (m == "explicit") return coupling::Method::Explicit;
+  if (m == "constant") return coupling::Method::Constant;
+  if (m == "aitken") return coupling::Method::Aitken;
+  fail("disk_in_channel: the coupling is explicit, constant or aitken, not '{}'", m);
+}
+inline const char* method_name(coupling::Method m) {
+  return m == coupling::Method::Explicit ? "explicit" : m == coupling::Method::Constant ? "constant" : "aitken";
+}
+
+// Bisection on log ρs/ρf between a ratio that runs and one that fails, to a factor of 1.1.
+struct Threshold {
+  double stable = 0, unstable = 0;  // 0: not bracketed on that side
+  int runs = 0;
+};
+
+inline Threshold bisect(coupling::Method method, bool one_projection, int cells, double end_time, io::CsvWriter& runs) {
+  Threshold t;
+  auto trial = [&](double gamma) {
+    const Run r = run(gamma, method, one_projection, cells, end_time);
+    ++t.runs;
+    runs.row({double(int(method)), one_projection ? 1.0 : 2.0, gamma, r.stable ? 1.0 : 0.0, r.failed_at,
+              r.mean_subiterations, r.wall_seconds});
+    fmt::print("  {} {} ρs/ρf = {:.4g}: {} ({:.1f} sub-iterations, {:.0f} s)\n", one_projection ? "1P" : "2P",
+               method_name(method), gamma, r.stable ? "runs" : fmt::format("fails at T = {:.3f}", r.failed_at),
+               r.mean_subiterations, r.wall_seconds);
+    return r.stable;
+  };
+  double hi = 10, lo = 1e-4;
+  if (!trial(hi)) return t;      // unstable even when heavy
+  t.stable = hi;
+  if (trial(lo)) {               // stable at the lightest ratio tried
+    t.stable = lo;
+    return t;
+  }
+  t.unstable = lo;
+  while (t.stable / t.unstable > 1.1) {
+    const double mid = std::sqrt(t.stable * t.unstable);
+    (trial(mid) ? t.stable : t.unstable) = mid;
+  }
+  return t;
+}
+
+}  // namespace disk_in_channel
