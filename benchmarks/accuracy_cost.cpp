@@ -3,8 +3,8 @@
 //              largest |y − y_Bergmann| against wall time;
 //   sphere     the fixed sphere at Re 50 (examples/07) at 6, 8 and 10 cells per diameter:
 //              |C_D / C_D(Johnson & Patel) − 1| against wall time;
-//   couplings  the settling disk at 16 cells per diameter with explicit, constant and Aitken
-//              coupling: mean sub-iterations, wall time and error.
+//   couplings  the settling disk at 16 cells per diameter with explicit, constant, Aitken and
+//              quasi-Newton coupling: mean sub-iterations, wall time and error.
 // Every configuration runs `reps` times, interleaved, so that the machine's noise falls on all
 // alike; the plot script takes medians.
 //   usage: accuracy_cost <disk|sphere|couplings> [reps = 3] [csv file]
@@ -25,16 +25,12 @@ struct Row {
   std::string status = "ok";
 };
 
-const char* coupling_name(coupling::Method m) {
-  return m == coupling::Method::Explicit ? "explicit" : m == coupling::Method::Constant ? "constant" : "aitken";
-}
-
 Row settling_disk_row(const std::string& study, int cells, bool one, coupling::Method method, int rep) {
   settling_disk::Case c;
   c.cells_per_diameter = cells;
   c.one_projection = one;
   c.method = method;
-  Row row{study, one ? "1P" : "2P", coupling_name(method), cells, rep};
+  Row row{study, one ? "1P" : "2P", coupling::name(method), cells, rep};
   try {
     const auto r = settling_disk::run(c);
     row.error = settling_disk::compare(r).max_dy;
@@ -75,7 +71,8 @@ int main(int argc, char** argv) try {
       else if (study == "sphere")
         for (int cells : {6, 8, 10}) record(sphere_row(cells, one, rep));
       else if (study == "couplings")
-        for (auto m : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken})
+        for (auto m : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken,
+                       coupling::Method::QuasiNewton})
           record(settling_disk_row(study, 16, one, m, rep));
       else
         fail("accuracy_cost: the study is disk, sphere or couplings, not '{}'", study);

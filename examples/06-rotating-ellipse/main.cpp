@@ -4,6 +4,7 @@
 // (if) each of BDF1, BDF2 and BDF3 fails, then the angle histories for density ratios 1e-6 to
 // 100, and Aitken against constant relaxation (sub-iterations and wall time).
 //   usage: rotating_ellipse [bdf|density|relaxation|all] [cells per unit length = 12] [end time = 10] [2p|1p]
+//                           [coupling of the bdf and density studies = aitken]
 #include <cstdlib>
 #include <string>
 
@@ -83,6 +84,7 @@ int main(int argc, char** argv) try {
   const int cells = argc > 2 ? std::atoi(argv[2]) : 12;
   const double end_time = argc > 3 ? std::atof(argv[3]) : 10;
   one_projection = argc > 4 && std::string(argv[4]) == "1p";
+  const auto method = argc > 5 ? coupling::parse_method(argv[5]) : coupling::Method::Aitken;
   const auto out = io::results_dir() / "rotating_ellipse";
   const std::string form = one_projection ? "1p" : "2p";
   io::CsvWriter summary(out / ("rotating_ellipse_summary_" + form + ".csv"),
@@ -93,21 +95,20 @@ int main(int argc, char** argv) try {
     summary.row({double(study_id), gamma, double(int(scheme)), double(int(method)), r.failed_at, r.final_angle,
                  r.mean_subiterations, r.wall_seconds});
     fmt::print("ρs/ρf {:g}, BDF{}, {}: {} final angle {:.4f}, {:.1f} sub-iterations, {:.0f} s\n", gamma, int(scheme),
-               method == coupling::Method::Aitken ? "Aitken" : method == coupling::Method::Constant ? "constant" : "explicit",
+               coupling::name(method),
                r.failed_at < 0 ? std::string("stable;") : fmt::format("fails at T = {:.3f} ({});", r.failed_at, r.failure),
                r.final_angle, r.mean_subiterations, r.wall_seconds);
   };
   int label = 0;
   if (study == "bdf" || study == "all")
     for (auto scheme : {rigid::Scheme::Bdf1, rigid::Scheme::Bdf2, rigid::Scheme::Bdf3})
-      report(0, 0.1, scheme, coupling::Method::Aitken, run(0.1, scheme, coupling::Method::Aitken, cells, end_time, &history, label++));
+      report(0, 0.1, scheme, method, run(0.1, scheme, method, cells, end_time, &history, label++));
   if (study == "density" || study == "all")
     for (double gamma : {1e-6, 0.1, 1.0, 10.0, 100.0})
-      report(1, gamma, rigid::Scheme::Bdf3, coupling::Method::Aitken,
-             run(gamma, rigid::Scheme::Bdf3, coupling::Method::Aitken, cells, end_time, &history, label++));
+      report(1, gamma, rigid::Scheme::Bdf3, method, run(gamma, rigid::Scheme::Bdf3, method, cells, end_time, &history, label++));
   if (study == "relaxation" || study == "all")
-    for (auto method : {coupling::Method::Aitken, coupling::Method::Constant, coupling::Method::Explicit})
-      report(2, 1.0, rigid::Scheme::Bdf3, method, run(1.0, rigid::Scheme::Bdf3, method, cells, end_time, &history, label++));
+    for (auto m : {coupling::Method::QuasiNewton, coupling::Method::Aitken, coupling::Method::Constant, coupling::Method::Explicit})
+      report(2, 1.0, rigid::Scheme::Bdf3, m, run(1.0, rigid::Scheme::Bdf3, m, cells, end_time, &history, label++));
   fmt::print("CSV in {}\n", out.string());
   return 0;
 } catch (const dfsi::Error& e) {

@@ -76,16 +76,6 @@ inline Run run(double density_ratio, coupling::Method method, bool one_projectio
                         : run_with<spm::TwoProjection<2>>(density_ratio, method, cells, end_time);
 }
 
-inline coupling::Method parse_method(const std::string& m) {
-  if (m == "explicit") return coupling::Method::Explicit;
-  if (m == "constant") return coupling::Method::Constant;
-  if (m == "aitken") return coupling::Method::Aitken;
-  fail("disk_in_channel: the coupling is explicit, constant or aitken, not '{}'", m);
-}
-inline const char* method_name(coupling::Method m) {
-  return m == coupling::Method::Explicit ? "explicit" : m == coupling::Method::Constant ? "constant" : "aitken";
-}
-
 // Bisection on log ρs/ρf between a ratio that runs and one that fails, to a factor of 1.1.
 struct Threshold {
   double stable = 0, unstable = 0;  // 0: not bracketed on that side
@@ -100,7 +90,7 @@ inline Threshold bisect(coupling::Method method, bool one_projection, int cells,
     runs.row({double(int(method)), one_projection ? 1.0 : 2.0, gamma, r.stable ? 1.0 : 0.0, r.failed_at,
               r.mean_subiterations, r.wall_seconds});
     fmt::print("  {} {} ρs/ρf = {:.4g}: {} ({:.1f} sub-iterations, {:.0f} s)\n", one_projection ? "1P" : "2P",
-               method_name(method), gamma, r.stable ? "runs" : fmt::format("fails at T = {:.3f}", r.failed_at),
+               coupling::name(method), gamma, r.stable ? "runs" : fmt::format("fails at T = {:.3f}", r.failed_at),
                r.mean_subiterations, r.wall_seconds);
     return r.stable;
   };

@@ -252,7 +252,7 @@ Scene read(const std::filesystem::path& file) {
     sc.reynolds = s.number("reynolds", 0.0, 0);
     if (sc.interface_thickness == 0 && sc.reynolds == 0 && (root.get("particle") || root.get("particles")))
       s.error(nullptr, "interface_thickness", "give it, or the particle Reynolds number 'reynolds' for the correlation (3-29)");
-    sc.coupling = s.text("coupling", std::string("aitken"), {"explicit", "constant", "aitken"});
+    sc.coupling = s.text("coupling", std::string("aitken"), {"explicit", "constant", "aitken", "quasi-newton"});
     sc.integrator = s.text("integrator", std::string("bdf3"), {"bdf1", "bdf2", "bdf3", "symplectic_euler"});
     sc.relaxation = s.number("relaxation", 0.5, -2, 2);
     sc.epsilon = s.number("epsilon", 0.01, 1e-300);

@@ -79,8 +79,7 @@ int run_scene(const Scene& s) {
       s.interface_thickness > 0 ? s.interface_thickness : factor * spm::interface_thickness(h, s.reynolds > 0 ? s.reynolds : 1.0, s.cfl);
   Form coupling(g, parameters);
   coupling::Options options;
-  options.method = s.coupling == "explicit" ? coupling::Method::Explicit
-                   : s.coupling == "constant" ? coupling::Method::Constant : coupling::Method::Aitken;
+  options.method = coupling::parse_method(s.coupling);
   options.relaxation = s.relaxation;
   options.epsilon = s.epsilon;
   options.velocity_scale = s.velocity_scale;

@@ -4,14 +4,35 @@
 // the changes of fluid velocity, pressure, particle velocity and angular velocity between
 // sub-iterations are all below ε Δt² (4-27).
 #include <cmath>
+#include <string>
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 
 #include "dfsi/core/error.hpp"
 
 namespace dfsi::coupling {
 
-enum class Method { Explicit, Constant, Aitken };
+// QuasiNewton: interface quasi-Newton with an inverse Jacobian from least squares (IQN-ILS,
+// Degroote et al. 2009) on the particles' velocities, from the secants of the step's
+// sub-iterations; one relaxed first pass as with Aitken.
+enum class Method { Explicit, Constant, Aitken, QuasiNewton };
+
+// The names scenes and command lines use: explicit, constant, aitken, quasi-newton.
+inline const char* name(Method m) {
+  switch (m) {
+    case Method::Explicit: return "explicit";
+    case Method::Constant: return "constant";
+    case Method::Aitken: return "aitken";
+    case Method::QuasiNewton: return "quasi-newton";
+  }
+  return "?";
+}
+inline Method parse_method(const std::string& text) {
+  for (Method m : {Method::Explicit, Method::Constant, Method::Aitken, Method::QuasiNewton})
+    if (text == name(m)) return m;
+  fail("coupling: the method is explicit, constant, aitken or quasi-newton, not '{}'", text);
+}
 
 struct Options {
   Method method = Method::Aitken;
@@ -46,11 +67,13 @@ class Relaxation {
   void reset() {
     first_ = true;
     omega_ = options_.relaxation;
+    columns_ = 0;
   }
 
   Eigen::VectorXd relax(const Eigen::VectorXd& previous, const Eigen::VectorXd& unrelaxed) {
     const Eigen::VectorXd r = unrelaxed - previous;
     if (options_.method == Method::Explicit) return unrelaxed;
+    if (options_.method == Method::QuasiNewton) return quasi_newton(r, unrelaxed);
     if (options_.method == Method::Aitken && !first_) {
       const Eigen::VectorXd dr = r - residual_;
       const double dr2 = dr.squaredNorm();
@@ -64,10 +87,38 @@ class Relaxation {
   double factor() const { return omega_; }
 
  private:
+  // x_{k+1} = x̃_k + W c with V c ≈ −r_k in least squares, V and W the differences of the
+  // residuals and of the unrelaxed iterates; at most as many secants as unknowns, the newest.
+  Eigen::VectorXd quasi_newton(const Eigen::VectorXd& r, const Eigen::VectorXd& unrelaxed) {
+    if (first_) {
+      first_ = false;
+      residual_ = r;
+      unrelaxed_ = unrelaxed;
+      return unrelaxed - (1 - omega_) * r;  // = previous + ω r
+    }
+    const Eigen::Index n = r.size(), m = std::min<Eigen::Index>(columns_ + 1, n);
+    Eigen::MatrixXd V(n, m), W(n, m);
+    V.col(0) = r - residual_;
+    W.col(0) = unrelaxed - unrelaxed_;
+    for (Eigen::Index j = 1; j < m; ++j) {
+      V.col(j) = V_.col(j - 1);
+      W.col(j) = W_.col(j - 1);
+    }
+    V_ = V;
+    W_ = W;
+    columns_ = m;
+    residual_ = r;
+    unrelaxed_ = unrelaxed;
+    const Eigen::VectorXd c = V.colPivHouseholderQr().solve(-r);
+    return unrelaxed + W * c;
+  }
+
   Options options_;
   bool first_ = true;
   double omega_ = 0.5;
-  Eigen::VectorXd residual_;
+  Eigen::VectorXd residual_, unrelaxed_;
+  Eigen::MatrixXd V_, W_;
+  Eigen::Index columns_ = 0;
 };
 
 }  // namespace dfsi::coupling
