@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "dfsi/dfsi.hpp"
+#include "dfsi/solver.hpp"
 #include "dfsi/diagnostics/trajectory.hpp"
 #include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
@@ -56,30 +57,28 @@ particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Sch
   return particle;
 }
 
-template <int dim, class Form>
+template <int dim, class Policies>
 int run_scene(const Scene& s) {
   std::array<int, dim> cells;
   for (int d = 0; d < dim; ++d) cells[d] = s.cells[d];
   grid::Grid<dim> g(cells, vec<dim>(s.lower), vec<dim>(s.upper));
-  flow::FractionalStep<dim> flow(g, boundary_conditions<dim>(s), s.viscosity);
-  flow.set_initial([](const Vec<dim>&) { return Vec<dim>::Zero(); });
-
-  const rigid::Scheme scheme = s.integrator == "bdf1" ? rigid::Scheme::Bdf1
-                               : s.integrator == "bdf2" ? rigid::Scheme::Bdf2
-                               : s.integrator == "bdf3" ? rigid::Scheme::Bdf3 : rigid::Scheme::SymplecticEuler;
-  std::vector<particles::Particle<dim>> ps;
-  for (std::size_t i = 0; i < s.particles.size(); ++i) ps.push_back(make_particle<dim>(int(i), s.particles[i], scheme));
-
   const double h = g.min_spacing();
   spm::Parameters<dim> parameters;
   parameters.fluid_density = s.fluid_density;
   parameters.gravity = vec<dim>(s.gravity);
+  using Form = typename Policies::template interface<dim>;
   const double factor = std::is_same<Form, spm::OneProjection<dim>>::value ? spm::one_projection_thickness_factor : 1.0;
   parameters.interface_thickness =
       s.interface_thickness > 0 ? s.interface_thickness : factor * spm::interface_thickness(h, s.reynolds > 0 ? s.reynolds : 1.0, s.cfl);
-  Form coupling(g, parameters);
-  coupling::Options options;
-  options.method = coupling::parse_method(s.coupling);
+  Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity, parameters);
+
+  const rigid::Scheme scheme = s.integrator == "bdf1" ? rigid::Scheme::Bdf1
+                               : s.integrator == "bdf2" ? rigid::Scheme::Bdf2
+                               : s.integrator == "bdf3" ? rigid::Scheme::Bdf3 : rigid::Scheme::SymplecticEuler;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) solver.add(make_particle<dim>(int(i), s.particles[i], scheme));
+
+  coupling::Options& options = solver.options();
+  options.method = coupling::parse_method(s.coupling);  // the scene's choice, at run time
   options.relaxation = s.relaxation;
   options.epsilon = s.epsilon;
   options.velocity_scale = s.velocity_scale;
@@ -87,6 +86,8 @@ int run_scene(const Scene& s) {
   options.density_scale = s.fluid_density;
   options.max_subiterations = s.max_subiterations;
   options.converge_fluid = s.converge_fluid;
+  const auto& flow = solver.flow();
+  const auto& ps = solver.particles();
 
   diagnostics::TrajectoryWriter<dim> trajectory(s.output / "trajectory.csv");
   io::VtiWriter<dim> vti(g);
@@ -104,25 +105,28 @@ int run_scene(const Scene& s) {
   Progress progress(s.end_time, 2.0);
   long subiterations = 0;
   while (flow.time() < s.end_time - 1e-12) {
-    double speed = std::max(flow.speed_over_spacing() * h, s.velocity_scale);  // the scale bounds Δt from rest
-    for (const auto& p : ps) speed = std::max(speed, double(p.state().velocity.norm()));
-    const double dt = std::min({s.cfl * h / speed, s.dt_max, s.end_time - flow.time()});
-    subiterations += coupling.step(flow, ps, dt, options);
-    if (!std::isfinite(flow.speed_over_spacing()))
-      fail("{}: the flow became NaN at step {} (t = {:.6g}); the last frame is kept", s.file.string(), flow.steps(), flow.time());
+    const double dt = std::min({solver.time_step(s.cfl, s.velocity_scale), s.dt_max, s.end_time - flow.time()});
+    solver.step(dt);
     trajectory.write(flow.time(), ps);
     write_frame();
-    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(solver.mean_subiterations()));
   }
   progress.update(flow.steps(), flow.time(), 0, 0, 0, true);
   fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), flow.time(),
-             flow.steps(), double(subiterations) / double(std::max(1L, flow.steps())), s.output.string());
+             flow.steps(), solver.mean_subiterations(), s.output.string());
   return 0;
 }
 
+// The bundles a scene can name: its interface form; the coupling it names is set at run time.
+struct OneProjectionPolicies : DefaultPolicies {};
+struct TwoProjectionPolicies : DefaultPolicies {
+  template <int d>
+  using interface = spm::TwoProjection<d>;
+};
+
 template <int dim>
 int run_dim(const Scene& s) {
-  return s.interface == "spm-1p" ? run_scene<dim, spm::OneProjection<dim>>(s) : run_scene<dim, spm::TwoProjection<dim>>(s);
+  return s.interface == "spm-1p" ? run_scene<dim, OneProjectionPolicies>(s) : run_scene<dim, TwoProjectionPolicies>(s);
 }
 
 }  // namespace

@@ -1,0 +1,132 @@
+#pragma once
+// A solver is a composition of components named once, in a policy bundle (DESIGN): the
+// interface method, the coupling, and the flow's linear-solver backend. A user overrides it
+// alias by alias:
+//
+//   struct Mine : dfsi::DefaultPolicies {
+//     template <int d> using interface = dfsi::spm::TwoProjection<d>;
+//     using coupling = dfsi::coupling::QuasiNewton;
+//   };
+//   dfsi::Solver<2, Mine> solver(grid, boundaries, viscosity, spm_parameters);
+//   solver.add(particle);
+//   while (solver.time() < end) solver.step(solver.time_step(0.5));
+//
+// Runtime choices (a scene naming its method) are made once, at the edge, by instantiating
+// the Solver a scene names (src/scene). Collision laws join the bundle when they exist.
+#include <algorithm>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "dfsi/coupling/relaxation.hpp"
+#include "dfsi/flow/fractional_step.hpp"
+#include "dfsi/linalg/fft.hpp"
+#include "dfsi/particles/particle.hpp"
+#include "dfsi/spm/one_projection.hpp"
+
+namespace dfsi {
+
+namespace coupling {
+// The coupling policies: each names the Method its sub-iterations use by default.
+struct Explicit {
+  static constexpr Method method = Method::Explicit;
+};
+struct ConstantRelaxation {
+  static constexpr Method method = Method::Constant;
+};
+struct Aitken {
+  static constexpr Method method = Method::Aitken;
+};
+struct QuasiNewton {
+  static constexpr Method method = Method::QuasiNewton;
+};
+}  // namespace coupling
+
+// SPM with one projection, Aitken sub-iterations, the FFT backend (uniform grids).
+struct DefaultPolicies {
+  template <int d>
+  using interface = spm::OneProjection<d>;
+  using coupling = dfsi::coupling::Aitken;
+  using backend = linalg::Fft;
+};
+
+namespace detail {
+template <class Interface, class Flow, class Particles, class = void>
+struct steps_particles : std::false_type {};
+template <class Interface, class Flow, class Particles>
+struct steps_particles<Interface, Flow, Particles,
+                       std::void_t<decltype(std::declval<Interface&>().step(std::declval<Flow&>(), std::declval<Particles&>(),
+                                                                            0.0, std::declval<const coupling::Options&>()))>>
+    : std::true_type {};
+}  // namespace detail
+
+template <int dim, class Policies = DefaultPolicies>
+class Solver {
+  static_assert(dim == 2 || dim == 3, "dfsi::Solver: dim is 2 or 3");
+
+ public:
+  using Flow = flow::FractionalStep<dim, typename Policies::backend>;
+  using Interface = typename Policies::template interface<dim>;
+  using Particle = particles::Particle<dim>;
+  static_assert(detail::steps_particles<Interface, Flow, std::vector<Particle>>::value,
+                "dfsi::Solver: Policies::interface<dim> must have step(flow, particles, dt, coupling::Options), as "
+                "spm::OneProjection and spm::TwoProjection do");
+  static_assert(std::is_same<std::remove_cv_t<decltype(Policies::coupling::method)>, coupling::Method>::value,
+                "dfsi::Solver: Policies::coupling must name a coupling::Method, as coupling::Aitken does");
+
+  template <class Parameters>
+  Solver(const grid::Grid<dim>& g, const grid::BoundaryConditions<dim>& boundaries, double viscosity,
+         const Parameters& interface_parameters)
+      : flow_(g, boundaries, viscosity), interface_(g, interface_parameters) {
+    options_.method = Policies::coupling::method;
+    flow_.set_initial([](const Vec<dim>&) { return Vec<dim>::Zero(); });
+  }
+
+  // Particles may be added and removed between steps; their ids must stay unique.
+  Particle& add(Particle p) {
+    for (const Particle& q : particles_)
+      if (q.id() == p.id()) fail("solver: a particle with id {} is already there", p.id());
+    particles_.push_back(std::move(p));
+    return particles_.back();
+  }
+  void remove(int id) {
+    const auto it = std::find_if(particles_.begin(), particles_.end(), [id](const Particle& p) { return p.id() == id; });
+    if (it == particles_.end()) fail("solver: no particle with id {} to remove", id);
+    particles_.erase(it);
+  }
+
+  // One time step of flow and particles under the bundle's coupling; returns the sub-iterations.
+  int step(double dt) {
+    const int k = interface_.step(flow_, particles_, dt, options_);
+    if (!std::isfinite(flow_.speed_over_spacing()))
+      fail("solver: the flow became NaN at step {} (t = {:.6g})", flow_.steps(), flow_.time());
+    subiterations_ += k;
+    return k;
+  }
+  // Δt for a CFL number from the fastest of the fluid and the particles, and at least the
+  // speed `scale` (which bounds Δt when everything starts at rest).
+  double time_step(double cfl, double scale = 1) const {
+    const double h = flow_.grid().min_spacing();
+    double speed = std::max(flow_.speed_over_spacing() * h, scale);
+    for (const Particle& p : particles_) speed = std::max(speed, double(p.state().velocity.norm()));
+    return cfl * h / speed;
+  }
+
+  double time() const { return flow_.time(); }
+  double mean_subiterations() const { return flow_.steps() ? double(subiterations_) / double(flow_.steps()) : 0; }
+  Flow& flow() { return flow_; }
+  const Flow& flow() const { return flow_; }
+  Interface& interface() { return interface_; }
+  std::vector<Particle>& particles() { return particles_; }
+  const std::vector<Particle>& particles() const { return particles_; }
+  coupling::Options& options() { return options_; }
+
+ private:
+  Flow flow_;
+  Interface interface_;
+  std::vector<Particle> particles_;
+  coupling::Options options_;
+  long subiterations_ = 0;
+};
+
+}  // namespace dfsi

@@ -1,0 +1,62 @@
+// dfsi::Solver: the policy bundle chooses the interface and the coupling; particles come and go
+// between steps.
+#include <catch2/catch.hpp>
+
+#include "dfsi/solver.hpp"
+#include "dfsi/spm/two_projection.hpp"
+
+using namespace dfsi;
+
+namespace {
+struct TwoProjectionQuasiNewton : DefaultPolicies {
+  template <int d>
+  using interface = spm::TwoProjection<d>;
+  using coupling = dfsi::coupling::QuasiNewton;
+};
+
+template <class Policies>
+Solver<2, Policies> box() {
+  grid::Grid<2> g({32, 64}, Vec<2>(0, 0), Vec<2>(1, 2));
+  spm::Parameters<2> p;
+  p.interface_thickness = g.spacing(0);
+  p.gravity = Vec<2>(0, -1);
+  Solver<2, Policies> solver(g, grid::BoundaryConditions<2>{}, 0.05, p);
+  solver.options().converge_fluid = false;
+  return solver;
+}
+
+particles::Particle<2> disk(int id, double x, double y) {
+  rigid::State<2> s;
+  s.position = Vec<2>(x, y);
+  return particles::Particle<2>(id, geometry::Sphere<2>{0.1}, 2.0, s);
+}
+}  // namespace
+
+TEST_CASE("Solver: the bundle names the interface and the coupling", "[solver]") {
+  auto defaults = box<DefaultPolicies>();
+  CHECK(std::is_same<decltype(defaults)::Interface, spm::OneProjection<2>>::value);
+  CHECK(defaults.options().method == coupling::Method::Aitken);
+  auto mine = box<TwoProjectionQuasiNewton>();
+  CHECK(std::is_same<decltype(mine)::Interface, spm::TwoProjection<2>>::value);
+  CHECK(mine.options().method == coupling::Method::QuasiNewton);
+}
+
+TEST_CASE("Solver: particles are added and removed while it runs", "[solver]") {
+  auto solver = box<TwoProjectionQuasiNewton>();
+  solver.add(disk(7, 0.5, 1.5));
+  for (int n = 0; n < 5; ++n) solver.step(solver.time_step(0.5));
+  CHECK(solver.particles()[0].state().velocity[1] < 0);  // heavier than the fluid: it sinks
+  solver.add(disk(9, 0.5, 0.6));
+  CHECK_THROWS_WITH(solver.add(disk(9, 0.2, 0.3)), Catch::Contains("id 9"));
+  for (int n = 0; n < 5; ++n) solver.step(solver.time_step(0.5));
+  CHECK(solver.particles().size() == 2);
+  CHECK(solver.particles()[1].state().velocity[1] < 0);  // the newcomer moves too
+  solver.remove(7);
+  REQUIRE(solver.particles().size() == 1);
+  CHECK(solver.particles()[0].id() == 9);
+  CHECK_THROWS_WITH(solver.remove(7), Catch::Contains("no particle with id 7"));
+  const double before = solver.particles()[0].state().position[1];
+  for (int n = 0; n < 5; ++n) solver.step(solver.time_step(0.5));
+  CHECK(solver.particles()[0].state().position[1] < before);
+  CHECK(solver.mean_subiterations() >= 2);
+}
