@@ -1,7 +1,7 @@
 // Accuracy against cost for SPM with one and two projections, side by side in one run:
 //   disk       the settling disk (examples/05) at 12, 16 and 24 cells per diameter, Aitken:
 //              largest |y − y_Bergmann| against wall time;
-//   sphere     the fixed sphere at Re 50 (examples/07) at 6, 8 and 10 cells per diameter:
+//   sphere     the fixed sphere at Re 50 (examples/07) at 5, 6 and 8 cells per diameter:
 //              |C_D / C_D(Johnson & Patel) − 1| against wall time;
 //   couplings  the settling disk at 16 cells per diameter with explicit, constant, Aitken and
 //              quasi-Newton coupling: mean sub-iterations, wall time and error.
@@ -69,7 +69,7 @@ int main(int argc, char** argv) try {
       if (study == "disk")
         for (int cells : {12, 16, 24}) record(settling_disk_row(study, cells, one, coupling::Method::Aitken, rep));
       else if (study == "sphere")
-        for (int cells : {6, 8, 10}) record(sphere_row(cells, one, rep));
+        for (int cells : {5, 6, 8}) record(sphere_row(cells, one, rep));
       else if (study == "couplings")
         for (auto m : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken,
                        coupling::Method::QuasiNewton})

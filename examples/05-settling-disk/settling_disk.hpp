@@ -22,6 +22,7 @@ struct Case {
   double stop_height = 0.3;  // no collision model yet: stop before the disk touches the bottom
   double end_time = 0.5;
   bool one_projection = false;
+  double penalty = 1;  // η of spm::Parameters (one projection)
 };
 
 struct Sample {
@@ -52,6 +53,7 @@ Result run_with(const Case& c, const std::function<void(const flow::FractionalSt
   // correlation was fitted below 100, so this is its extrapolation)
   parameters.interface_thickness = (c.one_projection ? spm::one_projection_thickness_factor : 1.0) *
                                    spm::interface_thickness(h / diameter, 300.0, c.cfl) * diameter;
+  parameters.penalty = c.penalty;
   Form coupling(g, parameters);
 
   coupling::Options options;

@@ -2,7 +2,7 @@
 // free stream on every boundary but the convective outflow): drag against (3-28) and Johnson &
 // Patel (1999). The same template as the cylinder, instantiated in 3D.
 //   usage: sphere [Re = 50] [cells per diameter = 8] [CFL = 0.4] [2p|1p] [end time = 30]
-//          sphere study [end time = 30]     Re 10, 50, 100 × D/dx 6, 8, 10 × SPM 2P, 1P, as CSV
+//          sphere study [end time = 30]     Re 10, 50, 100 × D/dx 5, 6, 8 × SPM 2P, 1P, as CSV
 #include <cstdlib>
 #include <string>
 
@@ -32,7 +32,7 @@ int main(int argc, char** argv) try {
                       {"reynolds", "cells_per_diameter", "projections", "cd", "cd_correlation", "cd_johnson_patel",
                        "xi_over_dx", "wall_seconds"});
     for (double re : {10.0, 50.0, 100.0})
-      for (int cells : {6, 8, 10})
+      for (int cells : {5, 6, 8})
         for (bool one : {false, true}) {
           const auto r = drag(re, cells, 0.4, one, end_time);
           csv.row({re, double(cells), one ? 1.0 : 2.0, r.cd, bluff_body::sphere_cd_correlation(re), bluff_body::johnson_patel_cd(re),

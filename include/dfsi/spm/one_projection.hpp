@@ -31,13 +31,13 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
 
   template <class Flow>
   Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
-    // (5-4): χ = φ^k / Δt on the diagonal, χ u_p^k on the right-hand side
+    // (5-4): χ = η φ^k / Δt on the diagonal, χ u_p^k on the right-hand side
     {
       ScopedTimer timer(times_.forcing);
       for (std::size_t n = 0; n < particles.size(); ++n) {
         std::size_t m = 0;
         for_each_cell(profiles_[n].box, [&](int i, int j, int k) {
-          const Real chi = profiles_[n].phi[m++] / dt;
+          const Real chi = parameters_.penalty * profiles_[n].phi[m++] / dt;
           if (chi == 0) return;
           const Vec<dim, Real> up = particles[n].trial_velocity_at(grid_.cell_centre(i, j, k));
           coefficient_(i, j, k) += chi;
@@ -71,7 +71,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     return body_change;
   }
 
-  // The reaction of the forcing (5-2): F = ρ ∫ φ_i (u* − u_p^k) / Δt dV − ∫ φ_i ρ g dV, with
+  // The reaction of the forcing (5-2): F = ρ ∫ η φ_i (u* − u_p^k) / Δt dV − ∫ φ_i ρ g dV, with
   // u* the penalised provisional velocity; T likewise about X_i.
   template <class Flow>
   Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof,
@@ -79,7 +79,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     return this->integrate_loads(p, prof, [&](int i, int j, int k, const Vec<dim, Real>& x) {
       Vec<dim, Real> f;
       for (int c = 0; c < dim; ++c) f[c] = flow.provisional_velocity(c)(i, j, k);
-      return Vec<dim, Real>((f - p.trial_velocity_at(x)) / dt);
+      return Vec<dim, Real>(parameters_.penalty * (f - p.trial_velocity_at(x)) / dt);
     });
   }
 

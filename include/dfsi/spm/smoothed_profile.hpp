@@ -18,6 +18,10 @@ struct Parameters {
   Real interface_thickness = 0;  // ξ of (3-15)/(3-27), in length units
   Real fluid_density = 1;
   Vec<dim, Real> gravity = Vec<dim, Real>::Zero();
+  // One projection only: the forcing's strength η in η φ (u_p − u*) / Δt. The thesis's (5-3)
+  // has η = 1, which moves the fluid inside a particle only φ/(α + φ) of the way to u_p in a
+  // step (40% with BDF2); a larger η enforces the rigid motion more tightly.
+  Real penalty = 1;
 };
 
 // Wall time spent on the particle terms, by phase: the indicators on the particles' boxes, the
