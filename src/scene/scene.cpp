@@ -222,6 +222,7 @@ Scene read(const std::filesystem::path& file) {
     sc.viscosity = s.number("viscosity", {}, 1e-300);
     sc.fluid_density = s.number("density", 1.0, 1e-300);
     sc.gravity = s.vector("gravity", dim, std::array<double, 3>{});
+    sc.initial_velocity = s.vector("initial_velocity", dim, std::array<double, 3>{});
     s.finish();
   }
   {

@@ -33,6 +33,7 @@ struct Scene {
   std::array<double, 3> lower{}, upper{};
   double viscosity = 0, fluid_density = 1;
   std::array<double, 3> gravity{};
+  std::array<double, 3> initial_velocity{};  // of the fluid, uniform
   std::array<Face, 6> faces;  // x_low, x_high, y_low, y_high, z_low, z_high
   std::string interface = "spm-2p";
   double interface_thickness = 0, reynolds = 0;  // ξ = 0: (3-29) from Δx, Re and CFL

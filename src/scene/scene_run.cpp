@@ -71,6 +71,8 @@ int run_scene(const Scene& s) {
   parameters.interface_thickness =
       s.interface_thickness > 0 ? s.interface_thickness : factor * spm::interface_thickness(h, s.reynolds > 0 ? s.reynolds : 1.0, s.cfl);
   Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity, parameters);
+  const Vec<dim> u0 = vec<dim>(s.initial_velocity);
+  solver.flow().set_initial([u0](const Vec<dim>&) { return u0; });
 
   const rigid::Scheme scheme = s.integrator == "bdf1" ? rigid::Scheme::Bdf1
                                : s.integrator == "bdf2" ? rigid::Scheme::Bdf2

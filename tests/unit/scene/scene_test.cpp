@@ -177,3 +177,14 @@ motion = "free"
 )");
   CHECK_THROWS_WITH(dfsi::scene::read(moving), Catch::Contains("motion"));
 }
+
+TEST_CASE("Every scene file shipped with the examples reads", "[scene]") {
+  int scenes = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(DFSI_SOURCE_DIR) / "examples"))
+    if (entry.path().extension() == ".toml") {
+      INFO(entry.path().string());
+      CHECK_NOTHROW(dfsi::scene::read(entry.path()));
+      ++scenes;
+    }
+  CHECK(scenes >= 6);
+}

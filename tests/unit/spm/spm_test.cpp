@@ -180,3 +180,27 @@ TEST_CASE("A free body whose rotation is held does not turn until its release", 
   for (int n = 0; n < 5; ++n) coupling.step(flow, ps, 0.02, options);
   CHECK(std::abs(ps[0].state().angular_velocity[0]) > 1e-3);  // released, it turns
 }
+
+TEST_CASE("A fixed Gaussian bump blocks the channel where it stands and the stream speeds up over it", "[spm]") {
+  grid::Grid<2> g({96, 48}, Vec<2>(-4, 0), Vec<2>(8, 4));
+  grid::BoundaryConditions<2> bc;
+  const auto stream = grid::BoundaryCondition<2>::dirichlet([](const Vec<2>&, double) { return Vec<2>(1, 0); });
+  bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<2>::convective_outflow()).set(1, 1, grid::BoundaryCondition<2>::slip());
+  flow::FractionalStep<2> flow(g, bc, 0.02);
+  flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
+  rigid::State<2> s;
+  s.position = Vec<2>(0, -0.5);  // the wings lie below the wall
+  std::vector<particles::Particle<2>> ps;
+  ps.emplace_back(0, geometry::GaussianBump<2>{2.5, 1.0, 3.5, 1.0}, 1.0, s, particles::Motion::Fixed);
+  spm::Parameters<2> prm;
+  prm.interface_thickness = 0.5 * g.spacing(0);
+  spm::TwoProjection<2> coupling(g, prm);
+  for (int n = 0; n < 40; ++n) coupling.step(flow, ps, 0.02);
+  auto u_at = [&](double x, double y) {
+    const int i = int((x + 4) / g.spacing(0)), j = int(y / g.spacing(1));
+    return flow.velocity(0)(i, j, 0);
+  };
+  CHECK(std::abs(u_at(0.0, 0.6)) < 0.05);  // inside the bump (its crest is at y = 2)
+  CHECK(u_at(0.0, 3.0) > 1.5);             // the gap above is 2 of the 4: the stream about doubles
+  CHECK(u_at(-3.5, 2.0) == Approx(1).margin(0.3));  // upstream, near the inflow
+}
