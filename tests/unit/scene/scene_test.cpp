@@ -146,14 +146,15 @@ position = [0.5, 0.75]
 }
 
 TEST_CASE("A Gaussian bump is a fixed body whose origin may lie below the wall", "[scene]") {
-  const auto file = write("bump.toml", std::string(base_scene) + R"(
+  const std::string bump = R"(
 [[particle]]
 shape = "gaussian_bump"
 height = 0.4
 width = 20.0
 half_length = 0.5
 position = [0.5, -0.1]
-
+)";
+  const auto file = write("bump.toml", std::string(base_scene) + bump + R"(
 [[particle]]
 shape = "disk"
 radius = 0.1
@@ -166,15 +167,7 @@ position = [0.3, 1.0]
   CHECK(s.particles[0].bump[1] == 20.0);
   CHECK(s.particles[0].bump[3] == 1.0);  // depth by default
   CHECK(dfsi::scene::run(s) == 0);
-  const auto moving = write("bump_moving.toml", std::string(base_scene) + R"(
-[[particle]]
-shape = "gaussian_bump"
-height = 0.4
-width = 20.0
-half_length = 0.5
-position = [0.5, -0.1]
-motion = "free"
-)");
+  const auto moving = write("bump_moving.toml", std::string(base_scene) + bump + "motion = \"free\"\n");
   CHECK_THROWS_WITH(dfsi::scene::read(moving), Catch::Contains("motion"));
 }
 
