@@ -42,11 +42,12 @@ struct Options {
   // (4-27) is written for nondimensional variables: Δt̂ = Δt U / L, velocity changes in units
   // of U, pressure changes in units of ρ U². Give the scales of a dimensional problem here.
   double velocity_scale = 1, length_scale = 1, density_scale = 1;
-  // false: converge on the particles' velocities alone (the fluid iterate is then whatever
-  // those sub-iterations produced). With two projections the fluid converges like an
-  // alternating projection, slowly (measured: a factor 0.93 per sub-iteration on the settling
-  // disk), while the particles converge in a few.
-  bool converge_fluid = true;
+  // true: (4-27) for the fluid's velocity and pressure too. The default converges on the
+  // particles' velocities alone (the fluid iterate is then whatever those sub-iterations
+  // produced): with two projections the fluid converges like an alternating projection,
+  // slowly (measured: a factor 0.93 per sub-iteration on the settling disk, more than 100
+  // sub-iterations in a first step), while the particles converge in a few.
+  bool converge_fluid = false;
 
   double nondimensional_step(double dt) const { return dt * velocity_scale / length_scale; }
   double velocity_tolerance(double dt) const {
