@@ -49,8 +49,7 @@ Result run_with(const Case& c) {
   std::vector<particles::Particle<dim>> body;
   body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, rigid::State<dim>{}, particles::Motion::Fixed);
   spm::Parameters<dim> parameters;
-  const double factor = c.one_projection ? spm::one_projection_thickness_factor : 1.0;
-  parameters.interface_thickness = c.xi_over_dx > 0 ? c.xi_over_dx * h : factor * spm::interface_thickness(h, c.reynolds, c.cfl);
+  parameters.interface_thickness = c.xi_over_dx > 0 ? c.xi_over_dx * h : Form::thickness_factor * spm::interface_thickness(h, c.reynolds, c.cfl);
   Form coupling(g, parameters);
 
   const double dt = c.cfl * h;  // U = 1

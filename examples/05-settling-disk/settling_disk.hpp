@@ -51,7 +51,7 @@ Result run_with(const Case& c, const std::function<void(const flow::FractionalSt
   parameters.gravity = Vec<2>(0, -gravity);
   // (3-29) in units of the diameter, at the particle Reynolds number of the fall (~300; the
   // correlation was fitted below 100, so this is its extrapolation)
-  parameters.interface_thickness = (c.one_projection ? spm::one_projection_thickness_factor : 1.0) *
+  parameters.interface_thickness = Form::thickness_factor *
                                    spm::interface_thickness(h / diameter, 300.0, c.cfl) * diameter;
   parameters.penalty = c.penalty;
   Form coupling(g, parameters);

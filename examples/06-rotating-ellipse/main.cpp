@@ -38,8 +38,7 @@ Run run_with(double density_ratio, rigid::Scheme scheme, coupling::Method method
   std::vector<particles::Particle<2>> ellipse;
   ellipse.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(1.25, 0.35)}, density_ratio, s, particles::Motion::Rotating, scheme);
   spm::Parameters<2> parameters;
-  const double factor = std::is_same<Form, spm::OneProjection<2>>::value ? spm::one_projection_thickness_factor : 1.0;
-  parameters.interface_thickness = factor * spm::interface_thickness(h, 100.0, cfl);
+  parameters.interface_thickness = Form::thickness_factor * spm::interface_thickness(h, 100.0, cfl);
   Form coupling(g, parameters);
   coupling::Options options;
   options.method = method;

@@ -27,8 +27,7 @@ std::vector<std::array<double, 2>> run(int ppd, double cfl, int cycles, double x
   centre.position = Vec<2>(10, 10);
   body.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, particles::inline_oscillation(centre, 0, U, f));
   spm::Parameters<2> parameters;
-  const double factor = std::is_same<Form, spm::OneProjection<2>>::value ? spm::one_projection_thickness_factor : 1.0;
-  parameters.interface_thickness = xi_over_dx > 0 ? xi_over_dx * h : factor * spm::interface_thickness(h, 100.0, cfl);
+  parameters.interface_thickness = xi_over_dx > 0 ? xi_over_dx * h : Form::thickness_factor * spm::interface_thickness(h, 100.0, cfl);
   Form coupling(g, parameters);
   const double dt = cfl * h / U;
   const long steps = long((cycles + 0.25) * period / dt + 0.5);  // ends with a full cycle in Dütsch's phase

@@ -30,8 +30,6 @@ Run run_with(double density_ratio, coupling::Method method, int cells, double en
   grid::BoundaryConditions<2> bc;
   bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<2>::convective_outflow()).set_axis(1, stream);
   flow::FractionalStep<2> flow(g, bc, 1.0 / reynolds);
-  const double factor = std::is_same<Form, spm::OneProjection<2>>::value ? spm::one_projection_thickness_factor : 1.0;
-  const double xi = factor * spm::interface_thickness(h, reynolds, cfl);
   flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });  // the stream everywhere, the disk at rest
 
   rigid::State<2> s;
@@ -39,7 +37,7 @@ Run run_with(double density_ratio, coupling::Method method, int cells, double en
   std::vector<particles::Particle<2>> disk;
   disk.emplace_back(0, geometry::Sphere<2>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
   spm::Parameters<2> parameters;
-  parameters.interface_thickness = xi;
+  parameters.interface_thickness = Form::thickness_factor * spm::interface_thickness(h, reynolds, cfl);
   Form coupling(g, parameters);
   coupling::Options options;
   options.method = method;

@@ -38,8 +38,7 @@ std::vector<Sample> fall(int cells, coupling::Method method, double width, doubl
   sphere.emplace_back(0, geometry::Sphere<3>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
   spm::Parameters<3> parameters;
   parameters.gravity = Vec<3>(0, 0, -gravity);
-  const double factor = std::is_same<Form, spm::OneProjection<3>>::value ? spm::one_projection_thickness_factor : 1.0;
-  parameters.interface_thickness = factor * spm::interface_thickness(h, reynolds, cfl);
+  parameters.interface_thickness = Form::thickness_factor * spm::interface_thickness(h, reynolds, cfl);
   Form coupling(g, parameters);
   coupling::Options options;
   options.method = method;

@@ -67,9 +67,8 @@ int run_scene(const Scene& s) {
   parameters.fluid_density = s.fluid_density;
   parameters.gravity = vec<dim>(s.gravity);
   using Form = typename Policies::template interface<dim>;
-  const double factor = std::is_same<Form, spm::OneProjection<dim>>::value ? spm::one_projection_thickness_factor : 1.0;
   parameters.interface_thickness =
-      s.interface_thickness > 0 ? s.interface_thickness : factor * spm::interface_thickness(h, s.reynolds > 0 ? s.reynolds : 1.0, s.cfl);
+      s.interface_thickness > 0 ? s.interface_thickness : Form::thickness_factor * spm::interface_thickness(h, s.reynolds > 0 ? s.reynolds : 1.0, s.cfl);
   Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity, parameters);
   const Vec<dim> u0 = vec<dim>(s.initial_velocity);
   solver.flow().set_initial([u0](const Vec<dim>&) { return u0; });

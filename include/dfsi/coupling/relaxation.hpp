@@ -70,6 +70,11 @@ class Relaxation {
     omega_ = options_.relaxation;
     columns_ = 0;
   }
+  // A new step with (possibly) new options; the storage of the last step is kept.
+  void reset(const Options& o) {
+    options_ = o;
+    reset();
+  }
 
   Eigen::VectorXd relax(const Eigen::VectorXd& previous, const Eigen::VectorXd& unrelaxed) {
     const Eigen::VectorXd r = unrelaxed - previous;
@@ -97,21 +102,22 @@ class Relaxation {
       unrelaxed_ = unrelaxed;
       return unrelaxed - (1 - omega_) * r;  // = previous + ω r
     }
-    const Eigen::Index n = r.size(), m = std::min<Eigen::Index>(columns_ + 1, n);
-    Eigen::MatrixXd V(n, m), W(n, m);
-    V.col(0) = r - residual_;
-    W.col(0) = unrelaxed - unrelaxed_;
-    for (Eigen::Index j = 1; j < m; ++j) {
-      V.col(j) = V_.col(j - 1);
-      W.col(j) = W_.col(j - 1);
+    const Eigen::Index n = r.size();
+    if (V_.rows() != n) {
+      V_.resize(n, n);
+      W_.resize(n, n);
     }
-    V_ = V;
-    W_ = W;
-    columns_ = m;
+    columns_ = std::min<Eigen::Index>(columns_ + 1, n);
+    for (Eigen::Index j = columns_ - 1; j > 0; --j) {  // the newest secant first, the oldest dropped
+      V_.col(j) = V_.col(j - 1);
+      W_.col(j) = W_.col(j - 1);
+    }
+    V_.col(0) = r - residual_;
+    W_.col(0) = unrelaxed - unrelaxed_;
     residual_ = r;
     unrelaxed_ = unrelaxed;
-    const Eigen::VectorXd c = V.colPivHouseholderQr().solve(-r);
-    return unrelaxed + W * c;
+    const Eigen::VectorXd c = V_.leftCols(columns_).colPivHouseholderQr().solve(-r);
+    return unrelaxed + W_.leftCols(columns_) * c;
   }
 
   Options options_;

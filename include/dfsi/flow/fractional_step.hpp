@@ -16,13 +16,13 @@
 // projection). Projecting faces(u*) rather than the Almgren–Bell–Colella faces(u**) − G_f p^n
 // is deliberate: the latter measured an O(h² Δt) error that spoils the temporal order.
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <vector>
 
 #include "dfsi/bdf/bdf.hpp"
+#include "dfsi/core/stopwatch.hpp"
 #include "dfsi/grid/boundary.hpp"
 #include "dfsi/grid/field.hpp"
 #include "dfsi/grid/grid.hpp"
@@ -167,19 +167,20 @@ class FractionalStep {
       for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] = history[m] - convection[m] - gp[m];
       add_dirichlet_lifting(comp, r);
       (subiteration_ == 0 ? u_ : w_)[comp].copy_interior_to(work_.data());  // guess for iterative backends
-      const auto start = std::chrono::steady_clock::now();
-      helmholtz_[comp].set_coefficients(a_, nu_);
-      if (penalty) {
-        const Real* f = (*penalty->forcing)[comp].data();
-        for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] += f[m];
-        auto& solver = helmholtz_[comp];
-        iterations_ += pcg_.solve(solver.op(), penalty->coefficient->data(), r, work_.data(),
-                                  [&solver](const Real* in, Real* out) { solver.solve(in, out); });
-      } else {
-        helmholtz_[comp].solve(r, work_.data());
-        iterations_ += helmholtz_[comp].iterations();
+      {
+        ScopedTimer timer(times_.helmholtz);
+        helmholtz_[comp].set_coefficients(a_, nu_);
+        if (penalty) {
+          const Real* f = (*penalty->forcing)[comp].data();
+          for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] += f[m];
+          auto& solver = helmholtz_[comp];
+          iterations_ += pcg_.solve(solver.op(), penalty->coefficient->data(), r, work_.data(),
+                                    [&solver](const Real* in, Real* out) { solver.solve(in, out); });
+        } else {
+          helmholtz_[comp].solve(r, work_.data());
+          iterations_ += helmholtz_[comp].iterations();
+        }
       }
-      times_.helmholtz += seconds_since(start);
       w_[comp].copy_interior_from(work_.data());
       if (penalty) provisional_[comp] = w_[comp];
     }
@@ -290,9 +291,6 @@ class FractionalStep {
 
  private:
   int face(int axis, int side) const { return 2 * axis + side; }
-  static double seconds_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  }
 
   void setup_boundary_storage() {
     for (int d = 0; d < dim; ++d)
@@ -453,9 +451,10 @@ class FractionalStep {
       rhs_[m] *= a;
       work_[m] = -rhs_[m];
     }
-    const auto start = std::chrono::steady_clock::now();
-    poisson_.solve(work_.data(), work_.data());
-    times_.poisson += seconds_since(start);
+    {
+      ScopedTimer timer(times_.poisson);
+      poisson_.solve(work_.data(), work_.data());
+    }
     iterations_ += poisson_.iterations();
     phi_.copy_interior_from(work_.data());
     decomposition_.fill_ghosts(phi_, increment_rules_);

@@ -15,6 +15,8 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
 
  public:
   using Particle = particles::Particle<dim, Real>;
+  // The multiple of the correlation (3-29) this form uses for ξ by default.
+  static constexpr double thickness_factor = one_projection_thickness_factor;
 
   OneProjection(const grid::Grid<dim, Real>& g, const Parameters<dim, Real>& parameters) : Base(g, parameters) {
     coefficient_ = grid::Field<dim, Real>(g.box(), 0);

@@ -85,8 +85,8 @@ class SmoothedProfile {
       if (p.motion() != particles::Motion::Fixed) check_inside(p, flow.time());  // a fixed body may reach past a wall
     loads_.resize(particles.size());
     profiles_.resize(particles.size());
-    relaxation_.assign(particles.size(), coupling::Relaxation(options));
-    for (auto& r : relaxation_) r.reset();
+    relaxation_.resize(particles.size(), coupling::Relaxation(options));
+    for (auto& r : relaxation_) r.reset(options);  // keeps last step's storage
     flow.begin_step(dt);
     // φ^n for the first loads; later sub-iterations use the φ^k of their forcing
     {

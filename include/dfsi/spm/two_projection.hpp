@@ -14,6 +14,8 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
 
  public:
   using Particle = particles::Particle<dim, Real>;
+  // The multiple of the correlation (3-29) this form uses for ξ by default.
+  static constexpr double thickness_factor = 1.0;
 
   TwoProjection(const grid::Grid<dim, Real>& g, const Parameters<dim, Real>& parameters) : Base(g, parameters) {
     for (int c = 0; c < dim; ++c) delta_[c] = grid::Field<dim, Real>(g.box(), 0);
