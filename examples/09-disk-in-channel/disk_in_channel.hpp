@@ -3,6 +3,7 @@
 // with the stream, Re = 400 (thesis section 4.2.3), and the bisection on its density ratio that
 // finds where a coupling stops running.
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "dfsi/dfsi.hpp"
@@ -13,6 +14,20 @@ namespace disk_in_channel {
 
 using namespace dfsi;
 
+// The SPM variants the map compares: two projections; one projection as the thesis has it, each
+// sub-iteration solving the body for the loads of the previous one alone ("lagged"); and one
+// projection with the loads' damping (spm::Parameters::linearised_loads, the library's default).
+enum class Form { TwoProjection, OneProjectionLagged, OneProjection };
+inline const char* label(Form f) {
+  return f == Form::TwoProjection ? "2P" : f == Form::OneProjectionLagged ? "1P lagged" : "1P";
+}
+inline Form parse_form(const std::string& text) {
+  if (text == "2p") return Form::TwoProjection;
+  if (text == "1p-lagged") return Form::OneProjectionLagged;
+  if (text == "1p") return Form::OneProjection;
+  fail("disk in channel: the form is 2p, 1p or 1p-lagged, not '{}'", text);
+}
+
 struct Run {
   bool stable = true;
   double failed_at = -1, mean_subiterations = 0, wall_seconds = 0, final_velocity = 0;
@@ -21,8 +36,8 @@ struct Run {
 
 // The channel is 20 × 12 (the thesis's is 50 long; the start-up transient, where the coupling
 // fails if it does, is over long before the disk has moved a few diameters downstream).
-template <class Form>
-Run run_with(double density_ratio, coupling::Method method, int cells, double end_time) {
+template <class SpmForm>
+Run run_with(double density_ratio, coupling::Method method, bool linearised_loads, int cells, double end_time) {
   constexpr double length = 20, height = 12, reynolds = 400, cfl = 0.3;
   const double h = 1.0 / cells;
   grid::Grid<2> g({int(length * cells), int(height * cells)}, Vec<2>(0, 0), Vec<2>(length, height));
@@ -37,8 +52,9 @@ Run run_with(double density_ratio, coupling::Method method, int cells, double en
   std::vector<particles::Particle<2>> disk;
   disk.emplace_back(0, geometry::Sphere<2>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
   spm::Parameters<2> parameters;
-  parameters.interface_thickness = Form::thickness_factor * spm::interface_thickness(h, reynolds, cfl);
-  Form coupling(g, parameters);
+  parameters.interface_thickness = SpmForm::thickness_factor * spm::interface_thickness(h, reynolds, cfl);
+  parameters.linearised_loads = linearised_loads;
+  SpmForm coupling(g, parameters);
   coupling::Options options;
   options.method = method;
   options.converge_fluid = false;
@@ -69,42 +85,58 @@ Run run_with(double density_ratio, coupling::Method method, int cells, double en
   return r;
 }
 
-inline Run run(double density_ratio, coupling::Method method, bool one_projection, int cells, double end_time) {
-  return one_projection ? run_with<spm::OneProjection<2>>(density_ratio, method, cells, end_time)
-                        : run_with<spm::TwoProjection<2>>(density_ratio, method, cells, end_time);
+inline Run run(double density_ratio, coupling::Method method, Form form, int cells, double end_time) {
+  if (form == Form::TwoProjection) return run_with<spm::TwoProjection<2>>(density_ratio, method, false, cells, end_time);
+  return run_with<spm::OneProjection<2>>(density_ratio, method, form == Form::OneProjection, cells, end_time);
 }
 
-// Bisection on log ρs/ρf between a ratio that runs and one that fails, to a factor of 1.1.
+// The critical density ratio between 1e-6 and 10, by bisection on log ρs/ρf to a factor of 1.1.
+// Near a limit runs and failures can interleave, so a bracket counts only once the four ratios
+// above its stable end (each 1.1 times the last) run too; a failure among them moves the
+// bracket up and the bisection goes on from there. The result: the lowest ratio found above
+// which every ratio tried runs.
 struct Threshold {
   double stable = 0, unstable = 0;  // 0: not bracketed on that side
   int runs = 0;
 };
 
-inline Threshold bisect(coupling::Method method, bool one_projection, int cells, double end_time, io::CsvWriter& runs) {
+inline Threshold bisect(coupling::Method method, Form form, int cells, double end_time, io::CsvWriter& runs) {
+  constexpr double lightest = 1e-6, heaviest = 10, factor = 1.1;
+  constexpr int confirmations = 4;
   Threshold t;
+  std::map<double, bool> tried;  // ratio → runs
   auto trial = [&](double gamma) {
-    const Run r = run(gamma, method, one_projection, cells, end_time);
+    if (auto it = tried.find(gamma); it != tried.end()) return it->second;
+    const Run r = run(gamma, method, form, cells, end_time);
     ++t.runs;
-    runs.row({double(int(method)), one_projection ? 1.0 : 2.0, gamma, r.stable ? 1.0 : 0.0, r.failed_at,
-              r.mean_subiterations, r.wall_seconds});
-    fmt::print("  {} {} ρs/ρf = {:.4g}: {} ({:.1f} sub-iterations, {:.0f} s)\n", one_projection ? "1P" : "2P",
-               coupling::name(method), gamma, r.stable ? "runs" : fmt::format("fails at T = {:.3f}", r.failed_at),
-               r.mean_subiterations, r.wall_seconds);
-    return r.stable;
+    runs.row(std::vector<std::string>{coupling::name(method), label(form), fmt::format("{:.6g}", gamma), r.stable ? "1" : "0",
+                                      fmt::format("{:.6g}", r.failed_at), fmt::format("{:.3f}", r.mean_subiterations),
+                                      fmt::format("{:.2f}", r.wall_seconds)});
+    fmt::print("  {} {} ρs/ρf = {:.4g}: {} ({:.1f} sub-iterations, {:.0f} s)\n", label(form), coupling::name(method), gamma,
+               r.stable ? "runs" : fmt::format("fails at T = {:.3f}", r.failed_at), r.mean_subiterations, r.wall_seconds);
+    return tried[gamma] = r.stable;
   };
-  double hi = 10, lo = 1e-4;
-  if (!trial(hi)) return t;      // unstable even when heavy
-  t.stable = hi;
-  if (trial(lo)) {               // stable at the lightest ratio tried
-    t.stable = lo;
+  if (!trial(heaviest)) return t;  // unstable even when heavy
+  t.stable = heaviest;
+  if (trial(lightest)) {  // stable at the lightest ratio tried
+    t.stable = lightest;
     return t;
   }
-  t.unstable = lo;
-  while (t.stable / t.unstable > 1.1) {
-    const double mid = std::sqrt(t.stable * t.unstable);
-    (trial(mid) ? t.stable : t.unstable) = mid;
+  t.unstable = lightest;
+  for (;;) {
+    while (t.stable / t.unstable > factor) {
+      const double mid = std::sqrt(t.stable * t.unstable);
+      (trial(mid) ? t.stable : t.unstable) = mid;
+    }
+    double failed = 0;
+    for (int j = 1; j <= confirmations && t.stable * std::pow(factor, j) < heaviest && failed == 0; ++j)
+      if (!trial(t.stable * std::pow(factor, j))) failed = t.stable * std::pow(factor, j);
+    if (failed == 0) return t;
+    t.unstable = failed;  // the new bracket: up to the nearest ratio tried above it that runs
+    auto it = tried.upper_bound(failed);
+    for (; !it->second; ++it) t.unstable = it->first;  // ends: the heaviest ratio runs
+    t.stable = it->first;
   }
-  return t;
 }
 
 }  // namespace disk_in_channel

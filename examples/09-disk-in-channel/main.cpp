@@ -1,10 +1,11 @@
 // A free disk (d = 1) released from rest in a uniform stream (U = 1) between two walls that move
 // with the stream, Re = 400 (thesis section 4.2.3). With a light disk the added mass dominates;
 // the stability map finds, by bisection, the smallest density ratio ρs/ρf at which each
-// coupling (explicit, constant, Aitken) with each SPM form (1P, 2P) still runs through the
-// start-up transient (the thesis: 0.009 for SPM, 0.025 for SIM).
+// coupling (explicit, constant, Aitken, quasi-Newton) with each SPM form (2P; 1P as the thesis
+// has it; 1P with the loads' damping) still runs through the start-up transient (the thesis:
+// 0.009 for SPM, 0.025 for SIM).
 //   usage: disk_in_channel map [cells per diameter = 8] [end time = 3]
-//          disk_in_channel run <ρs/ρf> <explicit|constant|aitken|quasi-newton> <1p|2p> [cells = 8] [end time = 3]
+//          disk_in_channel run <ρs/ρf> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged> [cells = 8] [end time = 3]
 #include <cstdlib>
 
 #include "disk_in_channel.hpp"
@@ -15,15 +16,16 @@ int main(int argc, char** argv) try {
   const std::string mode = argc > 1 ? argv[1] : "map";
   const auto out = io::results_dir() / "disk_in_channel";
   if (mode == "run") {
-    if (argc < 5) fail("usage: disk_in_channel run <density ratio> <explicit|constant|aitken|quasi-newton> <1p|2p> [cells] [end time]");
+    if (argc < 5)
+      fail("usage: disk_in_channel run <density ratio> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged> [cells] [end time]");
     const double gamma = std::atof(argv[2]);
     const auto method = coupling::parse_method(argv[3]);
-    const bool one = std::string(argv[4]) == "1p";
+    const Form form = parse_form(argv[4]);
     const int cells = argc > 5 ? std::atoi(argv[5]) : 8;
     const double end_time = argc > 6 ? std::atof(argv[6]) : 3;
-    const Run r = run(gamma, method, one, cells, end_time);
+    const Run r = run(gamma, method, form, cells, end_time);
     fmt::print("ρs/ρf {:g}, {} {}: {}; V = {:.4f} at the end, {:.1f} sub-iterations, {:.0f} s\n", gamma,
-               one ? "1P" : "2P", coupling::name(method), r.stable ? "runs" : r.failure, r.final_velocity,
+               label(form), coupling::name(method), r.stable ? "runs" : r.failure, r.final_velocity,
                r.mean_subiterations, r.wall_seconds);
     return r.stable ? 0 : 1;
   }
@@ -34,13 +36,14 @@ int main(int argc, char** argv) try {
                      {"coupling", "form", "density_ratio", "stable", "failed_at", "mean_subiterations", "wall_seconds"});
   io::CsvWriter map(out / fmt::format("stability_map_{}.csv", cells),
                     {"coupling", "form", "lowest_stable_ratio", "highest_unstable_ratio", "runs"});
-  for (bool one : {false, true})
+  for (Form form : {Form::TwoProjection, Form::OneProjectionLagged, Form::OneProjection})
     for (auto method : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken,
                         coupling::Method::QuasiNewton}) {
-      const Threshold t = bisect(method, one, cells, end_time, runs);
-      map.row({double(int(method)), one ? 1.0 : 2.0, t.stable, t.unstable, double(t.runs)});
-      fmt::print("SPM {} {}: runs at ρs/ρf = {:.4g}, fails at {:.4g}\n", one ? "1P" : "2P", coupling::name(method),
-                 t.stable, t.unstable);
+      const Threshold t = bisect(method, form, cells, end_time, runs);
+      map.row(std::vector<std::string>{coupling::name(method), label(form), fmt::format("{:.6g}", t.stable),
+                                       fmt::format("{:.6g}", t.unstable), std::to_string(t.runs)});
+      fmt::print("SPM {} {}: runs at ρs/ρf = {:.4g}, fails at {:.4g}\n", label(form), coupling::name(method), t.stable,
+                 t.unstable);
     }
   fmt::print("CSV in {}\n", out.string());
   return 0;

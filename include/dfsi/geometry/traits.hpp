@@ -13,6 +13,8 @@ template <int dim, class Real = double>
 using Inertia = Eigen::Matrix<Real, rotational_dofs<dim>, 1>;
 template <int dim, class Real = double>
 using AngularVector = Eigen::Matrix<Real, rotational_dofs<dim>, 1>;
+template <int dim, class Real = double>
+using AngularMatrix = Eigen::Matrix<Real, rotational_dofs<dim>, rotational_dofs<dim>>;
 
 // ω × r: in 2D ω is the z component alone.
 template <class Real>
@@ -31,6 +33,17 @@ AngularVector<2, Real> moment(const Vec<2, Real>& r, const Vec<2, Real>& f) {
 template <class Real>
 AngularVector<3, Real> moment(const Vec<3, Real>& r, const Vec<3, Real>& f) {
   return r.cross(f);
+}
+
+// The inertia tensor of a unit mass at r about the origin, |r|² 1 − r rᵀ (r² in 2D): the
+// torque r × (ω × r) of a unit force density moving with the body is this times ω.
+template <class Real>
+AngularMatrix<2, Real> point_inertia(const Vec<2, Real>& r) {
+  return AngularMatrix<2, Real>::Constant(r.squaredNorm());
+}
+template <class Real>
+AngularMatrix<3, Real> point_inertia(const Vec<3, Real>& r) {
+  return r.squaredNorm() * AngularMatrix<3, Real>::Identity() - r * r.transpose();
 }
 
 }  // namespace dfsi::geometry

@@ -26,6 +26,17 @@ struct MassProperties {
   }
 };
 
+// How the loads on a body depend on its own trial velocities, where the coupling can say:
+// F ≈ F_k − D (V − V_k) and T ≈ T_k − D_ω (ω − ω_k) (world frame), V_k, ω_k being the
+// velocities the loads F_k, T_k were computed for. A forcing that drags the fluid along acts
+// like this damper; solving the body's equations with it makes a sub-iteration converge for
+// bodies much lighter than the fluid they carry (added mass). A converged step is the same.
+template <int dim, class Real = double>
+struct Damping {
+  Real translation = 0;
+  geometry::AngularMatrix<dim, Real> rotation = geometry::AngularMatrix<dim, Real>::Zero();
+};
+
 // Angular acceleration in the body frame for a body-frame torque: (4-12)–(4-14),
 // I ω̇ = T + (I ω) × ω, with ω the latest iterate.
 template <class Real>

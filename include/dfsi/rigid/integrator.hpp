@@ -35,27 +35,39 @@ class Integrator {
     trial_ = history_.front();
   }
 
-  // The state at t + dt for the world-frame force and torque at t + dt.
-  const StateType& solve(Real dt, const Vec<dim, Real>& force, const Angular& torque_world) {
+  // The state at t + dt for the world-frame force and torque at t + dt, computed for the
+  // current trial velocities; the damping, if given, is their dependence on those velocities.
+  const StateType& solve(Real dt, const Vec<dim, Real>& force, const Angular& torque_world,
+                         const Damping<dim, Real>& damping = {}) {
     if (!(dt > 0)) fail("rigid: the time step must be positive, got {}", dt);
     const StateType& now = history_.front();
-    if (scheme_ == Scheme::SymplecticEuler) {
-      const Angular torque = now.orientation.to_body(torque_world);
-      return move(dt, now.velocity + dt * force / mass_.mass,
-                  now.angular_velocity + dt * angular_acceleration(mass_, torque, now.angular_velocity));
+    const Real m = mass_.mass;
+    const Vec<dim, Real> v_k = trial_.velocity;
+    const Angular w_k = trial_.angular_velocity;
+    const auto inertia = mass_.inertia.asDiagonal().toDenseMatrix();
+    if (scheme_ == Scheme::SymplecticEuler) {  // M (V − Vⁿ)/Δt = F_k − D (V − V_k)
+      const auto K = in_body_frame(now.orientation, damping.rotation);
+      const Angular torque = now.orientation.to_body(torque_world) + K * w_k;
+      const Angular w = (inertia + dt * K).inverse() *
+                        Angular(mass_.inertia.cwiseProduct(now.angular_velocity + dt * angular_acceleration(mass_, torque, now.angular_velocity)));
+      return move(dt, (m * now.velocity + dt * (force + damping.translation * v_k)) / (m + dt * damping.translation), w);
     }
     const auto c = coefficients(dt);
     const auto v_hist = history_sum(c, [](const StateType& s) { return s.velocity; });
     const auto w_hist = history_sum(c, [](const StateType& s) { return s.angular_velocity; });
+    const Vec<dim, Real> v = (force + damping.translation * v_k - m * v_hist) / (m * c[0] + damping.translation);
     // The gyroscopic term and the body-frame torque depend on the unknowns: fixed-point
     // iteration, a contraction for |ω| Δt well below c0 Δt ~ 1.
-    Angular w = trial_.angular_velocity;
+    Angular w = w_k;
     for (int it = 0; it < 50; ++it) {
-      const Angular torque = trial_.orientation.to_body(torque_world);
-      const Angular w_new = (angular_acceleration(mass_, torque, w) - w_hist) / c[0];
+      const auto K = in_body_frame(trial_.orientation, damping.rotation);
+      const Angular torque = trial_.orientation.to_body(torque_world) + K * w_k;
+      // (c0 I + K) ω = T + K ω_k + (I ω) × ω − I Σ c_j ω_j
+      const Angular w_new = (c[0] * inertia + K).inverse() *
+                            Angular(mass_.inertia.cwiseProduct(angular_acceleration(mass_, torque, w) - w_hist));
       const Real change = (w_new - w).norm();
       w = w_new;
-      move(dt, (force / mass_.mass - v_hist) / c[0], w);
+      move(dt, v, w);
       if (change < Real(1e-15) * (1 + w.norm())) break;
     }
     return trial_;
@@ -113,6 +125,14 @@ class Integrator {
     std::array<Real, bdf::max_order> steps{dt};
     for (int j = 1; j < order(); ++j) steps[j] = steps_[j - 1];
     return bdf::derivative(order(), steps.data());
+  }
+  // Rᵀ K R: a world-frame tensor on angular vectors in the body frame.
+  static geometry::AngularMatrix<dim, Real> in_body_frame(const Orientation<dim, Real>& o,
+                                                          const geometry::AngularMatrix<dim, Real>& world) {
+    geometry::AngularMatrix<dim, Real> body;
+    for (int j = 0; j < geometry::rotational_dofs<dim>; ++j)
+      body.col(j) = o.to_body(Angular(world * o.to_world(Angular(Angular::Unit(j)))));
+    return body;
   }
   // Σ_{j≥1} c_j y^{n+1−j} over the stored levels
   template <class Get>

@@ -74,15 +74,24 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   }
 
   // The reaction of the forcing (5-2): F = ρ ∫ η φ_i (u* − u_p^k) / Δt dV − ∫ φ_i ρ g dV, with
-  // u* the penalised provisional velocity; T likewise about X_i.
+  // u* the penalised provisional velocity; T likewise about X_i. Its damping: inside the body
+  // (a rigid motion has no Laplacian) u* ≈ (b + χ u_p)/(a + χ) with χ = η φ/Δt and a = α/Δt the
+  // implicit coefficient, so the force density φ f falls by χ a/(a + χ) per unit of u_p.
   template <class Flow>
   Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof,
                                       Real dt) const {
-    return this->integrate_loads(p, prof, [&](int i, int j, int k, const Vec<dim, Real>& x) {
-      Vec<dim, Real> f;
-      for (int c = 0; c < dim; ++c) f[c] = flow.provisional_velocity(c)(i, j, k);
-      return Vec<dim, Real>(parameters_.penalty * (f - p.trial_velocity_at(x)) / dt);
-    });
+    const Real a = flow.implicit_coefficient(), eta = parameters_.penalty;
+    return this->integrate_loads(
+        p, prof,
+        [&](int i, int j, int k, const Vec<dim, Real>& x) {
+          Vec<dim, Real> f;
+          for (int c = 0; c < dim; ++c) f[c] = flow.provisional_velocity(c)(i, j, k);
+          return Vec<dim, Real>(eta * (f - p.trial_velocity_at(x)) / dt);
+        },
+        [&](Real phi) {
+          const Real chi = eta * phi / dt;
+          return chi * a / (a + chi);
+        });
   }
 
   grid::Field<dim, Real> coefficient_;

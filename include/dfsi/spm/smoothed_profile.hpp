@@ -3,6 +3,7 @@
 // own cell box (DESIGN decision 5), the loop of sub-iterations of a time step with relaxation
 // of the particles' velocities and the convergence test (4-25)–(4-27), and the particles'
 // update. The forms (TwoProjection, OneProjection) supply one sub-iteration each.
+#include <type_traits>
 #include <vector>
 
 #include "dfsi/core/stopwatch.hpp"
@@ -22,6 +23,11 @@ struct Parameters {
   // has η = 1, which moves the fluid inside a particle only φ/(α + φ) of the way to u_p in a
   // step (40% with BDF2); a larger η enforces the rigid motion more tightly.
   Real penalty = 1;
+  // Solve each body's equations with the loads' dependence on its own velocity where the form
+  // estimates it (rigid::Damping; one projection): sub-iterations then converge for bodies far
+  // lighter than the fluid. The converged step is unchanged; an explicitly coupled step becomes
+  // semi-implicit in the added mass. false: the thesis's scheme.
+  bool linearised_loads = true;
 };
 
 // Wall time spent on the particle terms, by phase: the indicators on the particles' boxes, the
@@ -35,6 +41,7 @@ template <int dim, class Real = double>
 struct Loads {
   Vec<dim, Real> force = Vec<dim, Real>::Zero();                                       // hydrodynamic + buoyancy, world frame
   geometry::AngularVector<dim, Real> torque = geometry::AngularVector<dim, Real>::Zero();  // about the centre, world frame
+  rigid::Damping<dim, Real> damping;  // their dependence on the body's trial velocity, where the form gives it
 };
 
 // The indicator of one particle on its box, (3-27) from the analytic surface function.
@@ -146,9 +153,14 @@ class SmoothedProfile {
     }
     const auto previous = body.trial();
     const bool translates = p.motion() == particles::Motion::Free;
-    const auto torque = p.rotation_held(t_new) ? geometry::AngularVector<dim, Real>::Zero() : l.torque;
+    const bool rotates = !p.rotation_held(t_new);
+    rigid::Damping<dim, Real> damping;
+    if (parameters_.linearised_loads) {
+      if (translates) damping.translation = l.damping.translation;
+      if (rotates) damping.rotation = l.damping.rotation;
+    }
     body.solve(dt, translates ? Vec<dim, Real>(l.force + body.mass().mass * parameters_.gravity) : Vec<dim, Real>::Zero(),
-               torque);
+               rotates ? l.torque : geometry::AngularVector<dim, Real>::Zero(), damping);
     constexpr int nv = dim, nw = geometry::rotational_dofs<dim>;
     Eigen::VectorXd old(nv + nw), fresh(nv + nw);
     old << previous.velocity.template cast<double>(), previous.angular_velocity.template cast<double>();
@@ -176,10 +188,16 @@ class SmoothedProfile {
   }
 
   // F = ρ ∫ φ_i f dV − ∫ φ_i ρ g dV (3-22) and T = ρ ∫ r × φ_i f dV (3-23) over the particle's
-  // box, for the form's force density f(i, j, k, x) per unit mass.
-  template <class ForceDensity>
+  // box, for the form's force density f(i, j, k, x) per unit mass. A form that knows how φ_i f
+  // falls as the particle's velocity rises (−d(φ) per unit volume and time, d(φ) ≥ 0) gives
+  // d too, for the loads' damping: D = ρ ∫ d dV, D_ω = ρ ∫ d (|r|² 1 − r rᵀ) dV.
+  struct Undamped {
+    Real operator()(Real) const { return 0; }
+  };
+  template <class ForceDensity, class DampingDensity = Undamped>
   Loads<dim, Real> integrate_loads(const Particle& p, const ParticleProfile<dim, Real>& prof,
-                                   ForceDensity&& force_density) const {
+                                   ForceDensity&& force_density, DampingDensity damping_density = {}) const {
+    constexpr bool damped = !std::is_same_v<DampingDensity, Undamped>;
     Loads<dim, Real> l;
     Real phi_sum = 0;
     std::size_t m = 0;
@@ -188,14 +206,22 @@ class SmoothedProfile {
       const Real phi = prof.phi[m++];
       if (phi < Real(1e-12)) return;
       const Vec<dim, Real> x = grid_.cell_centre(i, j, k);
+      const Vec<dim, Real> r = x - centre;
       const Vec<dim, Real> f = phi * force_density(i, j, k, x);
       l.force += f;
-      l.torque += geometry::moment(Vec<dim, Real>(x - centre), f);
+      l.torque += geometry::moment(r, f);
       phi_sum += phi;
+      if constexpr (damped) {
+        const Real d = damping_density(phi);
+        l.damping.translation += d;
+        l.damping.rotation += d * geometry::point_inertia(r);
+      }
     });
     const Real dv = grid_.cell_volume(), rho = parameters_.fluid_density;
     l.force = rho * dv * l.force - rho * phi_sum * dv * parameters_.gravity;
     l.torque = rho * dv * l.torque;  // buoyancy acts through the centre of a uniform body
+    l.damping.translation *= rho * dv;
+    l.damping.rotation *= rho * dv;
     return l;
   }
 

@@ -202,3 +202,39 @@ TEST_CASE("Rigid bodies refuse non-positive mass or inertia", "[rigid]") {
   CHECK_THROWS_WITH(rigid::Integrator<2>(Scheme::Bdf3, {0.0, geometry::Inertia<2>::Ones()}, {}),
                     Catch::Contains("must be positive"));
 }
+
+// Loads that drag a light body towards a stream (F = −D (V − U), T = −K (ω − Ω) in the world
+// frame) make the plain sub-iteration diverge (the gain is D/(M c0) ~ 1e6); given their damping
+// the body converges in one pass to the same fixed point.
+TEST_CASE("A light body's sub-iteration converges with the loads' damping, to the undamped fixed point", "[rigid]") {
+  const rigid::MassProperties<3> light{1e-6, Vec<3>(1e-6, 2e-6, 3e-6)};
+  rigid::State<3> s;
+  s.orientation = rigid::Orientation<3>::from_euler(0.3, 0.5, 0.7);
+  const Vec<3> U(1, 0.5, 0), Omega(0.1, 0.2, 0.3);
+  rigid::Damping<3> damping;
+  damping.translation = 2.0;
+  damping.rotation << 3, 0.5, 0.2, 0.5, 2, 0.1, 0.2, 0.1, 1;
+  const double dt = 0.01;
+  rigid::Integrator<3> body(Scheme::Bdf2, light, s);
+  auto pass = [&](const rigid::Damping<3>& d) {
+    const auto& trial = body.trial();
+    const Vec<3> w_world = trial.orientation.to_world(trial.angular_velocity);
+    const auto& next = body.solve(dt, -damping.translation * (trial.velocity - U), -damping.rotation * (w_world - Omega), d);
+    return next;
+  };
+  double change = 0;
+  for (int k = 0; k < 3; ++k) {
+    const auto before = body.trial();
+    const auto& after = pass(damping);
+    change = (after.velocity - before.velocity).norm() + (after.angular_velocity - before.angular_velocity).norm();
+  }
+  CHECK(change < 1e-9);
+  const auto converged = body.trial();
+  const auto& undamped = pass({});  // the undamped equations hold at the damped fixed point
+  CHECK((undamped.velocity - converged.velocity).norm() < 1e-6);
+  CHECK((undamped.angular_velocity - converged.angular_velocity).norm() < 1e-6);
+  rigid::Integrator<3> plain(Scheme::Bdf2, light, s);  // without the damping the iterates blow up
+  body = plain;
+  for (int k = 0; k < 3; ++k) pass({});
+  CHECK(body.trial().velocity.norm() > 1e3);
+}
