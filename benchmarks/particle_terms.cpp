@@ -50,7 +50,7 @@ Timing measure_step(int n, int count) {
   Form spm(g, parameters);
   Timing timing;
   for (const auto& p : particles)
-    timing.covered += spm::cells_near(g, p.state().position, p.world_half_extent(), spm::band_width(parameters.interface_thickness)).count();
+    timing.covered += grid::cells_near(g, p.state().position, p.world_half_extent(), spm::band_width(parameters.interface_thickness)).count();
   for (int warm = 0; warm < 3; ++warm) spm.step(flow, particles, dt);
   std::vector<double> steps, terms, iterations;
   const auto begin = bench::Clock::now();

@@ -1,5 +1,6 @@
 #pragma once
 // Uniform Cartesian grid of cells in 2D or 3D: the cell-centred storage of DESIGN decision 1.
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -63,5 +64,20 @@ class Grid : DimensionCheck<dim> {
   Point lower_, upper_;
   std::array<Real, dim> spacing_{};
 };
+
+// Cells whose centres lie within the world-frame box (a body's bounding box, widened by a band;
+// DESIGN decision 5): centre ± (half + band), clipped to the grid.
+template <int dim, class Real>
+Box<dim> cells_near(const Grid<dim, Real>& g, const Vec<dim, Real>& centre, const Vec<dim, Real>& half,
+                    Real band) {
+  Box<dim> b;
+  for (int d = 0; d < dim; ++d) {
+    const Real lo = centre[d] - half[d] - band, hi = centre[d] + half[d] + band;
+    b.lo[d] = std::max(0, int(std::floor((lo - g.lower(d)) / g.spacing(d) - Real(0.5))));
+    b.hi[d] = std::min(g.cells(d), int(std::ceil((hi - g.lower(d)) / g.spacing(d) - Real(0.5))) + 1);
+    if (b.hi[d] < b.lo[d]) b.hi[d] = b.lo[d];
+  }
+  return b;
+}
 
 }  // namespace dfsi::grid

@@ -1,7 +1,8 @@
 #pragma once
 // The smoothed profile: the indicator φ_i of a particle from its surface function (3-27) or
-// its signed distance (3-15), the cells a particle touches (its bounding box widened by the
-// interface band, DESIGN decision 5), and the interface-thickness correlation (3-29).
+// its signed distance (3-15), the width of the interface band a particle's box is widened by
+// (DESIGN decision 5; the box itself is grid::cells_near), and the interface-thickness
+// correlation (3-29).
 #include <algorithm>
 #include <cmath>
 
@@ -34,19 +35,5 @@ Real interface_thickness(Real dx, Real reynolds, Real cfl) {
          std::pow(10 * cfl, Real(0.4) + Real(0.1) / reynolds) * std::pow(reynolds, Real(-0.2)) * dx;
 }
 constexpr double one_projection_thickness_factor = 1.3;
-
-// Cells whose centres lie within the world-frame box centre ± (half + band), clipped to the grid.
-template <int dim, class Real>
-Box<dim> cells_near(const grid::Grid<dim, Real>& g, const Vec<dim, Real>& centre, const Vec<dim, Real>& half,
-                    Real band) {
-  Box<dim> b;
-  for (int d = 0; d < dim; ++d) {
-    const Real lo = centre[d] - half[d] - band, hi = centre[d] + half[d] + band;
-    b.lo[d] = std::max(0, int(std::floor((lo - g.lower(d)) / g.spacing(d) - Real(0.5))));
-    b.hi[d] = std::min(g.cells(d), int(std::ceil((hi - g.lower(d)) / g.spacing(d) - Real(0.5))) + 1);
-    if (b.hi[d] < b.lo[d]) b.hi[d] = b.lo[d];
-  }
-  return b;
-}
 
 }  // namespace dfsi::spm

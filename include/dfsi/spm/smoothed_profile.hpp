@@ -58,7 +58,7 @@ struct ParticleProfile {
     kept_xi = fixed ? xi : Real(0);
     kept_id = p.id();
     const auto& s = p.state();
-    box = cells_near(g, s.position, p.world_half_extent(), band_width(xi));
+    box = grid::cells_near(g, s.position, p.world_half_extent(), band_width(xi));
     phi.resize(std::size_t(box.count()));  // reuses its capacity: no allocation in steady use
     std::visit(
         [&](const auto& shape) {

@@ -1,0 +1,44 @@
+#pragma once
+// The level set of the sharp-interface method (thesis section 3.1.4.1): the signed distance to
+// a body's surface, positive in the fluid, with the closest point on the surface and the
+// outward normal there, where the ghost extrapolation imposes the boundary condition (section
+// 3.1.4.2: one extension per node, from the closest interface point).
+#include "dfsi/core/box.hpp"
+#include "dfsi/rigid/body.hpp"
+
+namespace dfsi::sim {
+
+template <int dim, class Real = double>
+struct SurfacePoint {
+  Real level = 0;                             // ψ: distance to the surface, positive in the fluid
+  Vec<dim, Real> point = Vec<dim, Real>::Zero();   // the closest point on the surface, world frame
+  Vec<dim, Real> normal = Vec<dim, Real>::Zero();  // the outward unit normal there
+};
+
+// ψ(x) for a shape placed by a rigid state: the shapes' signed distance is positive inside.
+template <class Shape, int dim, class Real>
+Real level(const Shape& shape, const rigid::State<dim, Real>& s, const Vec<dim, Real>& x) {
+  return -shape.signed_distance(s.orientation.to_body(Vec<dim, Real>(x - s.position)));
+}
+
+// ψ, the outward normal n = ∇ψ by central differences of the distance (smooth near the surface,
+// within its radius of curvature) and the closest point x − ψ n. h sets the difference step.
+template <class Shape, int dim, class Real>
+SurfacePoint<dim, Real> surface_point(const Shape& shape, const rigid::State<dim, Real>& s, const Vec<dim, Real>& x,
+                                      Real h) {
+  const Vec<dim, Real> body = s.orientation.to_body(Vec<dim, Real>(x - s.position));
+  const Real step = Real(1e-4) * h;
+  Vec<dim, Real> gradient;
+  for (int d = 0; d < dim; ++d) {
+    Vec<dim, Real> e = Vec<dim, Real>::Zero();
+    e[d] = step;
+    gradient[d] = (shape.signed_distance(Vec<dim, Real>(body - e)) - shape.signed_distance(Vec<dim, Real>(body + e))) / (2 * step);
+  }
+  SurfacePoint<dim, Real> p;
+  p.level = -shape.signed_distance(body);
+  p.normal = s.orientation.to_world(Vec<dim, Real>(gradient.normalized()));
+  p.point = x - p.level * p.normal;
+  return p;
+}
+
+}  // namespace dfsi::sim

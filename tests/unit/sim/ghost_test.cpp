@@ -1,0 +1,191 @@
+// The sharp-interface building blocks: node classification (Table 3-1) and the least-squares
+// ghost extrapolation (section 3.1.4.2) on a circle and a sphere.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+
+#include "dfsi/geometry/sphere.hpp"
+#include "dfsi/grid/grid.hpp"
+#include "dfsi/sim/least_squares.hpp"
+#include "dfsi/sim/nodes.hpp"
+
+using namespace dfsi;
+
+namespace {
+
+template <int dim>
+struct Field {
+  std::function<double(const Vec<dim>&)> value;
+  std::function<Vec<dim>(const Vec<dim>&)> gradient;
+};
+
+template <int dim>
+Field<dim> quadratic() {
+  return {[](const Vec<dim>& x) {
+            double q = 0.3 + 0.7 * x[0] - 1.1 * x[1] + 0.9 * x[0] * x[0] - 0.4 * x[0] * x[1] + 1.3 * x[1] * x[1];
+            if constexpr (dim == 3) q += 0.5 * x[2] - 0.8 * x[2] * x[2] + 0.6 * x[1] * x[2];
+            return q;
+          },
+          [](const Vec<dim>& x) {
+            Vec<dim> g;
+            g[0] = 0.7 + 1.8 * x[0] - 0.4 * x[1];
+            g[1] = -1.1 - 0.4 * x[0] + 2.6 * x[1];
+            if constexpr (dim == 3) {
+              g[1] += 0.6 * x[2];
+              g[2] = 0.5 - 1.6 * x[2] + 0.6 * x[1];
+            }
+            return g;
+          }};
+}
+
+template <int dim>
+Field<dim> linear() {
+  return {[](const Vec<dim>& x) { return 0.3 + 0.7 * x[0] - 1.1 * x[1] + (dim == 3 ? 0.5 * x[dim - 1] : 0.0); },
+          [](const Vec<dim>&) {
+            Vec<dim> g;
+            g[0] = 0.7;
+            g[1] = -1.1;
+            if constexpr (dim == 3) g[2] = 0.5;
+            return g;
+          }};
+}
+
+template <int dim>
+Field<dim> smooth() {
+  return {[](const Vec<dim>& x) {
+            return std::sin(2 * x[0] + 1) * std::cos(3 * x[1] - 0.5) * (dim == 3 ? std::cos(x[dim - 1]) : 1.0);
+          },
+          [](const Vec<dim>& x) {
+            const double z = dim == 3 ? std::cos(x[dim - 1]) : 1.0;
+            Vec<dim> g;
+            g[0] = 2 * std::cos(2 * x[0] + 1) * std::cos(3 * x[1] - 0.5) * z;
+            g[1] = -3 * std::sin(2 * x[0] + 1) * std::sin(3 * x[1] - 0.5) * z;
+            if constexpr (dim == 3) g[2] = -std::sin(2 * x[0] + 1) * std::cos(3 * x[1] - 0.5) * std::sin(x[2]);
+            return g;
+          }};
+}
+
+// The largest error of the extrapolated value over all ghost nodes of a ball of radius 0.5 at
+// an off-grid centre, on a grid of spacing h.
+template <int dim>
+double ghost_error(const Field<dim>& f, sim::Condition condition, int degree, double h, int* ghosts = nullptr) {
+  const int n = int(std::lround(2 / h));
+  std::array<int, dim> cells;
+  cells.fill(n);
+  grid::Grid<dim> g(cells, Vec<dim>::Constant(-1), Vec<dim>::Constant(1));
+  geometry::Sphere<dim> ball{0.5};
+  rigid::State<dim> s;
+  for (int d = 0; d < dim; ++d) s.position[d] = 0.031 * (d + 1) - 0.02;
+  sim::LeastSquares<dim> ls({degree, 3.0}, h);
+  auto level = [&](int i, int j, int k) { return sim::level(ball, s, g.cell_centre(i, j, k)); };
+  std::vector<Vec<dim>> cloud;
+  std::vector<double> w;
+  double worst = 0;
+  int count = 0;
+  const Box<dim> box = grid::cells_near(g, s.position, Vec<dim>(Vec<dim>::Constant(0.5)), 4 * h);
+  for_each_cell(box, [&](int i, int j, int k) {
+    const int idx[3] = {i, j, k};
+    bool fluid_neighbour = false;
+    for (int d = 0; d < dim; ++d)
+      for (int side : {-1, 1}) {
+        int nb[3] = {i, j, k};
+        nb[d] += side;
+        fluid_neighbour = fluid_neighbour || level(nb[0], nb[1], nb[2]) > 0;
+      }
+    (void)idx;
+    const double psi = level(i, j, k);
+    if (sim::classify(psi, psi, fluid_neighbour, 0.0) != sim::Node::Ghost) return;
+    ++count;
+    const Vec<dim> x = g.cell_centre(i, j, k);
+    const auto b = sim::surface_point(ball, s, x, h);
+    cloud.clear();
+    const Box<dim> around = grid::cells_near(g, b.point, Vec<dim>(Vec<dim>::Zero()), ls.radius());
+    for_each_cell(around, [&](int a, int c, int e) {
+      const Vec<dim> y = g.cell_centre(a, c, e);
+      if (level(a, c, e) > 0 && (y - b.point).norm() < ls.radius()) cloud.push_back(y);
+    });
+    const double wb = ls.weights(x, b, condition, cloud, w);
+    double value = wb * (condition == sim::Condition::Dirichlet ? f.value(b.point) : f.gradient(b.point).dot(b.normal));
+    for (std::size_t m = 0; m < cloud.size(); ++m) value += w[m] * f.value(cloud[m]);
+    worst = std::max(worst, std::abs(value - f.value(x)));
+  });
+  if (ghosts) *ghosts = count;
+  return worst;
+}
+
+template <int dim>
+void check_exact() {
+  for (auto condition : {sim::Condition::Dirichlet, sim::Condition::Neumann}) {
+    INFO("dim " << dim << (condition == sim::Condition::Dirichlet ? " Dirichlet" : " Neumann"));
+    int ghosts = 0;
+    CHECK(ghost_error<dim>(linear<dim>(), condition, 1, 1.0 / 16, &ghosts) < 1e-11);
+    CHECK(ghosts > (dim == 2 ? 40 : 400));
+    CHECK(ghost_error<dim>(quadratic<dim>(), condition, 2, 1.0 / 16) < 1e-11);
+    CHECK(ghost_error<dim>(quadratic<dim>(), condition, 1, 1.0 / 16) > 1e-4);  // a linear basis cannot
+  }
+}
+
+// The slope of log(error) against log(h), by least squares over the grids (the largest error
+// over the ghost nodes jumps with their placement, so two grids alone are noisy).
+template <int dim>
+void check_order(sim::Condition condition, int degree, std::vector<double> spacings, double expected) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::vector<double> errors;
+  for (double h : spacings) {
+    const double e = ghost_error<dim>(smooth<dim>(), condition, degree, h);
+    errors.push_back(e);
+    sx += std::log(h), sy += std::log(e), sxx += std::log(h) * std::log(h), sxy += std::log(h) * std::log(e);
+  }
+  const double n = double(spacings.size()), order = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  INFO("dim " << dim << " degree " << degree << " condition " << int(condition) << " order " << order << " errors "
+              << errors[0] << " ... " << errors.back());
+  CHECK(order > expected);
+}
+
+}  // namespace
+
+TEST_CASE("Ghost extrapolation reproduces linear and quadratic fields for Dirichlet and Neumann data", "[sim]") {
+  check_exact<2>();
+  check_exact<3>();
+}
+
+TEST_CASE("Ghost extrapolation error shrinks at second order (linear basis) and third (quadratic)", "[sim]") {
+  for (auto condition : {sim::Condition::Dirichlet, sim::Condition::Neumann}) {
+    check_order<2>(condition, 1, {1.0 / 32, 1.0 / 64, 1.0 / 128}, 1.9);  // measured 1.97–2.01
+    check_order<2>(condition, 2, {1.0 / 32, 1.0 / 64, 1.0 / 128}, 2.6);  // 2.79–2.87
+    check_order<3>(condition, 1, {1.0 / 16, 1.0 / 32}, 1.8);             // 1.84–2.01
+    check_order<3>(condition, 2, {1.0 / 16, 1.0 / 32}, 2.4);             // 2.59–2.66
+  }
+}
+
+TEST_CASE("Node classification follows Table 3-1, with the hybrid band and fresh nodes", "[sim]") {
+  const double h = 0.1, threshold = sim::hybrid_threshold(true, h);
+  CHECK(threshold == Approx(std::sqrt(2.0) * h));
+  CHECK(sim::hybrid_threshold(false, h) == 0);
+  CHECK(sim::classify(0.2, 0.2, true, threshold) == sim::Node::Fluid);
+  CHECK(sim::classify(0.1, 0.1, true, threshold) == sim::Node::Hybrid);
+  CHECK(sim::classify(0.1, 0.1, true, 0.0) == sim::Node::Fluid);  // without hybridisation
+  CHECK(sim::classify(0.05, -0.02, true, threshold) == sim::Node::Fresh);
+  CHECK(sim::classify(0.05, -0.02, true, 0.0) == sim::Node::Fresh);
+  CHECK(sim::classify(-0.05, -0.05, true, threshold) == sim::Node::Ghost);
+  CHECK(sim::classify(0.0, 0.1, true, threshold) == sim::Node::Ghost);  // on the surface: the body's
+  CHECK(sim::classify(-0.3, -0.3, false, threshold) == sim::Node::Solid);
+  CHECK(sim::blending(sim::Node::Fluid, 0.2, threshold) == 0);
+  CHECK(sim::blending(sim::Node::Hybrid, threshold / 2, threshold) == Approx(0.5));
+  CHECK(sim::blending(sim::Node::Hybrid, threshold, threshold) == 0);
+  CHECK(sim::blending(sim::Node::Fresh, 0.05, threshold) == 1);
+  CHECK(sim::blending(sim::Node::Ghost, -0.05, threshold) == 1);
+}
+
+TEST_CASE("Ghost extrapolation refuses a cloud that cannot determine it", "[sim]") {
+  sim::LeastSquares<2> ls({2, 3.0}, 0.1);
+  sim::SurfacePoint<2> b;
+  b.normal = Vec<2>(1, 0);
+  std::vector<Vec<2>> cloud{Vec<2>(0.1, 0), Vec<2>(0.2, 0), Vec<2>(0.1, 0.1)};
+  std::vector<double> w;
+  CHECK_THROWS_WITH(ls.weights(Vec<2>(-0.05, 0), b, sim::Condition::Dirichlet, cloud, w), Catch::Contains("too close"));
+  cloud = {Vec<2>(0.1, 0), Vec<2>(0.2, 0), Vec<2>(0.15, 0), Vec<2>(0.25, 0), Vec<2>(0.05, 0)};  // collinear
+  CHECK_THROWS_WITH(ls.weights(Vec<2>(-0.05, 0), b, sim::Condition::Dirichlet, cloud, w), Catch::Contains("singular"));
+  CHECK_THROWS_WITH(sim::LeastSquares<2>({3, 3.0}, 0.1), Catch::Contains("degree 1 or 2"));
+}
