@@ -18,7 +18,7 @@ dfsi_test(dfsi_unit unit
           unit/solver/solver_test.cpp unit/sim/ghost_test.cpp)
 target_link_libraries(dfsi_unit PRIVATE dfsi_scene)
 dfsi_test(dfsi_convergence convergence
-          convergence/taylor_green_test.cpp convergence/ethier_steinman_test.cpp)
+          convergence/taylor_green_test.cpp convergence/ethier_steinman_test.cpp convergence/sim_couette_test.cpp)
 dfsi_test(dfsi_validation validation
           validation/cavity_test.cpp validation/channel_test.cpp validation/cylinder_test.cpp
           validation/settling_disk_test.cpp validation/stability_map_test.cpp)

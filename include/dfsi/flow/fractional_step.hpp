@@ -42,6 +42,24 @@ struct Penalty {
   const grid::VectorField<dim, Real>* forcing = nullptr;   // χ u_target, per component
 };
 
+// A sharp embedded boundary (sim::GhostFluid). It solves the momentum and pressure-increment
+// equations with the rows of the nodes near its bodies replaced, the grid's own solver given as
+// the preconditioner, and extends velocity and pressure into the bodies' ghost nodes, where the
+// stencils of the fluid nodes next to them read. Called once per solve, never per cell.
+template <int dim, class Real>
+class EmbeddedBoundary {
+ public:
+  using Precondition = std::function<void(const Real*, Real*)>;
+  virtual ~EmbeddedBoundary() = default;
+  // op x = rhs for velocity component comp (rhs may be overwritten); x holds the guess.
+  virtual int solve_momentum(int comp, const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
+                             const Precondition& precondition) = 0;
+  virtual int solve_increment(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
+                              const Precondition& precondition) = 0;
+  virtual void extend_velocity(grid::VectorField<dim, Real>& u) const = 0;
+  virtual void extend_pressure(grid::Field<dim, Real>& p) const = 0;
+};
+
 // Wall time spent in the linear solves since construction (benchmarks read it).
 struct SolveTimes {
   double helmholtz = 0, poisson = 0;
@@ -81,6 +99,7 @@ class FractionalStep {
     phi_ = Field(box, ghost_layers);
     rhs_ = Field(box, 0);
     work_ = Field(box, 0);
+    increment_ = Field(box, 0);
     face_u_ = grid::make_face_field<dim, Real>(box);
     face_star_ = grid::make_face_field<dim, Real>(box);
     face_grad_ = grid::make_face_field<dim, Real>(box);
@@ -109,6 +128,10 @@ class FractionalStep {
     project(w_, 1);
     phi_.fill(0);
   }
+
+  // Bodies with a sharp interface: every later solve of the momentum and pressure increment
+  // goes through `boundary` (nullptr: none). It must outlive its use.
+  void embed(EmbeddedBoundary<dim, Real>* boundary) { embedded_ = boundary; }
 
   // One time step: begin_step(), one iterate(), accept().
   void step(Real dt) {
@@ -159,7 +182,9 @@ class FractionalStep {
     if (!in_step_) fail("flow: iterate() needs begin_step() first");
     if (subiteration_ > 0)
       for (int comp = 0; comp < dim; ++comp) ops::convection(w_[comp], face_u_, grid_, convection_[comp]);
+    if (penalty && embedded_) fail("flow: a penalty (SPM) and a sharp embedded boundary (SIM) in one step");
     decomposition_.fill_ghosts(p_iter_, pressure_rules_);
+    if (embedded_) embedded_->extend_pressure(p_iter_);
     for (int d = 0; d < dim; ++d) ops::cell_gradient(p_iter_, d, grid_.spacing(d), grad_p_[d]);
     for (int comp = 0; comp < dim; ++comp) {  // (3-5)/(4-1)
       Real* r = rhs_.data();
@@ -176,6 +201,10 @@ class FractionalStep {
           auto& solver = helmholtz_[comp];
           iterations_ += pcg_.solve(solver.op(), penalty->coefficient->data(), r, work_.data(),
                                     [&solver](const Real* in, Real* out) { solver.solve(in, out); });
+        } else if (embedded_) {
+          auto& solver = helmholtz_[comp];
+          iterations_ += embedded_->solve_momentum(comp, solver.op(), r, work_.data(),
+                                                   [&solver](const Real* in, Real* out) { solver.solve(in, out); });
         } else {
           helmholtz_[comp].solve(r, work_.data());
           iterations_ += helmholtz_[comp].iterations();
@@ -453,9 +482,16 @@ class FractionalStep {
     }
     {
       ScopedTimer timer(times_.poisson);
-      poisson_.solve(work_.data(), work_.data());
+      if (embedded_) {
+        phi_.copy_interior_to(increment_.data());  // the last increment as the guess
+        iterations_ += embedded_->solve_increment(poisson_.op(), work_.data(), increment_.data(),
+                                                  [this](const Real* in, Real* out) { poisson_.solve(in, out); });
+        std::swap(work_, increment_);
+      } else {
+        poisson_.solve(work_.data(), work_.data());
+        iterations_ += poisson_.iterations();
+      }
     }
-    iterations_ += poisson_.iterations();
     phi_.copy_interior_from(work_.data());
     decomposition_.fill_ghosts(phi_, increment_rules_);
     for (int d = 0; d < dim; ++d) {
@@ -469,6 +505,7 @@ class FractionalStep {
       std::ptrdiff_t m = 0;
       for_each_cell(rhs_.box(), [&](int i, int j, int k) { w[d](i, j, k) -= gphi[m++] / a; });
     }
+    if (embedded_) embedded_->extend_velocity(w);
   }
 
   Grid grid_;
@@ -487,7 +524,7 @@ class FractionalStep {
   // u_ = u^n, u_old_ = u^{n−1}, w_ the iterate; conv_ = N(u^n), conv_old_ = N(u^{n−1});
   // history_ and convection_ the explicit terms of the open step
   grid::VectorField<dim, Real> u_, u_old_, w_, conv_, conv_old_, grad_p_, history_, convection_;
-  Field p_, p_iter_, phi_, rhs_, work_;
+  Field p_, p_iter_, phi_, rhs_, work_, increment_;
   FaceField face_u_, face_star_, face_grad_;
   std::array<std::array<std::vector<Real>, dim>, 2 * dim> values_;
   std::array<parallel::GhostRules<dim, Real>, dim> velocity_rules_;
@@ -496,6 +533,7 @@ class FractionalStep {
   linalg::Pcg<Real> pcg_;
   grid::VectorField<dim, Real> provisional_;
   LinearSolver poisson_;
+  EmbeddedBoundary<dim, Real>* embedded_ = nullptr;
 };
 
 }  // namespace dfsi::flow

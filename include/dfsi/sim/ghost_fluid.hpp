@@ -1,0 +1,297 @@
+#pragma once
+// The sharp-interface method (thesis section 3.1.4) as an embedded boundary of the flow solver:
+// the bodies' level sets classify the nodes (Table 3-1); each ghost, hybrid and fresh node gets
+// a least-squares extrapolation from the fluid nodes around its closest interface point, for
+// the velocity (Dirichlet: the body's velocity there) and for the pressure (Neumann). In the
+// momentum and pressure-increment solves the row of such a node is
+//   (1 − α_H) · (the grid's row) + α_H · D (u − Σ w_j u_j − w_b g)            (3-26)
+// with D the grid row's diagonal, so ghost and fresh nodes (α_H = 1) carry the extrapolation
+// alone and hybrid nodes blend the two. Solid nodes keep the grid's rows: no fluid row reaches
+// them, and their values are a smooth extension inside the body. The grid's own solver (FFT
+// by default) preconditions BiCGSTAB, so only the replaced rows are left to iterate on.
+//
+// Only the cells of each body's box, widened by the hybrid band and the cloud radius, are
+// visited (DESIGN decision 5).
+#include <limits>
+#include <vector>
+
+#include "dfsi/flow/fractional_step.hpp"
+#include "dfsi/linalg/bicgstab.hpp"
+#include "dfsi/particles/particle.hpp"
+#include "dfsi/sim/least_squares.hpp"
+#include "dfsi/sim/level_set.hpp"
+#include "dfsi/sim/nodes.hpp"
+
+namespace dfsi::sim {
+
+template <int dim, class Real = double>
+class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
+ public:
+  using Particle = particles::Particle<dim, Real>;
+  using Point = Vec<dim, Real>;
+  using Precondition = typename flow::EmbeddedBoundary<dim, Real>::Precondition;
+
+  struct Options {
+    bool hybridised = true;              // false: fresh nodes alone get the ghost treatment
+    ExtrapolationOptions extrapolation;  // basis degree and cloud radius
+    Real tolerance = Real(1e-10);        // of the BiCGSTAB solves, relative
+    int max_iterations = 500;
+  };
+
+  // A node whose row is replaced: ghost, hybrid or fresh.
+  struct Row {
+    std::array<int, 3> cell{0, 0, 0};
+    std::ptrdiff_t index = 0;  // in the solvers' cell order
+    Node kind = Node::Ghost;
+    Real alpha = 1;  // α_H
+    int body = 0;
+    SurfacePoint<dim, Real> surface;
+    Point wall_velocity = Point::Zero();  // the body's velocity at the closest interface point
+    Real wall_pressure_gradient = 0;      // ∂p/∂n there: −a·n, a the wall's acceleration (per unit density)
+    std::size_t begin = 0, end = 0;      // its cloud in cloud_ and the weights
+    Real dirichlet_boundary = 0, neumann_boundary = 0;  // w_b of each condition
+  };
+
+  GhostFluid(const grid::Grid<dim, Real>& g, const Options& options = {})
+      : grid_(g), options_(options), least_squares_(options.extrapolation, g.min_spacing()) {
+    const std::ptrdiff_t n = g.box().count();
+    level_.assign(std::size_t(n), far());
+    previous_.assign(std::size_t(n), far());
+    owner_.assign(std::size_t(n), -1);
+    node_.assign(std::size_t(n), Node::Fluid);
+    row_of_.assign(std::size_t(n), -1);
+  }
+
+  // Classifies the nodes for the bodies at their trial states and builds the rows; call it
+  // whenever the bodies have moved (each step, or each sub-iteration of a coupled step), with
+  // the step dt over which their velocities changed from the accepted state (0: steady motion).
+  void update(const std::vector<Particle>& bodies, Real dt = 0) {
+    for (const Box<dim>& box : boxes_)
+      for_each_cell(box, [&](int i, int j, int k) {
+        const std::size_t m = std::size_t(linear(i, j, k));
+        level_[m] = far();
+        owner_[m] = -1;
+        node_[m] = Node::Fluid;
+        row_of_[m] = -1;
+      });
+    boxes_.clear();
+    rows_.clear();
+    cloud_.clear();
+    dirichlet_.clear();
+    neumann_.clear();
+    const Real h = grid_.min_spacing();
+    const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const Particle& p = bodies[b];
+      const auto& s = p.body().trial();
+      boxes_.push_back(grid::cells_near(grid_, s.position, p.world_half_extent(), band));
+      std::visit(
+          [&](const auto& shape) {
+            for_each_cell(boxes_.back(), [&](int i, int j, int k) {
+              const std::size_t m = std::size_t(linear(i, j, k));
+              const Real psi = level(shape, s, grid_.cell_centre(i, j, k));
+              if (psi <= 0 && level_[m] <= 0 && owner_[m] >= 0)
+                fail("sim: bodies {} and {} overlap at cell ({}, {}, {}); a sharp interface needs fluid between them",
+                     bodies[std::size_t(owner_[m])].id(), p.id(), i, j, k);
+              if (psi < level_[m]) {
+                level_[m] = psi;
+                owner_[m] = int(b);
+              }
+            });
+          },
+          p.shape());
+    }
+    if (!have_previous_) previous_ = level_;
+    for (const Box<dim>& box : boxes_)
+      for_each_cell(box, [&](int i, int j, int k) {
+        const std::size_t m = std::size_t(linear(i, j, k));
+        node_[m] = classify(level_[m], previous_[m], fluid_neighbour(i, j, k), threshold());
+      });
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      std::visit([&](const auto& shape) { build_rows(int(b), bodies[b], shape, boxes_[b], dt); }, bodies[b].shape());
+  }
+
+  // The levels of the accepted step: nodes in the bodies now and in the fluid after the next
+  // update are fresh.
+  void accept() {
+    previous_ = level_;
+    have_previous_ = true;
+  }
+
+  Node node(int i, int j, int k = 0) const { return node_[std::size_t(linear(i, j, k))]; }
+  Real level_at(int i, int j, int k = 0) const { return level_[std::size_t(linear(i, j, k))]; }
+  const std::vector<Row>& rows() const { return rows_; }
+  Real threshold() const { return hybrid_threshold(options_.hybridised, grid_.min_spacing()); }
+  const Options& options() const { return options_; }
+  int last_iterations() const { return iterations_; }
+
+  int solve_momentum(int comp, const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
+                     const Precondition& precondition) override {
+    return solve(op, rhs, x, precondition, [&](const Row& r) { return r.dirichlet_boundary * r.wall_velocity[comp]; },
+                 dirichlet_);
+  }
+  int solve_increment(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
+                      const Precondition& precondition) override {
+    return solve(op, rhs, x, precondition, [](const Row&) { return Real(0); }, neumann_);  // ∂φ/∂n = 0
+  }
+
+  // Ghost velocities from the fluid by the Dirichlet extrapolation: the values the stencils of
+  // the fluid nodes next to the body read.
+  void extend_velocity(grid::VectorField<dim, Real>& u) const override {
+    for (const Row& r : rows_)
+      if (r.kind == Node::Ghost)
+        for (int c = 0; c < dim; ++c) u[c](r.cell[0], r.cell[1], r.cell[2]) = extrapolate(u[c], r, dirichlet_, r.dirichlet_boundary * r.wall_velocity[c]);
+  }
+  // Ghost pressures by the Neumann extrapolation with the inviscid wall condition ∂p/∂n = −a·n
+  // (the fluid at the wall moves with it; the viscous term ν ∇²u·n is left out).
+  void extend_pressure(grid::Field<dim, Real>& p) const override {
+    for (const Row& r : rows_)
+      if (r.kind == Node::Ghost)
+        p(r.cell[0], r.cell[1], r.cell[2]) = extrapolate(p, r, neumann_, r.neumann_boundary * r.wall_pressure_gradient);
+  }
+
+ private:
+  static constexpr Real far() { return std::numeric_limits<Real>::max(); }
+
+  std::ptrdiff_t linear(int i, int j, int k) const {
+    return i + std::ptrdiff_t(grid_.cells(0)) * (j + std::ptrdiff_t(grid_.cells(1)) * (dim == 3 ? k : 0));
+  }
+  std::array<int, 3> cell_of(std::ptrdiff_t m) const {
+    const int nx = grid_.cells(0), ny = grid_.cells(1);
+    return {int(m % nx), int((m / nx) % ny), dim == 3 ? int(m / (std::ptrdiff_t(nx) * ny)) : 0};
+  }
+  bool inside_grid(int i, int j, int k) const {
+    const int idx[3] = {i, j, k};
+    for (int d = 0; d < dim; ++d)
+      if (idx[d] < 0 || idx[d] >= grid_.cells(d)) return false;
+    return true;
+  }
+  bool fluid_neighbour(int i, int j, int k) const {
+    for (int d = 0; d < dim; ++d)
+      for (int s : {-1, 1}) {
+        int n[3] = {i, j, k};
+        n[d] += s;
+        if (inside_grid(n[0], n[1], n[2]) && level_[std::size_t(linear(n[0], n[1], n[2]))] > 0) return true;
+      }
+    return false;
+  }
+
+  // The rigid acceleration at a wall point: the change of V and ω over dt (if given) and the
+  // centripetal ω × (ω × r).
+  static Point wall_acceleration(const Particle& p, const Point& x, Real dt) {
+    const auto& trial = p.body().trial();
+    const auto w = trial.orientation.to_world(trial.angular_velocity);
+    const Point r = x - trial.position;
+    Point a = geometry::cross(w, Point(geometry::cross(w, r)));
+    if (dt > 0) {
+      const auto& now = p.state();
+      a += (trial.velocity - now.velocity) / dt +
+           geometry::cross(decltype(w)((w - now.orientation.to_world(now.angular_velocity)) / dt), r);
+    }
+    return a;
+  }
+
+  template <class Shape>
+  void build_rows(int b, const Particle& p, const Shape& shape, const Box<dim>& box, Real dt) {
+    const Real h = grid_.min_spacing(), R = least_squares_.radius();
+    const auto& s = p.body().trial();
+    for_each_cell(box, [&](int i, int j, int k) {
+      const std::ptrdiff_t m = linear(i, j, k);
+      const Node kind = node_[std::size_t(m)];
+      if (owner_[std::size_t(m)] != b || row_of_[std::size_t(m)] >= 0) return;
+      if (kind == Node::Fluid || kind == Node::Solid) return;
+      const Point x = grid_.cell_centre(i, j, k);
+      Row r;
+      r.cell = {i, j, k};
+      r.index = m;
+      r.kind = kind;
+      r.alpha = blending(kind, level_[std::size_t(m)], threshold());
+      r.body = b;
+      r.surface = surface_point(shape, s, x, h);
+      r.wall_velocity = p.trial_velocity_at(r.surface.point);
+      r.wall_pressure_gradient = -wall_acceleration(p, r.surface.point, dt).dot(r.surface.normal);
+      points_.clear();
+      r.begin = cloud_.size();
+      for_each_cell(grid::cells_near(grid_, r.surface.point, Point(Point::Zero()), R), [&](int a, int c, int e) {
+        const std::ptrdiff_t q = linear(a, c, e);
+        const Point y = grid_.cell_centre(a, c, e);
+        if (q == m || !(level_[std::size_t(q)] > 0) || (y - r.surface.point).norm() >= R) return;
+        cloud_.push_back(q);
+        points_.push_back(y);
+      });
+      r.end = cloud_.size();
+      r.dirichlet_boundary = least_squares_.weights(x, r.surface, Condition::Dirichlet, points_, weights_);
+      dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
+      r.neumann_boundary = least_squares_.weights(x, r.surface, Condition::Neumann, points_, weights_);
+      neumann_.insert(neumann_.end(), weights_.begin(), weights_.end());
+      row_of_[std::size_t(m)] = std::ptrdiff_t(rows_.size());
+      rows_.push_back(r);
+    });
+  }
+
+  // Σ w_j f_j + (boundary term) over a row's cloud, on a field with ghost layers.
+  Real extrapolate(const grid::Field<dim, Real>& f, const Row& r, const std::vector<Real>& w, Real boundary) const {
+    Real v = boundary;
+    for (std::size_t q = r.begin; q < r.end; ++q) {
+      const auto c = cell_of(cloud_[q]);
+      v += w[q] * f(c[0], c[1], c[2]);
+    }
+    return v;
+  }
+
+  // The grid's operator with the replaced rows, by BiCGSTAB preconditioned with its solver. A
+  // singular operator (every face Neumann or periodic) has its first fluid node pinned.
+  template <class Boundary>
+  int solve(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x, const Precondition& precondition,
+            Boundary&& boundary_term, const std::vector<Real>& w) {
+    Real D = op.diagonal;
+    for (int d = 0; d < dim; ++d) D += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
+    for (const Row& r : rows_) rhs[r.index] = (1 - r.alpha) * rhs[r.index] + r.alpha * D * boundary_term(r);
+    std::ptrdiff_t pinned = -1;
+    if (op.singular()) {
+      for (std::ptrdiff_t m = 0; m < op.size() && pinned < 0; ++m)
+        if (node_[std::size_t(m)] == Node::Fluid) pinned = m;
+      rhs[pinned] = D * x[pinned];  // keeps the guess's level there
+    }
+    auto apply = [&](const Real* in, Real* out) {
+      linalg::apply(op, static_cast<const Real*>(nullptr), in, out);
+      for (const Row& r : rows_) {
+        Real extrapolation = in[r.index];
+        for (std::size_t q = r.begin; q < r.end; ++q) extrapolation -= w[q] * in[cloud_[q]];
+        out[r.index] = (1 - r.alpha) * out[r.index] + r.alpha * D * extrapolation;
+      }
+      if (pinned >= 0) out[pinned] = D * in[pinned];
+    };
+    // A singular grid solver returns the zero-mean solution; adding the mean back keeps the
+    // preconditioner invertible, which right preconditioning needs to reach any solution.
+    auto invertible = [&](const Real* in, Real* out) {
+      precondition(in, out);
+      if (pinned < 0) return;
+      Real mean = 0;
+      for (std::ptrdiff_t m = 0; m < op.size(); ++m) mean += in[m];
+      mean /= Real(op.size()) * D;
+      for (std::ptrdiff_t m = 0; m < op.size(); ++m) out[m] += mean;
+    };
+    iterations_ = krylov_.solve(op.size(), apply, invertible, rhs, x, options_.tolerance, options_.max_iterations);
+    return iterations_;
+  }
+
+  grid::Grid<dim, Real> grid_;
+  Options options_;
+  LeastSquares<dim, Real> least_squares_;
+  linalg::Bicgstab<Real> krylov_;
+  std::vector<Real> level_, previous_;
+  std::vector<int> owner_;
+  std::vector<Node> node_;
+  std::vector<std::ptrdiff_t> row_of_;
+  bool have_previous_ = false;
+  std::vector<Box<dim>> boxes_;
+  std::vector<Row> rows_;
+  std::vector<std::ptrdiff_t> cloud_;
+  std::vector<Real> dirichlet_, neumann_;
+  std::vector<Point> points_;
+  std::vector<Real> weights_;
+  int iterations_ = 0;
+};
+
+}  // namespace dfsi::sim
