@@ -1,6 +1,7 @@
 // Circular Couette flow around a rotating cylinder with the sharp-interface method: an exact
 // steady Navier–Stokes solution, u_θ = A r + B/r with u_θ(r1) = ω r1 on the cylinder and the
-// exact values on the box's walls. The velocity error in the fluid must fall at second order.
+// exact values on the box's walls. The velocity error in the fluid must fall at second order,
+// and the torque from the surface tractions approach the exact one.
 #include <catch2/catch.hpp>
 
 #include "dfsi/dfsi.hpp"
@@ -19,7 +20,7 @@ Vec<2> couette(const Vec<2>& x) {
 }
 
 struct Result {
-  double linf = 0, l2 = 0;
+  double linf = 0, l2 = 0, torque_error = 0;
   int rows = 0, iterations = 0;
 };
 
@@ -57,6 +58,9 @@ Result run(int n, bool hybridised, double end_time) {
     ++count;
   });
   res.l2 = std::sqrt(sum / count);
+  // the shear stress μ r d(u_θ/r)/dr = −2μB/r² on the cylinder: a torque −4π μ B per unit length
+  const double torque = sharp.surface_loads(cylinder, flow.velocity(), flow.pressure(), nu)[0].torque()[0];
+  res.torque_error = std::abs(torque / (-4 * M_PI * nu * B) - 1);
   res.rows = int(sharp.rows().size());
   return res;
 }
@@ -65,14 +69,16 @@ Result run(int n, bool hybridised, double end_time) {
 
 TEST_CASE("SIM: circular Couette flow around a rotating cylinder converges at second order", "[convergence][sim]") {
   io::CsvWriter csv(io::results_dir() / "sim_couette.csv",
-                    {"hybridised", "n", "h", "u_linf", "u_l2", "rows", "max_iterations"});
+                    {"hybridised", "n", "h", "u_linf", "u_l2", "torque_error", "rows", "max_iterations"});
   for (bool hybridised : {false, true}) {
-    std::vector<double> hs, linf, l2;
+    std::vector<double> hs, linf, l2, torque;
     for (int n : {16, 32, 64, 128}) {
       const Result r = run(n, hybridised, 3.0);
-      csv.row({double(hybridised), double(n), 2.0 / n, r.linf, r.l2, double(r.rows), double(r.iterations)});
-      fmt::print("SIM Couette ({}), n = {}: |e|inf = {:.3e}, |e|2 = {:.3e}, {} rows, {} BiCGSTAB iterations at most\n",
-                 hybridised ? "hybrid" : "fresh only", n, r.linf, r.l2, r.rows, r.iterations);
+      csv.row({double(hybridised), double(n), 2.0 / n, r.linf, r.l2, r.torque_error, double(r.rows), double(r.iterations)});
+      fmt::print("SIM Couette ({}), n = {}: |e|inf = {:.3e}, |e|2 = {:.3e}, torque error {:.2e}, {} rows, {} BiCGSTAB "
+                 "iterations at most\n", hybridised ? "hybrid" : "fresh only", n, r.linf, r.l2, r.torque_error, r.rows,
+                 r.iterations);
+      torque.push_back(r.torque_error);
       hs.push_back(2.0 / n);
       linf.push_back(r.linf);
       l2.push_back(r.l2);
@@ -82,5 +88,9 @@ TEST_CASE("SIM: circular Couette flow around a rotating cylinder converges at se
                order_inf, order_2);
     CHECK(order_inf > 1.8);
     CHECK(order_2 > 1.8);
+    const double order_torque = test::observed_order(hs, torque);
+    fmt::print("SIM Couette ({}): torque error order {:.2f}\n", hybridised ? "hybrid" : "fresh only", order_torque);
+    CHECK(torque.back() < 0.01);  // the wall shear from the Dirichlet fit: measured 2.8e-3 / 4.2e-3 at n = 128
+    CHECK(order_torque > 1.7);    // measured 1.86 / 1.90
   }
 }

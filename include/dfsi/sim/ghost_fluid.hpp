@@ -12,6 +12,7 @@
 //
 // Only the cells of each body's box, widened by the hybrid band and the cloud radius, are
 // visited (DESIGN decision 5).
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -52,6 +53,16 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     Real dirichlet_boundary = 0, neumann_boundary = 0;  // w_b of each condition
   };
 
+  using Angular = geometry::AngularVector<dim, Real>;
+  // The loads on one body, its pressure and viscous parts apart (Figures 3-8/3-9); the torque is
+  // about the body's centre.
+  struct SurfaceLoads {
+    Point pressure_force = Point::Zero(), viscous_force = Point::Zero();
+    Angular pressure_torque = Angular::Zero(), viscous_torque = Angular::Zero();
+    Point force() const { return pressure_force + viscous_force; }
+    Angular torque() const { return pressure_torque + viscous_torque; }
+  };
+
   GhostFluid(const grid::Grid<dim, Real>& g, const Options& options = {})
       : grid_(g), options_(options), least_squares_(options.extrapolation, g.min_spacing()) {
     const std::ptrdiff_t n = g.box().count();
@@ -66,6 +77,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   // whenever the bodies have moved (each step, or each sub-iteration of a coupled step), with
   // the step dt over which their velocities changed from the accepted state (0: steady motion).
   void update(const std::vector<Particle>& bodies, Real dt = 0) {
+    dt_ = dt;
     for (const Box<dim>& box : boxes_)
       for_each_cell(box, [&](int i, int j, int k) {
         const std::size_t m = std::size_t(linear(i, j, k));
@@ -116,6 +128,49 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   void accept() {
     previous_ = level_;
     have_previous_ = true;
+  }
+
+  // The tractions −p n + μ (∇u + ∇uᵀ) n integrated over each body's surface (bodies as in the
+  // last update; u and p with their ghost values). The surface integral is a sum over the
+  // cells of the band |ψ| < 2h, each weighted by the cosine delta δ(ψ) h^d and the ratio of
+  // surface elements (level_set.hpp), and evaluated at the cell's closest surface point: the wall pressure from a plain fit of the fluid nodes around
+  // it (the Neumann datum −a·n lacks the viscous term), the wall velocity gradient from their
+  // Dirichlet fit.
+  std::vector<SurfaceLoads> surface_loads(const std::vector<Particle>& bodies, const grid::VectorField<dim, Real>& u,
+                                          const grid::Field<dim, Real>& p, Real viscosity, Real density = 1) {
+    std::vector<SurfaceLoads> loads(bodies.size());
+    const Real h = grid_.min_spacing(), width = 2 * h, mu = density * viscosity;
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+      std::visit(
+          [&](const auto& shape) {
+            const Particle& body = bodies[b];
+            const auto& s = body.body().trial();
+            for_each_cell(boxes_[b], [&](int i, int j, int k) {
+              const std::size_t m = std::size_t(linear(i, j, k));
+              if (owner_[m] != int(b) || !(std::abs(level_[m]) < width)) return;
+              const Real delta = (1 + std::cos(Real(M_PI) * level_[m] / width)) / (2 * width);
+              const auto wall = surface_point(shape, s, grid_.cell_centre(i, j, k), h);
+              gather_cloud(wall.point, -1);
+              least_squares_.weights(wall.point, wall, Condition::None, points_, weights_);
+              const Real p_wall = density * sum(weights_, p);
+              least_squares_.gradient_weights(wall, Condition::Dirichlet, points_, gradient_weights_, gradient_boundary_);
+              const Point v = body.trial_velocity_at(wall.point);
+              Eigen::Matrix<Real, dim, dim> G;  // G(c, d) = ∂u_c/∂x_d at the wall
+              for (int c = 0; c < dim; ++c)
+                for (int d = 0; d < dim; ++d)
+                  G(c, d) = gradient_boundary_[std::size_t(d)] * v[c] + sum(gradient_weights_[std::size_t(d)], u[c]);
+              const Real area = delta * grid_.cell_volume() * surface_element_ratio(shape, s, grid_.cell_centre(i, j, k), h);
+              const Point pressure = -p_wall * wall.normal * area;
+              const Point viscous = mu * (G + G.transpose()) * wall.normal * area;
+              const Point r = wall.point - s.position;
+              loads[b].pressure_force += pressure;
+              loads[b].viscous_force += viscous;
+              loads[b].pressure_torque += geometry::moment(r, pressure);
+              loads[b].viscous_torque += geometry::moment(r, viscous);
+            });
+          },
+          bodies[b].shape());
+    return loads;
   }
 
   Node node(int i, int j, int k = 0) const { return node_[std::size_t(linear(i, j, k))]; }
@@ -191,9 +246,33 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     return a;
   }
 
+  // The fluid-side nodes within the cloud radius of a surface point, but the node `self`, into
+  // cells_ (solver order) and points_.
+  void gather_cloud(const Point& at, std::ptrdiff_t self) {
+    const Real R = least_squares_.radius();
+    cells_.clear();
+    points_.clear();
+    for_each_cell(grid::cells_near(grid_, at, Point(Point::Zero()), R), [&](int a, int c, int e) {
+      const std::ptrdiff_t q = linear(a, c, e);
+      const Point y = grid_.cell_centre(a, c, e);
+      if (q == self || !(level_[std::size_t(q)] > 0) || (y - at).norm() >= R) return;
+      cells_.push_back(q);
+      points_.push_back(y);
+    });
+  }
+  // Σ w_j f_j over the last gathered cloud.
+  Real sum(const std::vector<Real>& w, const grid::Field<dim, Real>& f) const {
+    Real v = 0;
+    for (std::size_t q = 0; q < cells_.size(); ++q) {
+      const auto c = cell_of(cells_[q]);
+      v += w[q] * f(c[0], c[1], c[2]);
+    }
+    return v;
+  }
+
   template <class Shape>
   void build_rows(int b, const Particle& p, const Shape& shape, const Box<dim>& box, Real dt) {
-    const Real h = grid_.min_spacing(), R = least_squares_.radius();
+    const Real h = grid_.min_spacing();
     const auto& s = p.body().trial();
     for_each_cell(box, [&](int i, int j, int k) {
       const std::ptrdiff_t m = linear(i, j, k);
@@ -210,15 +289,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       r.surface = surface_point(shape, s, x, h);
       r.wall_velocity = p.trial_velocity_at(r.surface.point);
       r.wall_pressure_gradient = -wall_acceleration(p, r.surface.point, dt).dot(r.surface.normal);
-      points_.clear();
       r.begin = cloud_.size();
-      for_each_cell(grid::cells_near(grid_, r.surface.point, Point(Point::Zero()), R), [&](int a, int c, int e) {
-        const std::ptrdiff_t q = linear(a, c, e);
-        const Point y = grid_.cell_centre(a, c, e);
-        if (q == m || !(level_[std::size_t(q)] > 0) || (y - r.surface.point).norm() >= R) return;
-        cloud_.push_back(q);
-        points_.push_back(y);
-      });
+      gather_cloud(r.surface.point, m);
+      cloud_.insert(cloud_.end(), cells_.begin(), cells_.end());
       r.end = cloud_.size();
       r.dirichlet_boundary = least_squares_.weights(x, r.surface, Condition::Dirichlet, points_, weights_);
       dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
@@ -289,8 +362,12 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::vector<Row> rows_;
   std::vector<std::ptrdiff_t> cloud_;
   std::vector<Real> dirichlet_, neumann_;
+  std::vector<std::ptrdiff_t> cells_;
   std::vector<Point> points_;
   std::vector<Real> weights_;
+  std::array<std::vector<Real>, dim> gradient_weights_;
+  std::array<Real, dim> gradient_boundary_{};
+  Real dt_ = 0;
   int iterations_ = 0;
 };
 

@@ -10,6 +10,7 @@
 // K = [BᵀΩB L; Lᵀ 0] is symmetric, so the value at x is sᵀ[BᵀΩu; g] with K s = [b(x); 0]: one
 // small solve per node gives every weight, w_j = ω_j (B s)_j and w_b = s_last.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -21,7 +22,9 @@
 
 namespace dfsi::sim {
 
-enum class Condition { Dirichlet, Neumann };
+// None: a plain fit of the cloud, for a value the wall condition does not fix (the wall
+// pressure of a traction, where ∂p/∂n holds a viscous term).
+enum class Condition { Dirichlet, Neumann, None };
 
 struct ExtrapolationOptions {
   int degree = 2;              // of the polynomial basis: 1 (linear) or 2 (quadratic)
@@ -51,7 +54,7 @@ class LeastSquares {
 
   Real radius() const { return Real(options_.cloud_radius) * h_; }
   int basis() const { return n_; }
-  // The fewest cloud points that can determine the fit besides the condition.
+  // The fewest cloud points that can determine the fit besides a condition.
   int minimum_cloud() const { return n_ - 1; }
 
   // The weights of the cloud values (one per point, into `weights`) and, returned, the weight of
@@ -59,6 +62,28 @@ class LeastSquares {
   // the polynomial (too few fluid nodes: bodies touching, or a gap narrower than the cloud).
   Real weights(const Point& x, const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud,
                std::vector<Real>& weights) {
+    fit(x, b, condition, cloud);
+    target_.resize(n_);
+    monomials(Point((x - b.point) / h_), target_);
+    return solve(weights);
+  }
+
+  // Likewise for ∂/∂x_d of the fit at x_b itself, d = 0 … dim−1 (the wall gradient a traction
+  // needs); one factorisation serves all of them.
+  void gradient_weights(const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud,
+                        std::array<std::vector<Real>, dim>& weights, std::array<Real, dim>& boundary) {
+    fit(b.point, b, condition, cloud);
+    for (int d = 0; d < dim; ++d) {
+      target_.setZero(n_);
+      target_[1 + d] = 1 / h_;  // only the linear monomial ξ_d has a slope at ξ = 0
+      boundary[std::size_t(d)] = solve(weights[std::size_t(d)]);
+    }
+  }
+
+ private:
+  // Builds and factors the KKT matrix of the fit to the cloud with the condition at b; x names
+  // the node in an error.
+  void fit(const Point& x, const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud) {
     const int m = int(cloud.size());
     if (m < minimum_cloud())
       fail("sim: the ghost extrapolation at ({}) has {} fluid nodes within {} cells of the interface, needs {}: "
@@ -73,32 +98,40 @@ class LeastSquares {
       omega_[j] = q * q;  // smooth, largest near x_b, zero at the cloud's edge
       monomials(Point(offset / h_), B_.row(j));
     }
-    K_.setZero(n_ + 1, n_ + 1);
+    constrained_ = condition != Condition::None;
+    const int size = n_ + (constrained_ ? 1 : 0);
+    K_.setZero(size, size);
     K_.topLeftCorner(n_, n_) = B_.transpose() * omega_.asDiagonal() * B_;
-    Eigen::Matrix<Real, Eigen::Dynamic, 1> L(n_);
-    if (condition == Condition::Dirichlet) {
-      monomials(Point::Zero(), L);
-    } else {
-      gradients(b.normal, L);
-      L /= h_;  // d/dn in world units of the monomials of (x − x_b)/h
+    if (constrained_) {
+      constraint_.resize(n_);
+      if (condition == Condition::Dirichlet) {
+        monomials(Point::Zero(), constraint_);
+      } else {
+        gradients(b.normal, constraint_);
+        constraint_ /= h_;  // d/dn in world units of the monomials of (x − x_b)/h
+      }
+      K_.col(n_).head(n_) = constraint_;
+      K_.row(n_).head(n_) = constraint_.transpose();
     }
-    K_.col(n_).head(n_) = L;
-    K_.row(n_).head(n_) = L.transpose();
-    rhs_.setZero(n_ + 1);
-    monomials(Point((x - b.point) / h_), rhs_.head(n_));
     lu_.compute(K_);
     if (!lu_.isInvertible())
       fail("sim: the ghost extrapolation at ({}) is singular: its {} fluid nodes do not determine a degree-{} "
            "polynomial (bodies touching or too close for a sharp interface, section 4.2.2; use SPM)",
            coordinates(x), m, options_.degree);
-    s_ = lu_.solve(rhs_);
-    const Eigen::Matrix<Real, Eigen::Dynamic, 1> Bs = B_ * s_.head(n_);
-    weights.resize(std::size_t(m));
-    for (int j = 0; j < m; ++j) weights[std::size_t(j)] = omega_[j] * Bs[j];
-    return s_[n_];
   }
 
- private:
+  // The weights of the functional target_ of the fitted polynomial, per cloud point; returns w_b
+  // (0 without a condition).
+  Real solve(std::vector<Real>& weights) {
+    rhs_.setZero(K_.rows());
+    rhs_.head(n_) = target_;
+    s_ = lu_.solve(rhs_);
+    Bs_ = B_ * s_.head(n_);
+    weights.resize(std::size_t(B_.rows()));
+    for (Eigen::Index j = 0; j < B_.rows(); ++j) weights[std::size_t(j)] = omega_[j] * Bs_[j];
+    return constrained_ ? s_[n_] : Real(0);
+  }
+
   static std::string coordinates(const Point& x) {
     std::string s;
     for (int d = 0; d < dim; ++d) s += (d ? ", " : "") + std::to_string(x[d]);
@@ -125,8 +158,9 @@ class LeastSquares {
   ExtrapolationOptions options_;
   Real h_;
   int n_;
+  bool constrained_ = true;
   Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic> B_, K_;
-  Eigen::Matrix<Real, Eigen::Dynamic, 1> omega_, rhs_, s_;
+  Eigen::Matrix<Real, Eigen::Dynamic, 1> omega_, rhs_, s_, target_, constraint_, Bs_;
   Eigen::FullPivLU<Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>> lu_;
 };
 

@@ -41,4 +41,28 @@ SurfacePoint<dim, Real> surface_point(const Shape& shape, const rigid::State<dim
   return p;
 }
 
+// The surface element at the surface point of x per unit area of the level surface through x:
+// det(1 − ψ ∇∇ψ), from the Hessian of the distance by central differences of step h/4. (The
+// level surface at distance ψ has the element Π (1 + κ_i ψ) for principal curvatures κ_i, and
+// the Hessian's eigenvalues are κ_i / (1 + κ_i ψ).) A surface integral over a band of cells
+// needs it to be free of the Gaussian-curvature bias of a delta function's second moment.
+template <class Shape, int dim, class Real>
+Real surface_element_ratio(const Shape& shape, const rigid::State<dim, Real>& s, const Vec<dim, Real>& x, Real h) {
+  const Real e = h / 4;
+  auto psi = [&](const Vec<dim, Real>& y) { return level(shape, s, y); };
+  const Real centre = psi(x);
+  Eigen::Matrix<Real, dim, dim> hessian;
+  for (int a = 0; a < dim; ++a)
+    for (int b = a; b < dim; ++b) {
+      Vec<dim, Real> ea = Vec<dim, Real>::Zero(), eb = Vec<dim, Real>::Zero();
+      ea[a] = e;
+      eb[b] = e;
+      hessian(a, b) = a == b ? (psi(Vec<dim, Real>(x + ea)) - 2 * centre + psi(Vec<dim, Real>(x - ea))) / (e * e)
+                             : (psi(Vec<dim, Real>(x + ea + eb)) - psi(Vec<dim, Real>(x + ea - eb)) -
+                                psi(Vec<dim, Real>(x - ea + eb)) + psi(Vec<dim, Real>(x - ea - eb))) / (4 * e * e);
+      hessian(b, a) = hessian(a, b);
+    }
+  return (Eigen::Matrix<Real, dim, dim>::Identity() - centre * hessian).determinant();
+}
+
 }  // namespace dfsi::sim

@@ -7,6 +7,7 @@
 
 #include "dfsi/geometry/sphere.hpp"
 #include "dfsi/grid/grid.hpp"
+#include "dfsi/sim/ghost_fluid.hpp"
 #include "dfsi/sim/least_squares.hpp"
 #include "dfsi/sim/nodes.hpp"
 
@@ -188,4 +189,48 @@ TEST_CASE("Ghost extrapolation refuses a cloud that cannot determine it", "[sim]
   cloud = {Vec<2>(0.1, 0), Vec<2>(0.2, 0), Vec<2>(0.15, 0), Vec<2>(0.25, 0), Vec<2>(0.05, 0)};  // collinear
   CHECK_THROWS_WITH(ls.weights(Vec<2>(-0.05, 0), b, sim::Condition::Dirichlet, cloud, w), Catch::Contains("singular"));
   CHECK_THROWS_WITH(sim::LeastSquares<2>({3, 3.0}, 0.1), Catch::Contains("degree 1 or 2"));
+}
+
+// Surface loads from fields whose loads are known by the divergence theorem: p = g·x gives the
+// pressure force −g V; u = (|x − c|² − r²) e, zero on the wall, gives the viscous force
+// μ (2 dim + 2) V e. What is left is the error of the surface quadrature.
+template <int dim>
+std::array<double, 2> load_errors(double h) {
+  const int n = int(std::lround(2 / h));
+  std::array<int, dim> cells;
+  cells.fill(n);
+  grid::Grid<dim> g(cells, Vec<dim>::Constant(-1), Vec<dim>::Constant(1));
+  rigid::State<dim> s;
+  for (int d = 0; d < dim; ++d) s.position[d] = 0.031 * (d + 1) - 0.02;
+  std::vector<particles::Particle<dim>> body;
+  body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, s, particles::Motion::Fixed);
+  sim::GhostFluid<dim> sharp(g);
+  sharp.update(body);
+  Vec<dim> gp = Vec<dim>::Zero(), e = Vec<dim>::Zero();
+  gp[0] = 0.7, gp[1] = -0.4, e[0] = 0.6, e[1] = 0.8;
+  grid::VectorField<dim> u;
+  for (int c = 0; c < dim; ++c) u[c] = grid::Field<dim>(g.box(), 2);
+  grid::Field<dim> p(g.box(), 2);
+  for_each_cell(g.box(), [&](int i, int j, int k) {
+    const Vec<dim> x = g.cell_centre(i, j, k);
+    p(i, j, k) = gp.dot(x);
+    for (int c = 0; c < dim; ++c) u[c](i, j, k) = ((x - s.position).squaredNorm() - 0.25) * e[c];
+  });
+  const double mu = 0.3, volume = geometry::Sphere<dim>{0.5}.volume();
+  const auto loads = sharp.surface_loads(body, u, p, mu, 1.0)[0];
+  return {(loads.pressure_force + gp * volume).norm() / (gp.norm() * volume),
+          (loads.viscous_force - mu * (2 * dim + 2) * volume * e).norm() / (mu * (2 * dim + 2) * volume)};
+}
+
+TEST_CASE("SIM surface loads: pressure and viscous forces converge to their volume integrals", "[sim]") {
+  const auto coarse = load_errors<2>(1.0 / 16), fine = load_errors<2>(1.0 / 32), finer = load_errors<2>(1.0 / 64);
+  for (int part : {0, 1}) {
+    INFO((part == 0 ? "pressure" : "viscous") << " errors " << coarse[part] << " " << fine[part] << " " << finer[part]);
+    CHECK(coarse[part] < 1e-3);
+    CHECK(finer[part] < 1e-3);
+  }
+  const auto sphere = load_errors<3>(1.0 / 16);
+  INFO("sphere errors " << sphere[0] << " " << sphere[1]);
+  CHECK(sphere[0] < 1e-3);
+  CHECK(sphere[1] < 1e-3);
 }
