@@ -12,6 +12,7 @@ template <int dim, class Real = double>
 class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>> {
   using Base = SmoothedProfile<dim, Real, OneProjection<dim, Real>>;
   friend Base;
+  friend coupling::CoupledStep<dim, Real, OneProjection<dim, Real>>;
 
  public:
   using Particle = particles::Particle<dim, Real>;
@@ -28,7 +29,6 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   using Base::loads_;
   using Base::parameters_;
   using Base::profiles_;
-  using Base::relaxation_;
   using Base::times_;
 
   template <class Flow>
@@ -56,7 +56,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
         Particle& p = particles[n];
         loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], dt);
         if (p.motion() != particles::Motion::Fixed)
-          body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n], flow.time() + dt));
+          body_change = std::max(body_change, this->advance(p, n, dt, flow.time() + dt));
       }
     }
     {

@@ -1,13 +1,13 @@
 #pragma once
 // What both forms of the Smoothed Profile Method share: the indicator of each particle on its
-// own cell box (DESIGN decision 5), the loop of sub-iterations of a time step with relaxation
-// of the particles' velocities and the convergence test (4-25)–(4-27), and the particles'
-// update. The forms (TwoProjection, OneProjection) supply one sub-iteration each.
+// own cell box (DESIGN decision 5) and the volume integrals of the loads (3-22)/(3-23); the
+// coupled time step is coupling::CoupledStep's. The forms (TwoProjection, OneProjection)
+// supply one sub-iteration each.
 #include <type_traits>
 #include <vector>
 
 #include "dfsi/core/stopwatch.hpp"
-#include "dfsi/coupling/relaxation.hpp"
+#include "dfsi/coupling/coupled_step.hpp"
 #include "dfsi/grid/field.hpp"
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/spm/indicator.hpp"
@@ -38,11 +38,7 @@ struct ParticleTimes {
 };
 
 template <int dim, class Real = double>
-struct Loads {
-  Vec<dim, Real> force = Vec<dim, Real>::Zero();                                       // hydrodynamic + buoyancy, world frame
-  geometry::AngularVector<dim, Real> torque = geometry::AngularVector<dim, Real>::Zero();  // about the centre, world frame
-  rigid::Damping<dim, Real> damping;  // their dependence on the body's trial velocity, where the form gives it
-};
+using Loads = coupling::Loads<dim, Real>;
 
 // The indicator of one particle on its box, (3-27) from the analytic surface function.
 template <int dim, class Real>
@@ -73,54 +69,19 @@ struct ParticleProfile {
 };
 
 template <int dim, class Real, class Derived>
-class SmoothedProfile {
+class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
+  using Step = coupling::CoupledStep<dim, Real, Derived>;
+  friend Step;
+
  public:
   using Particle = particles::Particle<dim, Real>;
 
   SmoothedProfile(const grid::Grid<dim, Real>& g, const Parameters<dim, Real>& parameters)
-      : grid_(g), parameters_(parameters) {
+      : Step(g), parameters_(parameters) {
     if (!(parameters.interface_thickness > 0))
       fail("spm: the interface thickness must be positive, got {}", parameters.interface_thickness);
   }
 
-  // One time step of flow and particles, explicitly coupled (one pass) or by sub-iterations
-  // until (4-27) holds; each pass is the form's sub_iteration(). Returns the number of passes.
-  template <class Flow>
-  int step(Flow& flow, std::vector<Particle>& particles, Real dt,
-           const coupling::Options& options = {coupling::Method::Explicit}) {
-    for (const Particle& p : particles)
-      if (p.motion() != particles::Motion::Fixed) check_inside(p, flow.time());  // a fixed body may reach past a wall
-    loads_.resize(particles.size());
-    profiles_.resize(particles.size());
-    relaxation_.resize(particles.size(), coupling::Relaxation(options));
-    for (auto& r : relaxation_) r.reset(options);  // keeps last step's storage
-    flow.begin_step(dt);
-    // φ^n for the first loads; later sub-iterations use the φ^k of their forcing
-    {
-      ScopedTimer timer(times_.profiles);
-      for (std::size_t n = 0; n < particles.size(); ++n)
-        profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
-    }
-    const int max_k = options.method == coupling::Method::Explicit ? 1 : options.max_subiterations;
-    const Real tolerance = Real(options.velocity_tolerance(dt));
-    int k = 0;
-    bool converged = options.method == coupling::Method::Explicit;
-    while (k < max_k && !(k > 1 && converged)) {
-      if (k > 0 && options.converge_fluid) remember_iterate(flow);  // only the fluid test needs it
-      const Real body_change = static_cast<Derived&>(*this).sub_iteration(flow, particles, dt);
-      ++k;
-      if (k > 1) converged = body_change < tolerance && (!options.converge_fluid || flow_converged(flow, options, dt));
-    }
-    if (!converged)
-      fail("spm: the coupling did not converge in {} sub-iterations at t = {:.6g} (velocity tolerance {:.3e}); "
-           "raise max_subiterations or epsilon, or lower the time step", max_k, flow.time(), tolerance);
-    flow.accept();
-    for (Particle& p : particles)
-      if (p.motion() != particles::Motion::Fixed) p.body().accept(dt);
-    return k;
-  }
-
-  const std::vector<Loads<dim, Real>>& loads() const { return loads_; }
   const Parameters<dim, Real>& parameters() const { return parameters_; }
   const ParticleTimes& particle_times() const { return times_; }
 
@@ -134,57 +95,22 @@ class SmoothedProfile {
   }
 
  protected:
-  void check_inside(const Particle& p, Real t) const {
-    const Vec<dim, Real>& x = p.state().position;
-    for (int d = 0; d < dim; ++d)
-      if (!(x[d] > grid_.lower(d) && x[d] < grid_.upper(d)))
-        fail("spm: particle {} is outside the domain at t = {:.6g} (centre coordinate {} = {:.6g}, domain "
-             "[{:.6g}, {:.6g}]); the coupling diverged or the particle left through a boundary",
-             p.id(), t, "xyz"[d], x[d], grid_.lower(d), grid_.upper(d));
-  }
+  using Step::grid_;
+  using Step::loads_;
 
-  // Advances a free body for the loads (with gravity) and relaxes its velocities; returns the
-  // change of velocity and angular velocity from the previous sub-iterate.
-  Real advance(Particle& p, coupling::Relaxation& relaxation, Real dt, const Loads<dim, Real>& l, Real t_new) {
-    auto& body = p.body();
-    if (p.motion() == particles::Motion::Prescribed) {
-      body.set_trial(p.prescribed_state(t_new));
-      return 0;
-    }
-    const auto previous = body.trial();
-    const bool translates = p.motion() == particles::Motion::Free;
-    const bool rotates = !p.rotation_held(t_new);
-    rigid::Damping<dim, Real> damping;
-    if (parameters_.linearised_loads) {
-      if (translates) damping.translation = l.damping.translation;
-      if (rotates) damping.rotation = l.damping.rotation;
-    }
-    body.solve(dt, translates ? Vec<dim, Real>(l.force + body.mass().mass * parameters_.gravity) : Vec<dim, Real>::Zero(),
-               rotates ? l.torque : geometry::AngularVector<dim, Real>::Zero(), damping);
-    constexpr int nv = dim, nw = geometry::rotational_dofs<dim>;
-    Eigen::VectorXd old(nv + nw), fresh(nv + nw);
-    old << previous.velocity.template cast<double>(), previous.angular_velocity.template cast<double>();
-    fresh << body.trial().velocity.template cast<double>(), body.trial().angular_velocity.template cast<double>();
-    const Eigen::VectorXd relaxed = relaxation.relax(old, fresh);
-    body.move(dt, relaxed.head(nv).template cast<Real>(), relaxed.tail(nw).template cast<Real>());
-    return Real((relaxed - old).cwiseAbs().maxCoeff());
+  // φ^n for the first loads; later sub-iterations use the φ^k of their forcing.
+  template <class Flow>
+  void begin_coupled_step(Flow&, std::vector<Particle>& particles, Real) {
+    profiles_.resize(particles.size());
+    ScopedTimer timer(times_.profiles);
+    for (std::size_t n = 0; n < particles.size(); ++n)
+      profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
   }
+  void end_coupled_step() {}
 
-  template <class Flow>
-  void remember_iterate(const Flow& flow) {
-    previous_u_ = flow.trial_velocity();
-    previous_p_ = flow.trial_pressure();
-  }
-  // (4-27) for the fluid: the largest changes of velocity and pressure since the previous
-  // sub-iterate, against their tolerances.
-  template <class Flow>
-  bool flow_converged(const Flow& flow, const coupling::Options& o, Real dt) const {
-    Real du = 0, dp = 0;
-    for_each_cell(grid_.box(), [&](int i, int j, int k) {
-      for (int c = 0; c < dim; ++c) du = std::max(du, std::abs(flow.trial_velocity(c)(i, j, k) - previous_u_[c](i, j, k)));
-      dp = std::max(dp, std::abs(flow.trial_pressure()(i, j, k) - previous_p_(i, j, k)));
-    });
-    return du < Real(o.velocity_tolerance(dt)) && dp < Real(o.pressure_tolerance(dt));
+  // Advances body n for its loads loads_[n], with gravity and, if asked, their damping.
+  Real advance(Particle& p, std::size_t n, Real dt, Real t_new) {
+    return Step::advance(p, n, dt, t_new, parameters_.gravity, parameters_.linearised_loads);
   }
 
   // F = ρ ∫ φ_i f dV − ∫ φ_i ρ g dV (3-22) and T = ρ ∫ r × φ_i f dV (3-23) over the particle's
@@ -225,14 +151,9 @@ class SmoothedProfile {
     return l;
   }
 
-  grid::Grid<dim, Real> grid_;
   Parameters<dim, Real> parameters_;
   std::vector<ParticleProfile<dim, Real>> profiles_;
-  std::vector<Loads<dim, Real>> loads_;
-  std::vector<coupling::Relaxation> relaxation_;
   ParticleTimes times_;
-  grid::VectorField<dim, Real> previous_u_;
-  grid::Field<dim, Real> previous_p_;
 };
 
 }  // namespace dfsi::spm

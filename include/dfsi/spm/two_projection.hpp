@@ -11,6 +11,7 @@ template <int dim, class Real = double>
 class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>> {
   using Base = SmoothedProfile<dim, Real, TwoProjection<dim, Real>>;
   friend Base;
+  friend coupling::CoupledStep<dim, Real, TwoProjection<dim, Real>>;
 
  public:
   using Particle = particles::Particle<dim, Real>;
@@ -26,7 +27,6 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
   using Base::loads_;
   using Base::parameters_;
   using Base::profiles_;
-  using Base::relaxation_;
   using Base::times_;
 
   template <class Flow>
@@ -39,7 +39,7 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
         Particle& p = particles[n];
         loads_[n] = hydrodynamic_loads(flow, p, profiles_[n]);
         if (p.motion() != particles::Motion::Fixed)
-          body_change = std::max(body_change, this->advance(p, relaxation_[n], dt, loads_[n], flow.time() + dt));
+          body_change = std::max(body_change, this->advance(p, n, dt, flow.time() + dt));
       }
     }
     // (3-24): u = u* + φ (u_p − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17)

@@ -1,0 +1,130 @@
+#pragma once
+// The time step of flow and bodies that every interface method shares (both SPM forms and SIM):
+// explicit coupling (one pass), or sub-iterations with relaxation of the bodies' velocities
+// until the changes are below ε Δt² (4-25)–(4-27), each free body advanced for its loads. The
+// method supplies, by CRTP,
+//   void begin_coupled_step(Flow&, std::vector<Particle>&, Real dt)  what the first pass needs
+//   Real sub_iteration(Flow&, std::vector<Particle>&, Real dt)       one pass; returns the
+//                                                                    largest body-velocity change
+//   void end_coupled_step()                                           after the step is accepted
+#include <vector>
+
+#include "dfsi/coupling/relaxation.hpp"
+#include "dfsi/grid/field.hpp"
+#include "dfsi/grid/grid.hpp"
+#include "dfsi/particles/particle.hpp"
+
+namespace dfsi::coupling {
+
+// The loads the interface method measures on one body, world frame, torque about its centre.
+template <int dim, class Real = double>
+struct Loads {
+  Vec<dim, Real> force = Vec<dim, Real>::Zero();  // hydrodynamic + buoyancy
+  geometry::AngularVector<dim, Real> torque = geometry::AngularVector<dim, Real>::Zero();
+  rigid::Damping<dim, Real> damping;  // their dependence on the body's trial velocity, where the method gives it
+};
+
+template <int dim, class Real, class Derived>
+class CoupledStep {
+ public:
+  using Particle = particles::Particle<dim, Real>;
+
+  explicit CoupledStep(const grid::Grid<dim, Real>& g) : grid_(g) {}
+
+  // One time step of flow and bodies. Returns the number of passes.
+  template <class Flow>
+  int step(Flow& flow, std::vector<Particle>& particles, Real dt, const Options& options = {Method::Explicit}) {
+    for (const Particle& p : particles)
+      if (p.motion() != particles::Motion::Fixed) check_inside(p, flow.time());  // a fixed body may reach past a wall
+    loads_.resize(particles.size());
+    relaxation_.resize(particles.size(), Relaxation(options));
+    for (auto& r : relaxation_) r.reset(options);  // keeps last step's storage
+    flow.begin_step(dt);
+    derived().begin_coupled_step(flow, particles, dt);
+    const int max_k = options.method == Method::Explicit ? 1 : options.max_subiterations;
+    const Real tolerance = Real(options.velocity_tolerance(dt));
+    int k = 0;
+    bool converged = options.method == Method::Explicit;
+    while (k < max_k && !(k > 1 && converged)) {
+      if (k > 0 && options.converge_fluid) remember_iterate(flow);  // only the fluid test needs it
+      const Real body_change = derived().sub_iteration(flow, particles, dt);
+      ++k;
+      if (k > 1) converged = body_change < tolerance && (!options.converge_fluid || flow_converged(flow, options, dt));
+    }
+    if (!converged)
+      fail("coupling: no convergence in {} sub-iterations at t = {:.6g} (velocity tolerance {:.3e}); raise "
+           "max_subiterations or epsilon, or lower the time step", max_k, flow.time(), tolerance);
+    flow.accept();
+    for (Particle& p : particles)
+      if (p.motion() != particles::Motion::Fixed) p.body().accept(dt);
+    derived().end_coupled_step();
+    return k;
+  }
+
+  const std::vector<Loads<dim, Real>>& loads() const { return loads_; }
+
+ protected:
+  Derived& derived() { return static_cast<Derived&>(*this); }
+
+  void check_inside(const Particle& p, Real t) const {
+    const Vec<dim, Real>& x = p.state().position;
+    for (int d = 0; d < dim; ++d)
+      if (!(x[d] > grid_.lower(d) && x[d] < grid_.upper(d)))
+        fail("coupling: particle {} is outside the domain at t = {:.6g} (centre coordinate {} = {:.6g}, domain "
+             "[{:.6g}, {:.6g}]); the coupling diverged or the particle left through a boundary",
+             p.id(), t, "xyz"[d], x[d], grid_.lower(d), grid_.upper(d));
+  }
+
+  // Advances body n for its loads (with gravity; with their damping if asked) and relaxes its
+  // velocities; returns the change of velocity and angular velocity from the previous iterate.
+  Real advance(Particle& p, std::size_t n, Real dt, Real t_new, const Vec<dim, Real>& gravity, bool damped) {
+    const Loads<dim, Real>& l = loads_[n];
+    auto& body = p.body();
+    if (p.motion() == particles::Motion::Prescribed) {
+      body.set_trial(p.prescribed_state(t_new));
+      return 0;
+    }
+    const auto previous = body.trial();
+    const bool translates = p.motion() == particles::Motion::Free;
+    const bool rotates = !p.rotation_held(t_new);
+    rigid::Damping<dim, Real> damping;
+    if (damped) {
+      if (translates) damping.translation = l.damping.translation;
+      if (rotates) damping.rotation = l.damping.rotation;
+    }
+    body.solve(dt, translates ? Vec<dim, Real>(l.force + body.mass().mass * gravity) : Vec<dim, Real>::Zero(),
+               rotates ? l.torque : geometry::AngularVector<dim, Real>::Zero(), damping);
+    constexpr int nv = dim, nw = geometry::rotational_dofs<dim>;
+    Eigen::VectorXd old(nv + nw), fresh(nv + nw);
+    old << previous.velocity.template cast<double>(), previous.angular_velocity.template cast<double>();
+    fresh << body.trial().velocity.template cast<double>(), body.trial().angular_velocity.template cast<double>();
+    const Eigen::VectorXd relaxed = relaxation_[n].relax(old, fresh);
+    body.move(dt, relaxed.head(nv).template cast<Real>(), relaxed.tail(nw).template cast<Real>());
+    return Real((relaxed - old).cwiseAbs().maxCoeff());
+  }
+
+  template <class Flow>
+  void remember_iterate(const Flow& flow) {
+    previous_u_ = flow.trial_velocity();
+    previous_p_ = flow.trial_pressure();
+  }
+  // (4-27) for the fluid: the largest changes of velocity and pressure since the previous
+  // sub-iterate, against their tolerances.
+  template <class Flow>
+  bool flow_converged(const Flow& flow, const Options& o, Real dt) const {
+    Real du = 0, dp = 0;
+    for_each_cell(grid_.box(), [&](int i, int j, int k) {
+      for (int c = 0; c < dim; ++c) du = std::max(du, std::abs(flow.trial_velocity(c)(i, j, k) - previous_u_[c](i, j, k)));
+      dp = std::max(dp, std::abs(flow.trial_pressure()(i, j, k) - previous_p_(i, j, k)));
+    });
+    return du < Real(o.velocity_tolerance(dt)) && dp < Real(o.pressure_tolerance(dt));
+  }
+
+  grid::Grid<dim, Real> grid_;
+  std::vector<Loads<dim, Real>> loads_;
+  std::vector<Relaxation> relaxation_;
+  grid::VectorField<dim, Real> previous_u_;
+  grid::Field<dim, Real> previous_p_;
+};
+
+}  // namespace dfsi::coupling
