@@ -43,7 +43,7 @@ Row settling_disk_row(const std::string& study, int cells, bool one, coupling::M
 }
 
 Row sphere_row(int cells, bool one, int rep) {
-  const auto c = bluff_body::sphere_case(50, cells, 0.4, one, 30);
+  const auto c = bluff_body::sphere_case(50, cells, 0.4, one ? bluff_body::Method::Spm1P : bluff_body::Method::Spm2P, 30);
   const double reference = bluff_body::johnson_patel_cd(c.reynolds);
   const auto r = bluff_body::run<3>(c);
   return {"sphere", one ? "1P" : "2P", "fixed", cells, rep, std::abs(r.cd / reference - 1), r.wall_seconds, 1};

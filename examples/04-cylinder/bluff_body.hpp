@@ -1,32 +1,71 @@
 #pragma once
 // A fixed cylinder (2D) or sphere (3D) of diameter D = 1 in a uniform stream U = 1,
-// Re = U D / ν, resolved with the Smoothed Profile Method in either form: inflow and lateral
-// boundaries carry the free stream, the outflow is convective (the set-up of thesis section
-// 3.2.1). One template for both dimensions.
+// Re = U D / ν, resolved with the Smoothed Profile Method in either form or with the
+// sharp-interface method (with or without hybrid nodes): inflow and lateral boundaries carry
+// the free stream, the outflow is convective (the set-up of thesis section 3.2.1). One
+// template for both dimensions and all methods.
+#include <cmath>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dfsi/dfsi.hpp"
 #include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
+#include "dfsi/sim/sharp_interface.hpp"
 
 namespace bluff_body {
 
 using namespace dfsi;
 
+// The interface methods compared: SPM with two projections, with one, and SIM, hybridised or
+// with fresh-node interpolation alone.
+enum class Method { Spm2P, Spm1P, Sim, SimFreshOnly };
+inline const char* name(Method m) {
+  switch (m) {
+    case Method::Spm2P: return "2p";
+    case Method::Spm1P: return "1p";
+    case Method::Sim: return "sim";
+    case Method::SimFreshOnly: return "sim-fresh";
+  }
+  return "?";
+}
+inline Method parse_method(const std::string& text) {
+  for (Method m : {Method::Spm2P, Method::Spm1P, Method::Sim, Method::SimFreshOnly})
+    if (text == name(m)) return m;
+  fail("bluff body: the method is 2p, 1p, sim or sim-fresh, not '{}'", text);
+}
+
 struct Case {
   double reynolds = 20;
   int cells_per_diameter = 16;
   double cfl = 0.5;
-  double xi_over_dx = 0;  // 0: the correlation (3-29) (× 1.3 for one projection)
-  bool one_projection = false;
+  double xi_over_dx = 0;  // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
+  Method method = Method::Spm2P;
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
 };
 
 struct Result {
   double cd = 0, cl = 0, xi_over_dx = 0, wall_seconds = 0;
+  double cd_pressure = NAN, cd_viscous = NAN;  // SIM's parts of C_D; SPM's volume integral has none
   long steps = 0;
 };
+
+template <class Form, int dim>
+Form make_interface(const grid::Grid<dim>& g, const Case& c) {
+  const double h = 1.0 / c.cells_per_diameter;
+  if constexpr (std::is_same_v<Form, sim::SharpInterface<dim>>) {
+    sim::Parameters<dim> parameters;
+    parameters.ghost.hybridised = c.method == Method::Sim;
+    return Form(g, parameters);
+  } else {
+    spm::Parameters<dim> parameters;
+    parameters.interface_thickness =
+        c.xi_over_dx > 0 ? c.xi_over_dx * h : Form::thickness_factor * spm::interface_thickness(h, c.reynolds, c.cfl);
+    return Form(g, parameters);
+  }
+}
 
 template <int dim, class Form>
 Result run_with(const Case& c) {
@@ -48,9 +87,7 @@ Result run_with(const Case& c) {
 
   std::vector<particles::Particle<dim>> body;
   body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, rigid::State<dim>{}, particles::Motion::Fixed);
-  spm::Parameters<dim> parameters;
-  parameters.interface_thickness = c.xi_over_dx > 0 ? c.xi_over_dx * h : Form::thickness_factor * spm::interface_thickness(h, c.reynolds, c.cfl);
-  Form coupling(g, parameters);
+  Form coupling = make_interface<Form>(g, c);
 
   const double dt = c.cfl * h;  // U = 1
   const long steps = long(c.end_time / dt + 0.5);
@@ -63,7 +100,12 @@ Result run_with(const Case& c) {
   const double area = dim == 2 ? 1.0 : M_PI / 4;  // frontal area for D = 1
   r.cd = 2 * coupling.loads()[0].force[0] / area;  // ρ = U = 1
   r.cl = 2 * coupling.loads()[0].force[1] / area;
-  r.xi_over_dx = parameters.interface_thickness / h;
+  if constexpr (std::is_same_v<Form, sim::SharpInterface<dim>>) {
+    r.cd_pressure = 2 * coupling.surface_loads()[0].pressure_force[0] / area;
+    r.cd_viscous = 2 * coupling.surface_loads()[0].viscous_force[0] / area;
+  } else {
+    r.xi_over_dx = coupling.parameters().interface_thickness / h;
+  }
   r.wall_seconds = progress.elapsed();
   r.steps = steps;
   return r;
@@ -71,16 +113,20 @@ Result run_with(const Case& c) {
 
 template <int dim = 2>
 Result run(const Case& c) {
-  return c.one_projection ? run_with<dim, spm::OneProjection<dim>>(c) : run_with<dim, spm::TwoProjection<dim>>(c);
+  switch (c.method) {
+    case Method::Spm2P: return run_with<dim, spm::TwoProjection<dim>>(c);
+    case Method::Spm1P: return run_with<dim, spm::OneProjection<dim>>(c);
+    default: return run_with<dim, sim::SharpInterface<dim>>(c);
+  }
 }
 
 // The sphere of thesis section 3.2.1: D = 1 at 6 D from the inflow of a 24 × 10 × 10 box.
-inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, bool one_projection, double end_time) {
+inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, Method method, double end_time) {
   Case c;
   c.reynolds = reynolds;
   c.cells_per_diameter = cells_per_diameter;
   c.cfl = cfl;
-  c.one_projection = one_projection;
+  c.method = method;
   c.end_time = end_time;
   c.upstream = 6;
   c.downstream = 18;

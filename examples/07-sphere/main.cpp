@@ -13,7 +13,7 @@ namespace {
 using namespace dfsi;
 
 bluff_body::Result drag(double re, int cells, double cfl, bool one, double end_time) {
-  const auto c = bluff_body::sphere_case(re, cells, cfl, one, end_time);
+  const auto c = bluff_body::sphere_case(re, cells, cfl, one ? bluff_body::Method::Spm1P : bluff_body::Method::Spm2P, end_time);
   const auto r = bluff_body::run<3>(c);
   const double correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
   fmt::print("sphere Re {:g}, D/dx = {}, SPM {}: C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", re, cells, one ? "1P" : "2P", r.cd,

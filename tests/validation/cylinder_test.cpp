@@ -22,7 +22,7 @@ TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 pe
         bluff_body::Case c;
         c.reynolds = re;
         c.cells_per_diameter = ppd;
-        c.one_projection = one;
+        c.method = one ? bluff_body::Method::Spm1P : bluff_body::Method::Spm2P;
         const auto r = bluff_body::run(c);
         const double ref = bluff_body::reference_cd(re), error = r.cd / ref - 1;
         csv.row({one ? 1.0 : 2.0, re, double(ppd), 1.0 / ppd, c.cfl / ppd, r.xi_over_dx, r.cd, ref, error, r.wall_seconds});

@@ -92,19 +92,25 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     dirichlet_.clear();
     neumann_.clear();
     const Real h = grid_.min_spacing();
-    const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;
+    const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;  // the rows' clouds and the loads' band
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const Particle& p = bodies[b];
       const auto& s = p.body().trial();
       boxes_.push_back(grid::cells_near(grid_, s.position, p.world_half_extent(), band));
+      int contact = -1;  // a body this one touches
+      std::array<int, 3> contact_cell{};
+      bool overlap = false;
       std::visit(
           [&](const auto& shape) {
             for_each_cell(boxes_.back(), [&](int i, int j, int k) {
               const std::size_t m = std::size_t(linear(i, j, k));
               const Real psi = level(shape, s, grid_.cell_centre(i, j, k));
-              if (psi <= 0 && level_[m] <= 0 && owner_[m] >= 0)
-                fail("sim: bodies {} and {} overlap at cell ({}, {}, {}); a sharp interface needs fluid between them",
-                     bodies[std::size_t(owner_[m])].id(), p.id(), i, j, k);
+              // touching bodies (section 4.2.2): a node within a cell of two surfaces has no
+              // fluid between them to extrapolate from
+              if (psi < h && level_[m] < h && owner_[m] >= 0 && owner_[m] != int(b)) {
+                if (contact < 0) contact = owner_[m], contact_cell = {i, j, k};
+                overlap = overlap || (psi <= 0 && level_[m] <= 0);
+              }
               if (psi < level_[m]) {
                 level_[m] = psi;
                 owner_[m] = int(b);
@@ -112,6 +118,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
             });
           },
           p.shape());
+      if (contact >= 0)
+        fail("sim: bodies {} and {} are {} near cell ({}, {}, {}); a sharp interface needs at least two cells of "
+             "fluid between bodies (section 4.2.2): use SPM, or a collision law that keeps them apart",
+             bodies[std::size_t(contact)].id(), p.id(), overlap ? "overlapping" : "touching", contact_cell[0],
+             contact_cell[1], contact_cell[2]);
     }
     if (!have_previous_) previous_ = level_;
     for (const Box<dim>& box : boxes_)

@@ -7,7 +7,7 @@
 
 #include "dfsi/geometry/sphere.hpp"
 #include "dfsi/grid/grid.hpp"
-#include "dfsi/sim/ghost_fluid.hpp"
+#include "dfsi/sim/sharp_interface.hpp"
 #include "dfsi/sim/least_squares.hpp"
 #include "dfsi/sim/nodes.hpp"
 
@@ -233,4 +233,57 @@ TEST_CASE("SIM surface loads: pressure and viscous forces converge to their volu
   INFO("sphere errors " << sphere[0] << " " << sphere[1]);
   CHECK(sphere[0] < 1e-3);
   CHECK(sphere[1] < 1e-3);
+}
+
+// A body carried by a uniform stream at the stream's speed leaves it uniform, through fresh and
+// hybrid nodes as it crosses the grid, and feels no force: the extrapolation reproduces
+// constants, so what is left is the solvers' tolerance.
+TEST_CASE("SIM: a body moving with a uniform stream feels no force and leaves the stream uniform", "[sim]") {
+  grid::Grid<2> g({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2));
+  const Vec<2> U(1, 0.5);
+  grid::BoundaryConditions<2> bc;
+  const auto stream = grid::BoundaryCondition<2>::dirichlet([U](const Vec<2>&, double) { return U; });
+  bc.set_axis(0, stream).set_axis(1, stream);
+  flow::FractionalStep<2> flow(g, bc, 0.01);
+  flow.set_initial([U](const Vec<2>&) { return U; });
+  std::vector<particles::Particle<2>> body;
+  body.emplace_back(0, geometry::Sphere<2>{0.4}, 1.0, [U](double t) {
+    rigid::State<2> s;
+    s.position = Vec<2>(1, 0.8) + U * t;
+    s.velocity = U;
+    return s;
+  });
+  sim::SharpInterface<2> sharp(g, {});
+  int fresh = 0;
+  double worst_force = 0;
+  for (int n = 0; n < 40; ++n) {
+    sharp.step(flow, body, 0.02);
+    for (const auto& r : sharp.ghost_fluid().rows()) fresh += r.kind == sim::Node::Fresh;
+    worst_force = std::max(worst_force, sharp.loads()[0].force.norm());
+  }
+  double worst = 0;
+  for_each_cell(g.box(), [&](int i, int j, int k) {
+    if (sharp.ghost_fluid().node(i, j, k) == sim::Node::Solid) return;
+    worst = std::max(worst, (Vec<2>(flow.velocity(0)(i, j, k), flow.velocity(1)(i, j, k)) - U).norm());
+  });
+  CHECK(fresh > 10);  // the body crossed cells
+  CHECK(worst < 1e-8);
+  CHECK(worst_force < 1e-6);
+}
+
+TEST_CASE("SIM stops with a clear error for touching or overlapping bodies", "[sim]") {
+  grid::Grid<2> g({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2));
+  sim::GhostFluid<2> sharp(g);
+  auto pair = [](double gap) {
+    std::vector<particles::Particle<2>> bodies;
+    rigid::State<2> a, b;
+    a.position = Vec<2>(1.5, 1.0);
+    b.position = Vec<2>(2.5 + gap, 1.0);
+    bodies.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, a, particles::Motion::Fixed);
+    bodies.emplace_back(1, geometry::Sphere<2>{0.5}, 1.0, b, particles::Motion::Fixed);
+    return bodies;
+  };
+  CHECK_NOTHROW(sharp.update(pair(0.3)));  // almost five cells of fluid between them
+  CHECK_THROWS_WITH(sharp.update(pair(0.0)), Catch::Contains("touching") && Catch::Contains("use SPM"));
+  CHECK_THROWS_WITH(sharp.update(pair(-0.2)), Catch::Contains("overlapping"));
 }

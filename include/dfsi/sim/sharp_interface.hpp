@@ -1,0 +1,95 @@
+#pragma once
+// The sharp-interface method as an interface policy of dfsi::Solver, beside spm::OneProjection
+// and spm::TwoProjection: the coupled step of coupling::CoupledStep with the flow iterated
+// through the ghost-fluid boundary (ghost_fluid.hpp) and the loads from the surface tractions.
+// The nodes and extrapolation rows follow the bodies' trial states: rebuilt after every pass in
+// which a body moved, once for bodies that never move.
+#include <vector>
+
+#include "dfsi/coupling/coupled_step.hpp"
+#include "dfsi/sim/ghost_fluid.hpp"
+
+namespace dfsi::sim {
+
+template <int dim, class Real = double>
+struct Parameters {
+  typename GhostFluid<dim, Real>::Options ghost;  // hybridisation, basis, cloud radius, solver tolerance
+  Real fluid_density = 1;
+  Vec<dim, Real> gravity = Vec<dim, Real>::Zero();
+};
+
+template <int dim, class Real = double>
+class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<dim, Real>> {
+  using Step = coupling::CoupledStep<dim, Real, SharpInterface<dim, Real>>;
+  friend Step;
+
+ public:
+  using Particle = particles::Particle<dim, Real>;
+  using SurfaceLoads = typename GhostFluid<dim, Real>::SurfaceLoads;
+
+  SharpInterface(const grid::Grid<dim, Real>& g, const Parameters<dim, Real>& parameters)
+      : Step(g), parameters_(parameters), ghost_(g, parameters.ghost) {}
+
+  const Parameters<dim, Real>& parameters() const { return parameters_; }
+  const GhostFluid<dim, Real>& ghost_fluid() const { return ghost_; }
+  // The last pass's tractions per body, pressure and viscous parts apart.
+  const std::vector<SurfaceLoads>& surface_loads() const { return surface_; }
+
+ private:
+  using Step::loads_;
+
+  static bool moves(const Particle& p) { return p.motion() != particles::Motion::Fixed; }
+
+  template <class Flow>
+  void begin_coupled_step(Flow& flow, std::vector<Particle>& particles, Real dt) {
+    flow.embed(&ghost_);
+    bool moved = ids(particles) != built_for_;
+    for (Particle& p : particles)
+      if (p.motion() == particles::Motion::Prescribed) {
+        p.body().set_trial(p.prescribed_state(flow.time() + dt));  // the wall where the flow's new level sees it
+        moved = true;
+      } else {
+        moved = moved || moves(p);
+      }
+    if (moved) rebuild(particles, dt);
+  }
+
+  template <class Flow>
+  Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
+    flow.iterate();
+    surface_ = ghost_.surface_loads(particles, flow.trial_velocity(), flow.trial_pressure(), flow.viscosity(),
+                                    parameters_.fluid_density);
+    Real body_change = 0;
+    bool moved = false;
+    for (std::size_t n = 0; n < particles.size(); ++n) {
+      Particle& p = particles[n];
+      const Real volume = geometry::volume(p.shape());
+      loads_[n].force = surface_[n].force() - parameters_.fluid_density * volume * parameters_.gravity;  // buoyancy
+      loads_[n].torque = surface_[n].torque();
+      if (!moves(p)) continue;
+      body_change = std::max(body_change, Step::advance(p, n, dt, flow.time() + dt, parameters_.gravity, false));
+      moved = true;
+    }
+    if (moved) rebuild(particles, dt);  // the next pass sees the bodies where they now are
+    return body_change;
+  }
+
+  void end_coupled_step() { ghost_.accept(); }
+
+  static std::vector<int> ids(const std::vector<Particle>& particles) {
+    std::vector<int> v;
+    for (const Particle& p : particles) v.push_back(p.id());
+    return v;
+  }
+  void rebuild(const std::vector<Particle>& particles, Real dt) {
+    ghost_.update(particles, dt);
+    built_for_ = ids(particles);
+  }
+
+  Parameters<dim, Real> parameters_;
+  GhostFluid<dim, Real> ghost_;
+  std::vector<SurfaceLoads> surface_;
+  std::vector<int> built_for_{-1};  // the ids of the bodies the rows are for
+};
+
+}  // namespace dfsi::sim
