@@ -42,6 +42,7 @@ struct Case {
   double cfl = 0.5;
   double xi_over_dx = 0;  // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
   Method method = Method::Spm2P;
+  sim::PressureGhost pressure_ghost = sim::PressureGhost::Extrapolated;  // SIM
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
 };
@@ -58,6 +59,7 @@ Form make_interface(const grid::Grid<dim>& g, const Case& c) {
   if constexpr (std::is_same_v<Form, sim::SharpInterface<dim>>) {
     sim::Parameters<dim> parameters;
     parameters.ghost.hybridised = c.method == Method::Sim;
+    parameters.ghost.pressure_ghost = c.pressure_ghost;
     return Form(g, parameters);
   } else {
     spm::Parameters<dim> parameters;

@@ -1,6 +1,7 @@
 // Steady flow past a fixed cylinder with SPM (two projections or one) or SIM (hybridised or with
 // fresh nodes alone): drag against Dennis & Chang (1970).
 //   usage: cylinder [Re = 20] [cells per diameter = 16] [CFL = 0.5] [xi/dx, 0 = (3-29)] [2p|1p|sim|sim-fresh]
+//                   [SIM's pressure ghost: extrapolated|neumann]
 #include <cstdlib>
 #include <string>
 
@@ -13,6 +14,7 @@ int main(int argc, char** argv) try {
   if (argc > 3) c.cfl = std::atof(argv[3]);
   if (argc > 4) c.xi_over_dx = std::atof(argv[4]);
   if (argc > 5) c.method = bluff_body::parse_method(argv[5]);
+  if (argc > 6) c.pressure_ghost = std::string(argv[6]) == "neumann" ? dfsi::sim::PressureGhost::Neumann : dfsi::sim::PressureGhost::Extrapolated;
   const auto r = bluff_body::run(c);
   const double ref = bluff_body::reference_cd(c.reynolds);
   fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}, {}: C_D = {:.4f} (Dennis & Chang {:.3f}, {:+.1f}%), C_L = {:.1e}",

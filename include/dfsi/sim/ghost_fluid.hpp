@@ -25,6 +25,14 @@
 
 namespace dfsi::sim {
 
+// How the pressure is extended into the ghost nodes for the pressure gradient of the fluid nodes
+// next to a body: Extrapolated, the plain least-squares fit of the fluid values (no condition;
+// the default), or Neumann, ∂p/∂n = −a·n (the wall's acceleration), which leaves out the
+// viscous term ν ∇²u·n of the wall's normal momentum balance. That term matters: on the fixed
+// cylinder at Re 20, D/Δx = 8, the Neumann ghost gives C_D = 2.333 (pressure part 1.685), the
+// extrapolated one 2.164 (1.529), against Dennis & Chang's 2.045 (examples/04-cylinder).
+enum class PressureGhost { Extrapolated, Neumann };
+
 template <int dim, class Real = double>
 class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
  public:
@@ -34,6 +42,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   struct Options {
     bool hybridised = true;              // false: fresh nodes alone get the ghost treatment
+    PressureGhost pressure_ghost = PressureGhost::Extrapolated;
     ExtrapolationOptions extrapolation;  // basis degree and cloud radius
     Real tolerance = Real(1e-10);        // of the BiCGSTAB solves, relative
     int max_iterations = 500;
@@ -91,6 +100,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     cloud_.clear();
     dirichlet_.clear();
     neumann_.clear();
+    plain_.clear();
     const Real h = grid_.min_spacing();
     const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;  // the rows' clouds and the loads' band
     for (std::size_t b = 0; b < bodies.size(); ++b) {
@@ -208,12 +218,14 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       if (r.kind == Node::Ghost)
         for (int c = 0; c < dim; ++c) u[c](r.cell[0], r.cell[1], r.cell[2]) = extrapolate(u[c], r, dirichlet_, r.dirichlet_boundary * r.wall_velocity[c]);
   }
-  // Ghost pressures by the Neumann extrapolation with the inviscid wall condition ∂p/∂n = −a·n
-  // (the fluid at the wall moves with it; the viscous term ν ∇²u·n is left out).
+  // Ghost pressures by the plain extrapolation or by the Neumann one with ∂p/∂n = −a·n
+  // (Options::pressure_ghost).
   void extend_pressure(grid::Field<dim, Real>& p) const override {
     for (const Row& r : rows_)
       if (r.kind == Node::Ghost)
-        p(r.cell[0], r.cell[1], r.cell[2]) = extrapolate(p, r, neumann_, r.neumann_boundary * r.wall_pressure_gradient);
+        p(r.cell[0], r.cell[1], r.cell[2]) = options_.pressure_ghost == PressureGhost::Neumann
+                                                 ? extrapolate(p, r, neumann_, r.neumann_boundary * r.wall_pressure_gradient)
+                                                 : extrapolate(p, r, plain_, Real(0));
   }
 
  private:
@@ -308,6 +320,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
       r.neumann_boundary = least_squares_.weights(x, r.surface, Condition::Neumann, points_, weights_);
       neumann_.insert(neumann_.end(), weights_.begin(), weights_.end());
+      least_squares_.weights(x, r.surface, Condition::None, points_, weights_);
+      plain_.insert(plain_.end(), weights_.begin(), weights_.end());
       row_of_[std::size_t(m)] = std::ptrdiff_t(rows_.size());
       rows_.push_back(r);
     });
@@ -372,7 +386,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::vector<Box<dim>> boxes_;
   std::vector<Row> rows_;
   std::vector<std::ptrdiff_t> cloud_;
-  std::vector<Real> dirichlet_, neumann_;
+  std::vector<Real> dirichlet_, neumann_, plain_;
   std::vector<std::ptrdiff_t> cells_;
   std::vector<Point> points_;
   std::vector<Real> weights_;
