@@ -44,7 +44,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     bool hybridised = true;              // false: fresh nodes alone get the ghost treatment
     PressureGhost pressure_ghost = PressureGhost::Extrapolated;
     ExtrapolationOptions extrapolation;  // basis degree and cloud radius
-    Real tolerance = Real(1e-10);        // of the BiCGSTAB solves, relative
+    Real tolerance = Real(1e-8);         // of the BiCGSTAB solves, relative to the right-hand side
     int max_iterations = 500;
   };
 
