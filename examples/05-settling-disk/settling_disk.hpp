@@ -23,6 +23,7 @@ struct Case {
   double end_time = 0.5;
   bool one_projection = false;
   double penalty = 1;  // η of spm::Parameters (one projection)
+  double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
 };
 
 struct Sample {
@@ -51,7 +52,7 @@ Result run_with(const Case& c, const std::function<void(const flow::FractionalSt
   parameters.gravity = Vec<2>(0, -gravity);
   // (3-29) in units of the diameter, at the particle Reynolds number of the fall (~300; the
   // correlation was fitted below 100, so this is its extrapolation)
-  parameters.interface_thickness = Form::thickness_factor *
+  parameters.interface_thickness = (c.thickness_factor > 0 ? c.thickness_factor : Form::thickness_factor) *
                                    spm::interface_thickness(h / diameter, 300.0, c.cfl) * diameter;
   parameters.penalty = c.penalty;
   Form coupling(g, parameters);

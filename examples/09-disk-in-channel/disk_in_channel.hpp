@@ -5,27 +5,37 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <type_traits>
 
 #include "dfsi/dfsi.hpp"
 #include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
+#include "dfsi/sim/sharp_interface.hpp"
 
 namespace disk_in_channel {
 
 using namespace dfsi;
 
-// The SPM variants the map compares: two projections; one projection as the thesis has it, each
-// sub-iteration solving the body for the loads of the previous one alone ("lagged"); and one
-// projection with the loads' damping (spm::Parameters::linearised_loads, the library's default).
-enum class Form { TwoProjection, OneProjectionLagged, OneProjection };
+// The interface methods the map compares: SPM with two projections; SPM with one as the thesis
+// has it, each sub-iteration solving the body for the loads of the previous one alone
+// ("lagged"); SPM with one projection and the loads' damping (spm::Parameters::
+// linearised_loads, the library's default); and the sharp-interface method (hybridised).
+enum class Form { TwoProjection, OneProjectionLagged, OneProjection, SharpInterface };
 inline const char* label(Form f) {
-  return f == Form::TwoProjection ? "2P" : f == Form::OneProjectionLagged ? "1P lagged" : "1P";
+  switch (f) {
+    case Form::TwoProjection: return "2P";
+    case Form::OneProjectionLagged: return "1P lagged";
+    case Form::OneProjection: return "1P";
+    case Form::SharpInterface: return "SIM";
+  }
+  return "?";
 }
 inline Form parse_form(const std::string& text) {
   if (text == "2p") return Form::TwoProjection;
   if (text == "1p-lagged") return Form::OneProjectionLagged;
   if (text == "1p") return Form::OneProjection;
-  fail("disk in channel: the form is 2p, 1p or 1p-lagged, not '{}'", text);
+  if (text == "sim") return Form::SharpInterface;
+  fail("disk in channel: the form is 2p, 1p, 1p-lagged or sim, not '{}'", text);
 }
 
 struct Run {
@@ -36,7 +46,7 @@ struct Run {
 
 // The channel is 20 × 12 (the thesis's is 50 long; the start-up transient, where the coupling
 // fails if it does, is over long before the disk has moved a few diameters downstream).
-template <class SpmForm>
+template <class Interface>
 Run run_with(double density_ratio, coupling::Method method, bool linearised_loads, int cells, double end_time) {
   constexpr double length = 20, height = 12, reynolds = 400, cfl = 0.3;
   const double h = 1.0 / cells;
@@ -51,10 +61,16 @@ Run run_with(double density_ratio, coupling::Method method, bool linearised_load
   s.position = Vec<2>(6, 6);
   std::vector<particles::Particle<2>> disk;
   disk.emplace_back(0, geometry::Sphere<2>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
-  spm::Parameters<2> parameters;
-  parameters.interface_thickness = SpmForm::thickness_factor * spm::interface_thickness(h, reynolds, cfl);
-  parameters.linearised_loads = linearised_loads;
-  SpmForm coupling(g, parameters);
+  auto coupling = [&] {
+    if constexpr (std::is_same_v<Interface, sim::SharpInterface<2>>) {
+      return Interface(g, sim::Parameters<2>{});
+    } else {
+      spm::Parameters<2> parameters;
+      parameters.interface_thickness = Interface::thickness_factor * spm::interface_thickness(h, reynolds, cfl);
+      parameters.linearised_loads = linearised_loads;
+      return Interface(g, parameters);
+    }
+  }();
   coupling::Options options;
   options.method = method;
   options.converge_fluid = false;
@@ -87,6 +103,7 @@ Run run_with(double density_ratio, coupling::Method method, bool linearised_load
 
 inline Run run(double density_ratio, coupling::Method method, Form form, int cells, double end_time) {
   if (form == Form::TwoProjection) return run_with<spm::TwoProjection<2>>(density_ratio, method, false, cells, end_time);
+  if (form == Form::SharpInterface) return run_with<sim::SharpInterface<2>>(density_ratio, method, false, cells, end_time);
   return run_with<spm::OneProjection<2>>(density_ratio, method, form == Form::OneProjection, cells, end_time);
 }
 

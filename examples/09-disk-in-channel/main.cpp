@@ -5,7 +5,8 @@
 // has it; 1P with the loads' damping) still runs through the start-up transient (the thesis:
 // 0.009 for SPM, 0.025 for SIM).
 //   usage: disk_in_channel map [cells per diameter = 8] [end time = 3]
-//          disk_in_channel run <ρs/ρf> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged> [cells = 8] [end time = 3]
+//          disk_in_channel run <ρs/ρf> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged|sim> [cells = 8] [end time = 3]
+//          disk_in_channel map [cells] [end time] sim        the map of SIM alone
 #include <cstdlib>
 
 #include "disk_in_channel.hpp"
@@ -17,7 +18,8 @@ int main(int argc, char** argv) try {
   const auto out = io::results_dir() / "disk_in_channel";
   if (mode == "run") {
     if (argc < 5)
-      fail("usage: disk_in_channel run <density ratio> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged> [cells] [end time]");
+      fail("usage: disk_in_channel run <density ratio> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged|sim> [cells] "
+           "[end time]");
     const double gamma = std::atof(argv[2]);
     const auto method = coupling::parse_method(argv[3]);
     const Form form = parse_form(argv[4]);
@@ -32,11 +34,16 @@ int main(int argc, char** argv) try {
   if (mode != "map") fail("disk_in_channel: the mode is map or run, not '{}'", mode);
   const int cells = argc > 2 ? std::atoi(argv[2]) : 8;
   const double end_time = argc > 3 ? std::atof(argv[3]) : 3;
-  io::CsvWriter runs(out / fmt::format("stability_runs_{}.csv", cells),
+  const bool sim_only = argc > 4 && std::string(argv[4]) == "sim";
+  const std::string suffix = sim_only ? "_sim" : "";
+  io::CsvWriter runs(out / fmt::format("stability_runs_{}{}.csv", cells, suffix),
                      {"coupling", "form", "density_ratio", "stable", "failed_at", "mean_subiterations", "wall_seconds"});
-  io::CsvWriter map(out / fmt::format("stability_map_{}.csv", cells),
+  io::CsvWriter map(out / fmt::format("stability_map_{}{}.csv", cells, suffix),
                     {"coupling", "form", "lowest_stable_ratio", "highest_unstable_ratio", "runs"});
-  for (Form form : {Form::TwoProjection, Form::OneProjectionLagged, Form::OneProjection})
+  const std::vector<Form> forms = sim_only ? std::vector<Form>{Form::SharpInterface}
+                                            : std::vector<Form>{Form::TwoProjection, Form::OneProjectionLagged,
+                                                                Form::OneProjection};
+  for (Form form : forms)
     for (auto method : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken,
                         coupling::Method::QuasiNewton}) {
       const Threshold t = bisect(method, form, cells, end_time, runs);

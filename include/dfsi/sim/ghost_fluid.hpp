@@ -83,10 +83,13 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   }
 
   // Classifies the nodes for the bodies at their trial states and builds the rows; call it
-  // whenever the bodies have moved (each step, or each sub-iteration of a coupled step), with
-  // the step dt over which their velocities changed from the accepted state (0: steady motion).
+  // whenever the bodies have moved, with the step dt over which their velocities changed from
+  // the accepted state (0: steady motion). The placement is kept (placement()) for the loads
+  // and for update_wall(), which changes the walls' velocities without moving them.
   void update(const std::vector<Particle>& bodies, Real dt = 0) {
     dt_ = dt;
+    placement_.clear();
+    for (const Particle& p : bodies) placement_.push_back(p.body().trial());
     for (const Box<dim>& box : boxes_)
       for_each_cell(box, [&](int i, int j, int k) {
         const std::size_t m = std::size_t(linear(i, j, k));
@@ -105,7 +108,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;  // the rows' clouds and the loads' band
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const Particle& p = bodies[b];
-      const auto& s = p.body().trial();
+      const auto& s = placement_[b];
       boxes_.push_back(grid::cells_near(grid_, s.position, p.world_half_extent(), band));
       int contact = -1;  // a body this one touches
       std::array<int, 3> contact_cell{};
@@ -144,6 +147,16 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       std::visit([&](const auto& shape) { build_rows(int(b), bodies[b], shape, boxes_[b], dt); }, bodies[b].shape());
   }
 
+  // The walls' velocities (and accelerations) from the bodies' trial states, at the placement of
+  // the last update: the boundary data of a sub-iteration whose geometry is held.
+  void update_wall(const std::vector<Particle>& bodies, Real dt) {
+    dt_ = dt;
+    for (Row& r : rows_) set_wall(r, bodies[std::size_t(r.body)], dt);
+  }
+
+  // The bodies' states the nodes were classified for.
+  const std::vector<rigid::State<dim, Real>>& placement() const { return placement_; }
+
   // The levels of the accepted step: nodes in the bodies now and in the fluid after the next
   // update are fresh.
   void accept() {
@@ -165,7 +178,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       std::visit(
           [&](const auto& shape) {
             const Particle& body = bodies[b];
-            const auto& s = body.body().trial();
+            const auto& s = placement_[b];
             for_each_cell(boxes_[b], [&](int i, int j, int k) {
               const std::size_t m = std::size_t(linear(i, j, k));
               if (owner_[m] != int(b) || !(std::abs(level_[m]) < width)) return;
@@ -293,10 +306,15 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     return v;
   }
 
+  static void set_wall(Row& r, const Particle& p, Real dt) {
+    r.wall_velocity = p.trial_velocity_at(r.surface.point);
+    r.wall_pressure_gradient = -wall_acceleration(p, r.surface.point, dt).dot(r.surface.normal);
+  }
+
   template <class Shape>
   void build_rows(int b, const Particle& p, const Shape& shape, const Box<dim>& box, Real dt) {
     const Real h = grid_.min_spacing();
-    const auto& s = p.body().trial();
+    const auto& s = placement_[std::size_t(b)];
     for_each_cell(box, [&](int i, int j, int k) {
       const std::ptrdiff_t m = linear(i, j, k);
       const Node kind = node_[std::size_t(m)];
@@ -310,8 +328,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       r.alpha = blending(kind, level_[std::size_t(m)], threshold());
       r.body = b;
       r.surface = surface_point(shape, s, x, h);
-      r.wall_velocity = p.trial_velocity_at(r.surface.point);
-      r.wall_pressure_gradient = -wall_acceleration(p, r.surface.point, dt).dot(r.surface.normal);
+      set_wall(r, p, dt);
       r.begin = cloud_.size();
       gather_cloud(r.surface.point, m);
       cloud_.insert(cloud_.end(), cells_.begin(), cells_.end());
@@ -384,6 +401,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::vector<std::ptrdiff_t> row_of_;
   bool have_previous_ = false;
   std::vector<Box<dim>> boxes_;
+  std::vector<rigid::State<dim, Real>> placement_;
   std::vector<Row> rows_;
   std::vector<std::ptrdiff_t> cloud_;
   std::vector<Real> dirichlet_, neumann_, plain_;

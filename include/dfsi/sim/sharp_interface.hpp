@@ -2,8 +2,12 @@
 // The sharp-interface method as an interface policy of dfsi::Solver, beside spm::OneProjection
 // and spm::TwoProjection: the coupled step of coupling::CoupledStep with the flow iterated
 // through the ghost-fluid boundary (ghost_fluid.hpp) and the loads from the surface tractions.
-// The nodes and extrapolation rows follow the bodies' trial states: rebuilt after every pass in
-// which a body moved, once for bodies that never move.
+// The nodes and extrapolation rows are placed once a step, for the bodies where the step begins
+// (or, prescribed, where they will be), and held through its sub-iterations, whose passes
+// change only the walls' velocities: a body moving within the step would flip nodes between
+// fluid and ghost from one pass to the next, and the loads would jump, so that sub-iterations
+// could not converge (measured: no convergence in 100 at ρs/ρf = 10 for the disk in a
+// channel). The geometry is then explicit, one step behind a free body; its velocity is not.
 #include <vector>
 
 #include "dfsi/coupling/coupled_step.hpp"
@@ -70,7 +74,7 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
       body_change = std::max(body_change, Step::advance(p, n, dt, flow.time() + dt, parameters_.gravity, false));
       moved = true;
     }
-    if (moved) rebuild(particles, dt);  // the next pass sees the bodies where they now are
+    if (moved) ghost_.update_wall(particles, dt);  // the next pass's wall velocities, at the held placement
     return body_change;
   }
 
