@@ -217,11 +217,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   int solve_momentum(int comp, const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
                      const Precondition& precondition) override {
     return solve(op, rhs, x, precondition, [&](const Row& r) { return r.dirichlet_boundary * r.wall_velocity[comp]; },
-                 dirichlet_);
+                 dirichlet_, "momentum");
   }
   int solve_increment(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
                       const Precondition& precondition) override {
-    return solve(op, rhs, x, precondition, [](const Row&) { return Real(0); }, neumann_);  // ∂φ/∂n = 0
+    return solve(op, rhs, x, precondition, [](const Row&) { return Real(0); }, neumann_, "pressure increment");  // ∂φ/∂n = 0
   }
 
   // Ghost velocities from the fluid by the Dirichlet extrapolation: the values the stencils of
@@ -358,7 +358,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   // singular operator (every face Neumann or periodic) has its first fluid node pinned.
   template <class Boundary>
   int solve(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x, const Precondition& precondition,
-            Boundary&& boundary_term, const std::vector<Real>& w) {
+            Boundary&& boundary_term, const std::vector<Real>& w, const char* what) {
     Real D = op.diagonal;
     for (int d = 0; d < dim; ++d) D += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
     for (const Row& r : rows_) rhs[r.index] = (1 - r.alpha) * rhs[r.index] + r.alpha * D * boundary_term(r);
@@ -387,7 +387,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       mean /= Real(op.size()) * D;
       for (std::ptrdiff_t m = 0; m < op.size(); ++m) out[m] += mean;
     };
-    iterations_ = krylov_.solve(op.size(), apply, invertible, rhs, x, options_.tolerance, options_.max_iterations);
+    try {
+      iterations_ = krylov_.solve(op.size(), apply, invertible, rhs, x, options_.tolerance, options_.max_iterations);
+    } catch (const Error& e) {
+      fail("sim: the {} solve with {} ghost, hybrid and fresh rows failed: {}", what, rows_.size(), e.what());
+    }
     return iterations_;
   }
 
