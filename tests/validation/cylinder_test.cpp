@@ -61,3 +61,24 @@ TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL nu
   for (std::size_t i = 1; i < by_xi.size(); ++i) CHECK(by_xi[i] > by_xi[i - 1]);
   CHECK(by_cfl.back() < by_cfl.front());
 }
+
+// SIM on the same cylinder (D/Δx = 8, Re 20): the drag within 8% of Dennis & Chang with the
+// plain pressure ghost, its pressure and viscous parts apart; the Neumann ghost ∂p/∂n = 0
+// (which leaves out the wall's viscous term) lands farther off.
+TEST_CASE("SIM cylinder drag: pressure and viscous parts, and the pressure ghost that matters", "[validation][sim]") {
+  bluff_body::Case c;
+  c.reynolds = 20;
+  c.cells_per_diameter = 8;
+  c.method = bluff_body::Method::Sim;
+  const auto plain = bluff_body::run(c);
+  c.pressure_ghost = dfsi::sim::PressureGhost::Neumann;
+  const auto neumann = bluff_body::run(c);
+  const double ref = bluff_body::reference_cd(20);
+  fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (pressure {:.4f}, viscous {:.4f}) in {:.1f} s; Neumann ghost {:.4f}\n",
+             plain.cd, plain.cd_pressure, plain.cd_viscous, plain.wall_seconds, neumann.cd);
+  CHECK(std::abs(plain.cd / ref - 1) < 0.08);  // measured +5.8%
+  CHECK(plain.cd_pressure + plain.cd_viscous == Approx(plain.cd).epsilon(1e-9));
+  CHECK(plain.cd_pressure > 0);
+  CHECK(plain.cd_viscous > 0.2 * plain.cd);  // measured 0.29 of the total
+  CHECK(std::abs(neumann.cd / ref - 1) > std::abs(plain.cd / ref - 1));  // measured +14.1%
+}
