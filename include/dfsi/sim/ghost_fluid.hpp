@@ -79,12 +79,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     previous_.assign(std::size_t(n), far());
     owner_.assign(std::size_t(n), -1);
     node_.assign(std::size_t(n), Node::Fluid);
-    row_of_.assign(std::size_t(n), -1);
   }
 
   // Classifies the nodes for the bodies at their trial states and builds the rows; call it
   // whenever the bodies have moved, with the step dt over which their velocities changed from
-  // the accepted state (0: steady motion). The placement is kept (placement()) for the loads
+  // the accepted state (0: steady motion). The placement is kept for the loads
   // and for update_wall(), which changes the walls' velocities without moving them.
   void update(const std::vector<Particle>& bodies, Real dt = 0) {
     dt_ = dt;
@@ -96,7 +95,6 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
         level_[m] = far();
         owner_[m] = -1;
         node_[m] = Node::Fluid;
-        row_of_[m] = -1;
       });
     boxes_.clear();
     rows_.clear();
@@ -154,9 +152,6 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     for (Row& r : rows_) set_wall(r, bodies[std::size_t(r.body)], dt);
   }
 
-  // The bodies' states the nodes were classified for.
-  const std::vector<rigid::State<dim, Real>>& placement() const { return placement_; }
-
   // The levels of the accepted step: nodes in the bodies now and in the fluid after the next
   // update are fresh.
   void accept() {
@@ -208,7 +203,6 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   }
 
   Node node(int i, int j, int k = 0) const { return node_[std::size_t(linear(i, j, k))]; }
-  Real level_at(int i, int j, int k = 0) const { return level_[std::size_t(linear(i, j, k))]; }
   const std::vector<Row>& rows() const { return rows_; }
   Real threshold() const { return hybrid_threshold(options_.hybridised, grid_.min_spacing()); }
   const Options& options() const { return options_; }
@@ -296,14 +290,18 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       points_.push_back(y);
     });
   }
-  // Σ w_j f_j over the last gathered cloud.
-  Real sum(const std::vector<Real>& w, const grid::Field<dim, Real>& f) const {
+  // Σ w_j f_j over n cloud nodes (solver order), on a field with ghost layers.
+  Real weighted(const std::ptrdiff_t* cells, const Real* w, std::size_t n, const grid::Field<dim, Real>& f) const {
     Real v = 0;
-    for (std::size_t q = 0; q < cells_.size(); ++q) {
-      const auto c = cell_of(cells_[q]);
+    for (std::size_t q = 0; q < n; ++q) {
+      const auto c = cell_of(cells[q]);
       v += w[q] * f(c[0], c[1], c[2]);
     }
     return v;
+  }
+  // ... over the last gathered cloud.
+  Real sum(const std::vector<Real>& w, const grid::Field<dim, Real>& f) const {
+    return weighted(cells_.data(), w.data(), cells_.size(), f);
   }
 
   static void set_wall(Row& r, const Particle& p, Real dt) {
@@ -318,7 +316,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     for_each_cell(box, [&](int i, int j, int k) {
       const std::ptrdiff_t m = linear(i, j, k);
       const Node kind = node_[std::size_t(m)];
-      if (owner_[std::size_t(m)] != b || row_of_[std::size_t(m)] >= 0) return;
+      if (owner_[std::size_t(m)] != b) return;  // each node has one owner, so one row
       if (kind == Node::Fluid || kind == Node::Solid) return;
       const Point x = grid_.cell_centre(i, j, k);
       Row r;
@@ -339,19 +337,13 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       neumann_.insert(neumann_.end(), weights_.begin(), weights_.end());
       least_squares_.weights(x, r.surface, Condition::None, points_, weights_);
       plain_.insert(plain_.end(), weights_.begin(), weights_.end());
-      row_of_[std::size_t(m)] = std::ptrdiff_t(rows_.size());
       rows_.push_back(r);
     });
   }
 
-  // Σ w_j f_j + (boundary term) over a row's cloud, on a field with ghost layers.
+  // ... over a row's cloud, plus its boundary term.
   Real extrapolate(const grid::Field<dim, Real>& f, const Row& r, const std::vector<Real>& w, Real boundary) const {
-    Real v = boundary;
-    for (std::size_t q = r.begin; q < r.end; ++q) {
-      const auto c = cell_of(cloud_[q]);
-      v += w[q] * f(c[0], c[1], c[2]);
-    }
-    return v;
+    return boundary + weighted(cloud_.data() + r.begin, w.data() + r.begin, r.end - r.begin, f);
   }
 
   // The grid's operator with the replaced rows, by BiCGSTAB preconditioned with its solver. A
@@ -402,7 +394,6 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::vector<Real> level_, previous_;
   std::vector<int> owner_;
   std::vector<Node> node_;
-  std::vector<std::ptrdiff_t> row_of_;
   bool have_previous_ = false;
   std::vector<Box<dim>> boxes_;
   std::vector<rigid::State<dim, Real>> placement_;
