@@ -25,3 +25,16 @@ TEST_CASE("Stability map: 1P runs to 1e-6, 1P lagged stops above 1e-3, 2P explic
   CHECK(lagged.stable < 0.1);  // measured 0.025; the thesis's SPM: 0.009
   CHECK(explicit_2p.unstable > 0.2);  // measured 0.33
 }
+
+// SIM's passes start from the accepted pressure (FractionalStep::restart_pressure()); carrying
+// the pressure from pass to pass, no relaxation but quasi-Newton converged at ρs/ρf = 1.
+TEST_CASE("SIM sub-iterations converge with Aitken and constant relaxation at ρs/ρf = 1", "[validation][stability]") {
+  using disk_in_channel::Form;
+  for (auto method : {dfsi::coupling::Method::Aitken, dfsi::coupling::Method::Constant}) {
+    const auto r = disk_in_channel::run(1, method, Form::SharpInterface, 8, 0.5);
+    fmt::print("SIM {} at ρs/ρf = 1: {}, {:.1f} sub-iterations a step\n", dfsi::coupling::name(method),
+               r.stable ? "runs" : r.failure, r.mean_subiterations);
+    CHECK(r.stable);
+    CHECK(r.mean_subiterations < 8);  // measured 3.9 (Aitken) and 6.0 (constant)
+  }
+}

@@ -223,6 +223,17 @@ class FractionalStep {
     ++subiteration_;
   }
 
+  // The next iterate() starts from the accepted pressure pⁿ instead of the latest iterate, as the
+  // step's first does: its pass is then a function of the boundary data alone. Sub-iterations
+  // that carry the pressure from pass to pass also iterate the splitting of velocity and
+  // pressure, which beside a sharp wall converges slowly: with SIM at ρs/ρf = 1 (disk in a
+  // channel) the force crept 11.4 → 11.7 over 30 passes and no relaxation but quasi-Newton
+  // converged; restarted, Aitken converges in 4.
+  void restart_pressure() {
+    if (!in_step_) fail("flow: restart_pressure() needs an open step");
+    p_iter_ = p_;
+  }
+
   // Adds the cell-velocity increment δ to the latest iterate and projects the result; the
   // pressure gains the projection's potential. This is the second projection of SPM with two
   // projections, (3-20)/(3-21)/(3-24)–(3-25), where δ = φ (u_p − u*).

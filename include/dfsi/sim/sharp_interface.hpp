@@ -8,6 +8,8 @@
 // fluid and ghost from one pass to the next, and the loads would jump, so that sub-iterations
 // could not converge (measured: no convergence in 100 at ρs/ρf = 10 for the disk in a
 // channel). The geometry is then explicit, one step behind a free body; its velocity is not.
+// Each pass also starts from the accepted pressure (FractionalStep::restart_pressure()), so that
+// the sub-iterations solve for the bodies' velocities alone.
 #include <vector>
 
 #include "dfsi/coupling/coupled_step.hpp"
@@ -60,6 +62,7 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
 
   template <class Flow>
   Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
+    flow.restart_pressure();  // a pass is a function of the walls' velocities alone
     flow.iterate();
     surface_ = ghost_.surface_loads(particles, flow.trial_velocity(), flow.trial_pressure(), flow.viscosity(),
                                     parameters_.fluid_density);
