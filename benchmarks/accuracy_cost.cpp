@@ -1,22 +1,32 @@
-// Accuracy against cost for SPM with one and two projections, side by side in one run:
-//   disk       the settling disk (examples/05) at 12, 16 and 24 cells per diameter, Aitken:
-//              largest |y − y_Bergmann| against wall time;
-//   sphere     the fixed sphere at Re 50 (examples/07) at 5, 6 and 8 cells per diameter:
-//              |C_D / C_D(Johnson & Patel) − 1| against wall time;
-//   couplings  the settling disk at 16 cells per diameter with explicit, constant, Aitken and
-//              quasi-Newton coupling: mean sub-iterations, wall time and error.
+// Accuracy against cost for SPM with two projections, with one, and SIM, side by side in one run:
+//   disk        the settling disk (examples/05) at 12, 16 and 24 cells per diameter, Aitken:
+//               largest |y − y_Bergmann| against wall time;
+//   sphere      the fixed sphere at Re 50 (examples/07) at 5, 6 and 8 cells per diameter:
+//               |C_D / C_D(Johnson & Patel) − 1| against wall time;
+//   oscillating the in-line oscillating cylinder (examples/08) at D/Δx 16 and 24, CFL 0.2:
+//               largest |C_D − C_D,Dütsch| over the last cycle against wall time;
+//   couplings   the settling disk at 16 cells per diameter with explicit, constant, Aitken and
+//               quasi-Newton coupling: mean sub-iterations, wall time and error;
+//   efficiency  the three cases of thesis section 5.3 on identical grids: the fixed sphere at
+//               Re 50 with explicit coupling (D/Δx 5), a heavy free disk (ρs/ρf = 20, the
+//               channel of examples/09 at d/Δx 8, Aitken; error: |V − V_ref| at T = 3 against
+//               SPM 2P at d/Δx 16, run once first) and the settling disk (d/Δx 16, Aitken).
 // Every configuration runs `reps` times, interleaved, so that the machine's noise falls on all
-// alike; the plot script takes medians.
-//   usage: accuracy_cost <disk|sphere|couplings> [reps = 3] [csv file]
+// alike; the plot script takes medians. SIM is left out of the sphere at 8 cells per diameter
+// (about 25 min a run).
+//   usage: accuracy_cost <disk|sphere|oscillating|couplings|efficiency> [reps = 3] [csv file]
 #include <cstdlib>
 #include <string>
 
 #include "04-cylinder/bluff_body.hpp"
 #include "05-settling-disk/settling_disk.hpp"
+#include "08-oscillating-cylinder/oscillating_cylinder.hpp"
+#include "09-disk-in-channel/disk_in_channel.hpp"
 
 namespace {
 
 using namespace dfsi;
+using examples::Interface;
 
 struct Row {
   std::string study, form, coupling;
@@ -25,12 +35,12 @@ struct Row {
   std::string status = "ok";
 };
 
-Row settling_disk_row(const std::string& study, int cells, bool one, coupling::Method method, int rep) {
+Row settling_disk_row(const std::string& study, int cells, Interface form, coupling::Method method, int rep) {
   settling_disk::Case c;
   c.cells_per_diameter = cells;
-  c.one_projection = one;
+  c.interface = form;
   c.method = method;
-  Row row{study, one ? "1P" : "2P", coupling::name(method), cells, rep};
+  Row row{study, examples::label(form), coupling::name(method), cells, rep};
   try {
     const auto r = settling_disk::run(c);
     row.error = settling_disk::compare(r).max_dy;
@@ -42,11 +52,36 @@ Row settling_disk_row(const std::string& study, int cells, bool one, coupling::M
   return row;
 }
 
-Row sphere_row(int cells, bool one, int rep) {
-  const auto c = bluff_body::sphere_case(50, cells, 0.4, one ? bluff_body::Method::Spm1P : bluff_body::Method::Spm2P, 30);
+Row sphere_row(const std::string& study, int cells, Interface form, double end_time, int rep) {
+  const auto c = bluff_body::sphere_case(50, cells, 0.4, form, end_time);
   const double reference = bluff_body::johnson_patel_cd(c.reynolds);
   const auto r = bluff_body::run<3>(c);
-  return {"sphere", one ? "1P" : "2P", "fixed", cells, rep, std::abs(r.cd / reference - 1), r.wall_seconds, 1};
+  return {study, examples::label(form), "explicit", cells, rep, std::abs(r.cd / reference - 1), r.wall_seconds, 1};
+}
+
+Row oscillating_row(int cells, Interface form, int rep) {
+  oscillating_cylinder::Case c;
+  c.cells_per_diameter = cells;
+  c.cfl = 0.2;
+  c.method = form;
+  const auto r = oscillating_cylinder::run(c);
+  return {"oscillating", examples::label(form), "prescribed", cells, rep, r.max_deviation, r.wall_seconds, 1};
+}
+
+disk_in_channel::Form channel_form(Interface form) {
+  switch (form) {
+    case Interface::Spm2P: return disk_in_channel::Form::TwoProjection;
+    case Interface::Spm1P: return disk_in_channel::Form::OneProjection;
+    default: return disk_in_channel::Form::SharpInterface;
+  }
+}
+
+Row heavy_disk_row(Interface form, double reference_velocity, int rep) {
+  const auto r = disk_in_channel::run(20, coupling::Method::Aitken, channel_form(form), 8, 3);
+  Row row{"heavy disk", examples::label(form), "aitken", 8, rep, std::abs(r.final_velocity - reference_velocity),
+          r.wall_seconds, r.mean_subiterations};
+  if (!r.stable) row.status = "diverged";
+  return row;
 }
 
 }  // namespace
@@ -60,22 +95,37 @@ int main(int argc, char** argv) try {
   auto record = [&](const Row& r) {
     csv.row({r.study, r.form, r.coupling, std::to_string(r.cells), std::to_string(r.rep), fmt::format("{:.6g}", r.error),
              fmt::format("{:.4g}", r.wall_seconds), fmt::format("{:.3g}", r.mean_subiterations), r.status});
-    fmt::print("{} SPM {} {} d/dx {} (rep {}): error {:.4g}, {:.1f} s, {:.1f} sub-iterations{}\n", r.study, r.form,
-               r.coupling, r.cells, r.rep, r.error, r.wall_seconds, r.mean_subiterations,
-               r.status == "ok" ? "" : " — " + r.status);
+    fmt::print("{} {} {} d/dx {} (rep {}): error {:.4g}, {:.1f} s, {:.1f} sub-iterations{}\n", r.study, r.form, r.coupling,
+               r.cells, r.rep, r.error, r.wall_seconds, r.mean_subiterations, r.status == "ok" ? "" : " — " + r.status);
   };
+  double heavy_reference = 0;
+  if (study == "efficiency") {
+    const auto ref = disk_in_channel::run(20, coupling::Method::Aitken, disk_in_channel::Form::TwoProjection, 16, 3);
+    if (!ref.stable) fail("accuracy_cost: the heavy disk's reference run failed: {}", ref.failure);
+    heavy_reference = ref.final_velocity;
+    fmt::print("heavy disk reference (SPM 2P, d/dx 16): V = {:.5f} at T = 3\n", heavy_reference);
+  }
   for (int rep = 0; rep < reps; ++rep)
-    for (bool one : {false, true}) {
+    for (Interface form : {Interface::Spm2P, Interface::Spm1P, Interface::Sim}) {
+      const bool sharp = form == Interface::Sim;
       if (study == "disk")
-        for (int cells : {12, 16, 24}) record(settling_disk_row(study, cells, one, coupling::Method::Aitken, rep));
+        for (int cells : {12, 16, 24}) record(settling_disk_row(study, cells, form, coupling::Method::Aitken, rep));
       else if (study == "sphere")
-        for (int cells : {5, 6, 8}) record(sphere_row(cells, one, rep));
+        for (int cells : {5, 6, 8}) {
+          if (!(sharp && cells == 8)) record(sphere_row(study, cells, form, 30, rep));
+        }
+      else if (study == "oscillating")
+        for (int cells : {16, 24}) record(oscillating_row(cells, form, rep));
       else if (study == "couplings")
         for (auto m : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken,
                        coupling::Method::QuasiNewton})
-          record(settling_disk_row(study, 16, one, m, rep));
-      else
-        fail("accuracy_cost: the study is disk, sphere or couplings, not '{}'", study);
+          record(settling_disk_row(study, 16, form, m, rep));
+      else if (study == "efficiency") {
+        record(sphere_row("fixed sphere", 5, form, 20, rep));
+        record(heavy_disk_row(form, heavy_reference, rep));
+        record(settling_disk_row("settling disk", 16, form, coupling::Method::Aitken, rep));
+      } else
+        fail("accuracy_cost: the study is disk, sphere, oscillating, couplings or efficiency, not '{}'", study);
     }
   fmt::print("CSV in {}\n", path.string());
   return 0;

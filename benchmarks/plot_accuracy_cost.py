@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Error against wall time from accuracy_cost CSVs (medians over repetitions), one line per
-SPM form, each point labelled with its cells per diameter; for the couplings study, a table.
-usage: plot_accuracy_cost.py <accuracy_cost_disk.csv | accuracy_cost_sphere.csv | accuracy_cost_couplings.csv> [out.png]"""
+"""Error against wall time from accuracy_cost CSVs (medians over repetitions): one panel per
+study, one line per interface method, each point labelled with its cells per diameter; a
+markdown table of every CSV (the couplings and efficiency studies are tables only).
+usage: plot_accuracy_cost.py <accuracy_cost_<study>.csv> [more CSVs ...] [-o out.png]"""
 import csv
 import statistics
 import sys
@@ -12,40 +13,54 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-path = Path(sys.argv[1])
-rows = list(csv.DictReader(open(path)))
-groups = defaultdict(list)
-for r in rows:
-    groups[(r["study"], r["form"], r["coupling"], int(r["cells_per_diameter"]), r["status"])].append(r)
+args = sys.argv[1:]
+out = None
+if "-o" in args:
+    i = args.index("-o")
+    out = Path(args[i + 1])
+    del args[i:i + 2]
+labels = {"disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken)"),
+          "sphere": ("|C_D / C_D(Johnson & Patel) - 1|", "Fixed sphere, Re 50"),
+          "oscillating": ("largest |C_D - C_D(Dütsch)|, last cycle", "Oscillating cylinder, CFL 0.2")}
+methods = ["SPM 2P", "SPM 1P", "SIM", "SIM fresh only"]
 
 
 def median(rs, key):
     return statistics.median(float(r[key]) for r in rs)
 
 
-print("| study | form | coupling | d/dx | runs | error (median) | wall s (median) | sub-iterations |")
-print("|---|---|---|---|---|---|---|---|")
-for (study, form, coupling, cells, status), rs in sorted(groups.items()):
-    error = f"{median(rs, 'error'):.4g}" if status == "ok" else status
-    print(f"| {study} | {form} | {coupling} | {cells} | {len(rs)} | {error} | {median(rs, 'wall_seconds'):.1f} | "
-          f"{median(rs, 'mean_subiterations'):.1f} |")
+panels = []
+for path in map(Path, args):
+    rows = list(csv.DictReader(open(path)))
+    groups = defaultdict(list)
+    for r in rows:
+        groups[(r["study"], r["form"], r["coupling"], int(r["cells_per_diameter"]), r["status"])].append(r)
+    print(f"\n{path.name}\n")
+    print("| study | method | coupling | d/dx | runs | error (median) | wall s (median, range) | sub-iterations |")
+    print("|---|---|---|---|---|---|---|---|")
+    for (study, form, coupling, cells, status), rs in sorted(groups.items()):
+        error = f"{median(rs, 'error'):.4g}" if status == "ok" else status
+        times = [float(r["wall_seconds"]) for r in rs]
+        print(f"| {study} | {form} | {coupling} | {cells} | {len(rs)} | {error} | {statistics.median(times):.1f} "
+              f"({min(times):.1f}–{max(times):.1f}) | {median(rs, 'mean_subiterations'):.1f} |")
+    if rows and rows[0]["study"] in labels:
+        panels.append((rows[0]["study"], groups))
 
-study = rows[0]["study"]
-if study == "couplings":
-    sys.exit(0)
-labels = {"disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken): error against cost"),
-          "sphere": ("|C_D / C_D(Johnson & Patel) - 1|", "Fixed sphere, Re 50: error against cost")}
-fig, ax = plt.subplots(figsize=(6, 4.5))
-for n, form in enumerate(sorted({k[1] for k in groups})):
-    points = sorted((k[3], median(rs, "wall_seconds"), median(rs, "error"))
-                    for k, rs in groups.items() if k[1] == form and k[4] == "ok")
-    ax.plot([p[1] for p in points], [p[2] for p in points], "o-", color=f"C{n}", label=f"SPM {form}")
-    for cells, t, e in points:
-        ax.annotate(f"{cells}", (t, e), textcoords="offset points", xytext=(4, 4), fontsize=8, color=f"C{n}")
-ax.set(xscale="log", yscale="log", xlabel="wall time [s] (one core, median)", ylabel=labels[study][0], title=labels[study][1])
-ax.grid(alpha=0.3, which="both")
-ax.legend(title="labels: cells per diameter", fontsize=8)
-fig.tight_layout()
-out = Path(sys.argv[2]) if len(sys.argv) > 2 else path.with_suffix(".png")
-fig.savefig(out, dpi=120)
-print(f"wrote {out}")
+if panels:
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 4.5), squeeze=False)
+    for ax, (study, groups) in zip(axes[0], panels):
+        for form in sorted({k[1] for k in groups}, key=lambda f: methods.index(f) if f in methods else 9):
+            n = methods.index(form) if form in methods else 4
+            points = sorted((k[3], median(rs, "wall_seconds"), median(rs, "error"))
+                            for k, rs in groups.items() if k[1] == form and k[4] == "ok")
+            ax.plot([p[1] for p in points], [p[2] for p in points], "o-", color=f"C{n}", label=form)
+            for cells, t, e in points:
+                ax.annotate(f"{cells}", (t, e), textcoords="offset points", xytext=(4, 4), fontsize=8, color=f"C{n}")
+        ax.set(xscale="log", yscale="log", xlabel="wall time [s] (one core, median)", ylabel=labels[study][0],
+               title=labels[study][1])
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(title="labels: cells per diameter", fontsize=8)
+    fig.tight_layout()
+    out = out or Path(args[0]).with_suffix(".png")
+    fig.savefig(out, dpi=120)
+    print(f"\nwrote {out}")

@@ -2,6 +2,7 @@
 function(dfsi_example name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE dfsi_dev)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # interface_method.hpp
 endfunction()
 
 dfsi_example(lid_driven_cavity 01-lid-driven-cavity/main.cpp)

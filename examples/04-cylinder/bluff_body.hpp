@@ -9,39 +9,20 @@
 #include <type_traits>
 #include <vector>
 
-#include "dfsi/dfsi.hpp"
-#include "dfsi/spm/one_projection.hpp"
-#include "dfsi/spm/two_projection.hpp"
-#include "dfsi/sim/sharp_interface.hpp"
+#include "interface_method.hpp"
 
 namespace bluff_body {
 
 using namespace dfsi;
 
-// The interface methods compared: SPM with two projections, with one, and SIM, hybridised or
-// with fresh-node interpolation alone.
-enum class Method { Spm2P, Spm1P, Sim, SimFreshOnly };
-inline const char* name(Method m) {
-  switch (m) {
-    case Method::Spm2P: return "2p";
-    case Method::Spm1P: return "1p";
-    case Method::Sim: return "sim";
-    case Method::SimFreshOnly: return "sim-fresh";
-  }
-  return "?";
-}
-inline Method parse_method(const std::string& text) {
-  for (Method m : {Method::Spm2P, Method::Spm1P, Method::Sim, Method::SimFreshOnly})
-    if (text == name(m)) return m;
-  fail("bluff body: the method is 2p, 1p, sim or sim-fresh, not '{}'", text);
-}
+using examples::Interface;
 
 struct Case {
   double reynolds = 20;
   int cells_per_diameter = 16;
   double cfl = 0.5;
   double xi_over_dx = 0;  // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
-  Method method = Method::Spm2P;
+  Interface method = Interface::Spm2P;
   sim::PressureGhost pressure_ghost = sim::PressureGhost::Extrapolated;  // SIM
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
@@ -53,24 +34,8 @@ struct Result {
   long steps = 0;
 };
 
-template <class Form, int dim>
-Form make_interface(const grid::Grid<dim>& g, const Case& c) {
-  const double h = 1.0 / c.cells_per_diameter;
-  if constexpr (std::is_same_v<Form, sim::SharpInterface<dim>>) {
-    sim::Parameters<dim> parameters;
-    parameters.ghost.hybridised = c.method == Method::Sim;
-    parameters.ghost.pressure_ghost = c.pressure_ghost;
-    return Form(g, parameters);
-  } else {
-    spm::Parameters<dim> parameters;
-    parameters.interface_thickness =
-        c.xi_over_dx > 0 ? c.xi_over_dx * h : Form::thickness_factor * spm::interface_thickness(h, c.reynolds, c.cfl);
-    return Form(g, parameters);
-  }
-}
-
-template <int dim, class Form>
-Result run_with(const Case& c) {
+template <int dim = 2>
+Result run(const Case& c) {
   const double h = 1.0 / c.cells_per_diameter;
   std::array<int, dim> cells;
   cells.fill(int(2 * c.half_height * c.cells_per_diameter + 0.5));
@@ -89,41 +54,37 @@ Result run_with(const Case& c) {
 
   std::vector<particles::Particle<dim>> body;
   body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, rigid::State<dim>{}, particles::Motion::Fixed);
-  Form coupling = make_interface<Form>(g, c);
-
-  const double dt = c.cfl * h;  // U = 1
-  const long steps = long(c.end_time / dt + 0.5);
-  Progress progress(c.end_time, 5.0);
-  for (long n = 0; n < steps; ++n) {
-    coupling.step(flow, body, dt);
-    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
-  }
-  Result r;
-  const double area = dim == 2 ? 1.0 : M_PI / 4;  // frontal area for D = 1
-  r.cd = 2 * coupling.loads()[0].force[0] / area;  // ρ = U = 1
-  r.cl = 2 * coupling.loads()[0].force[1] / area;
-  if constexpr (std::is_same_v<Form, sim::SharpInterface<dim>>) {
-    r.cd_pressure = 2 * coupling.surface_loads()[0].pressure_force[0] / area;
-    r.cd_viscous = 2 * coupling.surface_loads()[0].viscous_force[0] / area;
-  } else {
-    r.xi_over_dx = coupling.parameters().interface_thickness / h;
-  }
-  r.wall_seconds = progress.elapsed();
-  r.steps = steps;
-  return r;
-}
-
-template <int dim = 2>
-Result run(const Case& c) {
-  switch (c.method) {
-    case Method::Spm2P: return run_with<dim, spm::TwoProjection<dim>>(c);
-    case Method::Spm1P: return run_with<dim, spm::OneProjection<dim>>(c);
-    default: return run_with<dim, sim::SharpInterface<dim>>(c);
-  }
+  examples::InterfaceSettings<dim> settings;
+  settings.reynolds = c.reynolds;
+  settings.cfl = c.cfl;
+  settings.xi_over_dx = c.xi_over_dx;
+  settings.sim.ghost.pressure_ghost = c.pressure_ghost;
+  return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
+    const double dt = c.cfl * h;  // U = 1
+    const long steps = long(c.end_time / dt + 0.5);
+    Progress progress(c.end_time, 5.0);
+    for (long n = 0; n < steps; ++n) {
+      coupling.step(flow, body, dt);
+      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
+    }
+    Result r;
+    const double area = dim == 2 ? 1.0 : M_PI / 4;  // frontal area for D = 1
+    r.cd = 2 * coupling.loads()[0].force[0] / area;  // ρ = U = 1
+    r.cl = 2 * coupling.loads()[0].force[1] / area;
+    if constexpr (examples::is_sharp<decltype(coupling)>) {
+      r.cd_pressure = 2 * coupling.surface_loads()[0].pressure_force[0] / area;
+      r.cd_viscous = 2 * coupling.surface_loads()[0].viscous_force[0] / area;
+    } else {
+      r.xi_over_dx = coupling.parameters().interface_thickness / h;
+    }
+    r.wall_seconds = progress.elapsed();
+    r.steps = steps;
+    return r;
+  });
 }
 
 // The sphere of thesis section 3.2.1: D = 1 at 6 D from the inflow of a 24 × 10 × 10 box.
-inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, Method method, double end_time) {
+inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, Interface method, double end_time) {
   Case c;
   c.reynolds = reynolds;
   c.cells_per_diameter = cells_per_diameter;

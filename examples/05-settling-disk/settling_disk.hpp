@@ -2,13 +2,11 @@
 // A disk (d = 0.25 cm, ρs/ρf = 1.5) released from rest at (1, 4) in a closed 2 × 6 cm box of
 // fluid (ν = 0.01 cm²/s, g = 980 cm/s²): the set-up of Glowinski et al. (2001) and of thesis
 // section 4.2.4, compared with the trajectory of Bergmann, Hovnanian & Iollo (2014) for the
-// same box. SPM with two projections, strongly coupled with Aitken relaxation.
+// same box. SPM with two projections (or one, or SIM), strongly coupled with Aitken relaxation.
 #include <functional>
 #include <vector>
 
-#include "dfsi/dfsi.hpp"
-#include "dfsi/spm/one_projection.hpp"
-#include "dfsi/spm/two_projection.hpp"
+#include "interface_method.hpp"
 
 namespace settling_disk {
 
@@ -21,7 +19,7 @@ struct Case {
   rigid::Scheme scheme = rigid::Scheme::Bdf3;
   double stop_height = 0.3;  // no collision model yet: stop before the disk touches the bottom
   double end_time = 0.5;
-  bool one_projection = false;
+  examples::Interface interface = examples::Interface::Spm2P;
   double penalty = 1;  // η of spm::Parameters (one projection)
   double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
 };
@@ -37,8 +35,8 @@ struct Result {
 
 constexpr double diameter = 0.25, nu = 0.01, density_ratio = 1.5, gravity = 980;
 
-template <class Form>
-Result run_with(const Case& c, const std::function<void(const flow::FractionalStep<2>&, int)>& frame, double frame_interval) {
+inline Result run(const Case& c, const std::function<void(const flow::FractionalStep<2>&, int)>& frame = {},
+                  double frame_interval = 0.05) {
   const double h = diameter / c.cells_per_diameter;
   grid::Grid<2> g({int(2 / h + 0.5), int(6 / h + 0.5)}, Vec<2>(0, 0), Vec<2>(2, 6));
   flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, nu);  // closed box, no-slip walls
@@ -48,56 +46,52 @@ Result run_with(const Case& c, const std::function<void(const flow::FractionalSt
   start.position = Vec<2>(1, 4);
   std::vector<particles::Particle<2>> disk;
   disk.emplace_back(0, geometry::Sphere<2>{diameter / 2}, density_ratio, start, particles::Motion::Free, c.scheme);
-  spm::Parameters<2> parameters;
-  parameters.gravity = Vec<2>(0, -gravity);
-  // (3-29) in units of the diameter, at the particle Reynolds number of the fall (~300; the
-  // correlation was fitted below 100, so this is its extrapolation)
-  parameters.interface_thickness = (c.thickness_factor > 0 ? c.thickness_factor : Form::thickness_factor) *
-                                   spm::interface_thickness(h / diameter, 300.0, c.cfl) * diameter;
-  parameters.penalty = c.penalty;
-  Form coupling(g, parameters);
+  examples::InterfaceSettings<2> settings;
+  settings.length = diameter;
+  // (3-29) at the particle Reynolds number of the fall (~300; the correlation was fitted below
+  // 100, so this is its extrapolation)
+  settings.reynolds = 300;
+  settings.cfl = c.cfl;
+  settings.thickness_factor = c.thickness_factor;
+  settings.spm.gravity = settings.sim.gravity = Vec<2>(0, -gravity);
+  settings.spm.penalty = c.penalty;
+  return examples::with_interface(c.interface, g, settings, [&](auto& coupling) {
+    coupling::Options options;
+    options.method = c.method;
+    options.velocity_scale = 10;         // cm/s, the order of the fall speed
+    options.length_scale = diameter;
+    options.converge_fluid = false;      // see coupling::Options: the particle converges first
 
-  coupling::Options options;
-  options.method = c.method;
-  options.velocity_scale = 10;         // cm/s, the order of the fall speed
-  options.length_scale = diameter;
-  options.converge_fluid = false;      // see coupling::Options: the particle converges first
-
-  Result r;
-  Progress progress(c.end_time, 5.0);
-  long subiterations = 0;
-  int frames = 0;
-  double next_frame = 0;
-  auto record = [&] {
-    const auto& s = disk[0].state();
-    r.trajectory.push_back({flow.time(), s.position[0], s.position[1], s.velocity[0], s.velocity[1]});
-    r.peak_fall_speed = std::max(r.peak_fall_speed, -s.velocity[1]);
-    if (frame && flow.time() >= next_frame - 1e-12) {
-      frame(flow, frames++);
-      next_frame += frame_interval;
-    }
-  };
-  record();
-  while (disk[0].state().position[1] > c.stop_height && flow.time() < c.end_time) {
-    const double speed = std::max(1.0, disk[0].state().velocity.norm());
-    const double dt = std::min(c.cfl * h / speed, 1e-3);
-    subiterations += coupling.step(flow, disk, dt, options);
-    const Vec<2> x = disk[0].state().position;
-    if (!(x[0] > 0 && x[0] < 2 && x[1] > 0 && x[1] < 6))  // NaN fails this too
-      fail("settling disk: the disk is outside the domain at t = {:.4g} s (at ({:.3g}, {:.3g})): the coupling diverged",
-           flow.time(), x[0], x[1]);
+    Result r;
+    Progress progress(c.end_time, 5.0);
+    long subiterations = 0;
+    int frames = 0;
+    double next_frame = 0;
+    auto record = [&] {
+      const auto& s = disk[0].state();
+      r.trajectory.push_back({flow.time(), s.position[0], s.position[1], s.velocity[0], s.velocity[1]});
+      r.peak_fall_speed = std::max(r.peak_fall_speed, -s.velocity[1]);
+      if (frame && flow.time() >= next_frame - 1e-12) {
+        frame(flow, frames++);
+        next_frame += frame_interval;
+      }
+    };
     record();
-    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
-  }
-  r.mean_subiterations = double(subiterations) / double(flow.steps());
-  r.wall_seconds = progress.elapsed();
-  return r;
-}
-
-inline Result run(const Case& c, const std::function<void(const flow::FractionalStep<2>&, int)>& frame = {},
-                  double frame_interval = 0.05) {
-  return c.one_projection ? run_with<spm::OneProjection<2>>(c, frame, frame_interval)
-                          : run_with<spm::TwoProjection<2>>(c, frame, frame_interval);
+    while (disk[0].state().position[1] > c.stop_height && flow.time() < c.end_time) {
+      const double speed = std::max(1.0, disk[0].state().velocity.norm());
+      const double dt = std::min(c.cfl * h / speed, 1e-3);
+      subiterations += coupling.step(flow, disk, dt, options);
+      const Vec<2> x = disk[0].state().position;
+      if (!(x[0] > 0 && x[0] < 2 && x[1] > 0 && x[1] < 6))  // NaN fails this too
+        fail("settling disk: the disk is outside the domain at t = {:.4g} s (at ({:.3g}, {:.3g})): the coupling diverged",
+             flow.time(), x[0], x[1]);
+      record();
+      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+    }
+    r.mean_subiterations = double(subiterations) / double(flow.steps());
+    r.wall_seconds = progress.elapsed();
+    return r;
+  });
 }
 
 // Largest |y − y_Bergmann| over the reference times the run covers, and its time.

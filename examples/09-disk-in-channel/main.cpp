@@ -49,7 +49,7 @@ int main(int argc, char** argv) try {
       const Threshold t = bisect(method, form, cells, end_time, runs);
       map.row(std::vector<std::string>{coupling::name(method), label(form), fmt::format("{:.6g}", t.stable),
                                        fmt::format("{:.6g}", t.unstable), std::to_string(t.runs)});
-      fmt::print("SPM {} {}: runs at ρs/ρf = {:.4g}, fails at {:.4g}\n", label(form), coupling::name(method), t.stable,
+      fmt::print("{} {}: runs at ρs/ρf = {:.4g}, fails at {:.4g}\n", label(form), coupling::name(method), t.stable,
                  t.unstable);
     }
   fmt::print("CSV in {}\n", out.string());

@@ -22,7 +22,7 @@ TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 pe
         bluff_body::Case c;
         c.reynolds = re;
         c.cells_per_diameter = ppd;
-        c.method = one ? bluff_body::Method::Spm1P : bluff_body::Method::Spm2P;
+        c.method = one ? bluff_body::Interface::Spm1P : bluff_body::Interface::Spm2P;
         const auto r = bluff_body::run(c);
         const double ref = bluff_body::reference_cd(re), error = r.cd / ref - 1;
         csv.row({one ? 1.0 : 2.0, re, double(ppd), 1.0 / ppd, c.cfl / ppd, r.xi_over_dx, r.cd, ref, error, r.wall_seconds});
@@ -69,7 +69,7 @@ TEST_CASE("SIM cylinder drag: pressure and viscous parts, and the pressure ghost
   bluff_body::Case c;
   c.reynolds = 20;
   c.cells_per_diameter = 8;
-  c.method = bluff_body::Method::Sim;
+  c.method = bluff_body::Interface::Sim;
   const auto plain = bluff_body::run(c);
   c.pressure_ghost = dfsi::sim::PressureGhost::Neumann;
   const auto neumann = bluff_body::run(c);

@@ -6,9 +6,13 @@
 // momentum and pressure-increment solves the row of such a node is
 //   (1 − α_H) · (the grid's row) + α_H · D (u − Σ w_j u_j − w_b g)            (3-26)
 // with D the grid row's diagonal, so ghost and fresh nodes (α_H = 1) carry the extrapolation
-// alone and hybrid nodes blend the two. Solid nodes keep the grid's rows: no fluid row reaches
-// them, and their values are a smooth extension inside the body. The grid's own solver (FFT
-// by default) preconditions BiCGSTAB, so only the replaced rows are left to iterate on.
+// alone and hybrid nodes blend the two. Solid nodes keep the grid's rows (no fluid row reaches
+// them; identity rows there doubled the solver's iterations), and after each projection they
+// are given the body's rigid velocity: left to itself, the field inside a moving body, driven
+// by the ghost values and its own convection, grew without bound (measured: the settling disk
+// at d/Δx = 16, |u| 7e18 inside after 54 steps, which then swamped the solver's tolerance). A
+// node that leaves the body then starts from the rigid motion. The grid's own solver (FFT by
+// default) preconditions BiCGSTAB, so only the replaced rows are left to iterate on.
 //
 // Only the cells of each body's box, widened by the hybrid band and the cloud radius, are
 // visited (DESIGN decision 5).
@@ -97,7 +101,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
         node_[m] = Node::Fluid;
       });
     boxes_.clear();
+    spread_ready_ = false;
     rows_.clear();
+    solid_.clear();
     cloud_.clear();
     dirichlet_.clear();
     neumann_.clear();
@@ -150,6 +156,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   void update_wall(const std::vector<Particle>& bodies, Real dt) {
     dt_ = dt;
     for (Row& r : rows_) set_wall(r, bodies[std::size_t(r.body)], dt);
+    for (Solid& n : solid_) n.velocity = bodies[std::size_t(n.body)].trial_velocity_at(grid_.cell_centre(n.cell[0], n.cell[1], n.cell[2]));
   }
 
   // The levels of the accepted step: nodes in the bodies now and in the fluid after the next
@@ -207,6 +214,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   Real threshold() const { return hybrid_threshold(options_.hybridised, grid_.min_spacing()); }
   const Options& options() const { return options_; }
   int last_iterations() const { return iterations_; }
+  // The defect of the last singular solve spread over the fluid nodes (see solve()), as a
+  // uniform source in units of the right-hand side: 0 when the system was consistent.
+  Real last_defect() const { return defect_; }
 
   int solve_momentum(int comp, const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
                      const Precondition& precondition) override {
@@ -219,11 +229,13 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   }
 
   // Ghost velocities from the fluid by the Dirichlet extrapolation: the values the stencils of
-  // the fluid nodes next to the body read.
+  // the fluid nodes next to the body read; solid nodes get the rigid motion.
   void extend_velocity(grid::VectorField<dim, Real>& u) const override {
     for (const Row& r : rows_)
       if (r.kind == Node::Ghost)
         for (int c = 0; c < dim; ++c) u[c](r.cell[0], r.cell[1], r.cell[2]) = extrapolate(u[c], r, dirichlet_, r.dirichlet_boundary * r.wall_velocity[c]);
+    for (const Solid& n : solid_)
+      for (int c = 0; c < dim; ++c) u[c](n.cell[0], n.cell[1], n.cell[2]) = n.velocity[c];
   }
   // Ghost pressures by the plain extrapolation or by the Neumann one with ∂p/∂n = −a·n
   // (Options::pressure_ghost).
@@ -317,8 +329,12 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       const std::ptrdiff_t m = linear(i, j, k);
       const Node kind = node_[std::size_t(m)];
       if (owner_[std::size_t(m)] != b) return;  // each node has one owner, so one row
-      if (kind == Node::Fluid || kind == Node::Solid) return;
+      if (kind == Node::Fluid) return;
       const Point x = grid_.cell_centre(i, j, k);
+      if (kind == Node::Solid) {
+        solid_.push_back({{i, j, k}, b, p.trial_velocity_at(x)});
+        return;
+      }
       Row r;
       r.cell = {i, j, k};
       r.index = m;
@@ -346,27 +362,42 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     return boundary + weighted(cloud_.data() + r.begin, w.data() + r.begin, r.end - r.begin, f);
   }
 
-  // The grid's operator with the replaced rows, by BiCGSTAB preconditioned with its solver. A
-  // singular operator (every face Neumann or periodic) has its first fluid node pinned.
+  // The grid's operator with the replaced rows, by BiCGSTAB preconditioned with its solver.
+  //
+  // A singular operator (every face Neumann or periodic: the pressure increment in a closed box
+  // or with a convective outflow) has a constant null vector, and a right-hand side it can
+  // satisfy only if it is orthogonal to the left null vector, which the replaced rows make
+  // differ from the constant one: the fluxes the extrapolations give through the walls leave a
+  // small defect. Pinning a node (its row φ_p = 0) makes the operator invertible but puts the
+  // whole defect on that node: a point source in a corner (measured: |u| = 412 cm/s there for
+  // a disk falling at 9 cm/s, and sub-iterations that blew up). Instead, the defect is spread
+  // evenly over the fluid nodes: with x_b the pinned solution for b and x_s for a unit source
+  // s on the fluid nodes (solved once a placement), x = x_b − c x_s with c chosen so that row p
+  // holds too solves A x = b − c s exactly, the consistent system nearest b.
   template <class Boundary>
   int solve(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x, const Precondition& precondition,
             Boundary&& boundary_term, const std::vector<Real>& w, const char* what) {
     Real D = op.diagonal;
     for (int d = 0; d < dim; ++d) D += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
     for (const Row& r : rows_) rhs[r.index] = (1 - r.alpha) * rhs[r.index] + r.alpha * D * boundary_term(r);
+    const std::ptrdiff_t n = op.size();
     std::ptrdiff_t pinned = -1;
-    if (op.singular()) {
-      for (std::ptrdiff_t m = 0; m < op.size() && pinned < 0; ++m)
+    if (op.singular()) {  // a fluid node next to a body: pinned in a far corner, fresh-only rows do not converge
+      for (std::size_t q = 0; q < cloud_.size() && pinned < 0; ++q)
+        if (node_[std::size_t(cloud_[q])] == Node::Fluid) pinned = cloud_[q];
+      for (std::ptrdiff_t m = 0; m < n && pinned < 0; ++m)
         if (node_[std::size_t(m)] == Node::Fluid) pinned = m;
-      rhs[pinned] = D * x[pinned];  // keeps the guess's level there
     }
-    auto apply = [&](const Real* in, Real* out) {
+    auto replaced = [&](const Real* in, Real* out) {  // the operator with the SIM rows
       linalg::apply(op, static_cast<const Real*>(nullptr), in, out);
       for (const Row& r : rows_) {
         Real extrapolation = in[r.index];
         for (std::size_t q = r.begin; q < r.end; ++q) extrapolation -= w[q] * in[cloud_[q]];
         out[r.index] = (1 - r.alpha) * out[r.index] + r.alpha * D * extrapolation;
       }
+    };
+    auto apply = [&](const Real* in, Real* out) {
+      replaced(in, out);
       if (pinned >= 0) out[pinned] = D * in[pinned];
     };
     // A singular grid solver returns the zero-mean solution; adding the mean back keeps the
@@ -375,14 +406,40 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       precondition(in, out);
       if (pinned < 0) return;
       Real mean = 0;
-      for (std::ptrdiff_t m = 0; m < op.size(); ++m) mean += in[m];
-      mean /= Real(op.size()) * D;
-      for (std::ptrdiff_t m = 0; m < op.size(); ++m) out[m] += mean;
+      for (std::ptrdiff_t m = 0; m < n; ++m) mean += in[m];
+      mean /= Real(n) * D;
+      for (std::ptrdiff_t m = 0; m < n; ++m) out[m] += mean;
+    };
+    // the row-p defect b_p − (A x)_p of a pinned solution
+    auto defect = [&](Real b_p, const Real* solution) {
+      work_.resize(std::size_t(n));
+      replaced(solution, work_.data());
+      return b_p - work_[std::size_t(pinned)];
     };
     try {
-      iterations_ = krylov_.solve(op.size(), apply, invertible, rhs, x, options_.tolerance, options_.max_iterations);
+      if (pinned >= 0 && !spread_ready_) {
+        source_.assign(std::size_t(n), 0);
+        spread_.assign(std::size_t(n), 0);
+        for (std::ptrdiff_t m = 0; m < n; ++m)
+          if (node_[std::size_t(m)] == Node::Fluid) source_[std::size_t(m)] = D;
+        const Real s_p = source_[std::size_t(pinned)];
+        source_[std::size_t(pinned)] = 0;
+        krylov_.solve(n, apply, invertible, source_.data(), spread_.data(), options_.tolerance, options_.max_iterations);
+        spread_defect_ = defect(s_p, spread_.data());
+        spread_ready_ = true;
+      }
+      const Real b_p = pinned >= 0 ? rhs[pinned] : 0;
+      if (pinned >= 0) {
+        rhs[pinned] = 0;
+        x[pinned] = 0;
+      }
+      iterations_ = krylov_.solve(n, apply, invertible, rhs, x, options_.tolerance, options_.max_iterations);
+      if (pinned >= 0) {
+        defect_ = defect(b_p, x) / spread_defect_;
+        for (std::ptrdiff_t m = 0; m < n; ++m) x[m] -= defect_ * spread_[std::size_t(m)];
+      }
     } catch (const Error& e) {
-      fail("sim: the {} solve with {} ghost, hybrid and fresh rows failed: {}", what, rows_.size(), e.what());
+      fail("sim: the {} solve with {} replaced rows failed: {}", what, rows_.size(), e.what());
     }
     return iterations_;
   }
@@ -398,6 +455,12 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::vector<Box<dim>> boxes_;
   std::vector<rigid::State<dim, Real>> placement_;
   std::vector<Row> rows_;
+  struct Solid {
+    std::array<int, 3> cell;
+    int body;
+    Point velocity;  // the body's at the node
+  };
+  std::vector<Solid> solid_;
   std::vector<std::ptrdiff_t> cloud_;
   std::vector<Real> dirichlet_, neumann_, plain_;
   std::vector<std::ptrdiff_t> cells_;
@@ -407,6 +470,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::array<Real, dim> gradient_boundary_{};
   Real dt_ = 0;
   int iterations_ = 0;
+  // the singular solve's spread defect: a unit source on the fluid nodes, its pinned solution
+  // and row-p defect (valid for one placement), and the last solve's defect per unit source
+  std::vector<Real> source_, spread_, work_;
+  Real spread_defect_ = 0, defect_ = 0;
+  bool spread_ready_ = false;
 };
 
 }  // namespace dfsi::sim

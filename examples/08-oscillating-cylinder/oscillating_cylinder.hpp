@@ -1,0 +1,98 @@
+#pragma once
+// In-line oscillating cylinder in fluid at rest (thesis section 3.2.3.3; Dütsch et al. 1998):
+// D = 1 at the centre of a 20 × 20 box, x(t) = x0 − U/(2πf) (1 − cos 2πft), u(t) = −U sin 2πft
+// ((3-30)/(3-31)), U = 1, f = 0.2: Re = 100, KC = 5. The in-line force of the last cycle is
+// compared with Dütsch et al.'s Fig. 10, and the spurious oscillation of the force is measured
+// as the RMS of C_D minus its running mean over T/20.
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "interface_method.hpp"
+
+namespace oscillating_cylinder {
+
+using namespace dfsi;
+constexpr double U = 1, f = 0.2, period = 1 / f;
+
+struct Case {
+  int cells_per_diameter = 16;
+  double cfl = 0.1;
+  int cycles = 4;
+  examples::Interface method = examples::Interface::Spm2P;
+  double xi_over_dx = 0;  // SPM: 0 is (3-29) (× 1.3 for one projection)
+};
+
+struct Result {
+  std::vector<std::array<double, 3>> history;  // (t, Dütsch's phase t/T of the last cycle, C_D)
+  double spurious_rms = 0;  // RMS of C_D about its running mean over T/20, last cycle
+  double max_deviation = 0;  // largest |C_D − C_D,Dütsch| over the last cycle
+  int reference_points = 0;
+  double wall_seconds = 0;
+};
+
+// The last cycle's force against Dütsch et al. (C_D = 2 × their column) and its spurious
+// oscillation.
+inline void measure(Result& r) {
+  std::vector<double> phase, value;
+  for (const auto& [t, ph, c] : r.history)
+    if (ph >= 0 && ph < 1) {
+      phase.push_back(ph);
+      value.push_back(c);
+    }
+  const std::size_t w = std::max<std::size_t>(1, phase.size() / 40);
+  double rms = 0;
+  int count = 0;
+  for (std::size_t i = w; i + w < value.size(); ++i) {
+    double mean = 0;
+    for (std::size_t j = i - w; j <= i + w; ++j) mean += value[j];
+    mean /= double(2 * w + 1);
+    rms += (value[i] - mean) * (value[i] - mean);
+    ++count;
+  }
+  r.spurious_rms = std::sqrt(rms / std::max(1, count));
+  for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) /
+                                        "examples/08-oscillating-cylinder/dutsch1998_fig10_Re100_KC5_inline_force.csv")) {
+    const double ph = row[0], ref = 2 * row[1];
+    if (ph < 0 || ph >= 1 || phase.size() < 2) continue;
+    std::size_t i = 1;
+    while (i < phase.size() && phase[i] < ph) ++i;
+    if (i >= phase.size()) continue;
+    const double a = (ph - phase[i - 1]) / (phase[i] - phase[i - 1]);
+    r.max_deviation = std::max(r.max_deviation, std::abs((1 - a) * value[i - 1] + a * value[i] - ref));
+    ++r.reference_points;
+  }
+}
+
+inline Result run(const Case& c) {
+  const double h = 1.0 / c.cells_per_diameter;
+  grid::Grid<2> g({20 * c.cells_per_diameter, 20 * c.cells_per_diameter}, Vec<2>(0, 0), Vec<2>(20, 20));
+  flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, U * 1.0 / 100);
+  flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
+  std::vector<particles::Particle<2>> body;
+  rigid::State<2> centre;
+  centre.position = Vec<2>(10, 10);
+  body.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, particles::inline_oscillation(centre, 0, U, f));
+  examples::InterfaceSettings<2> settings;
+  settings.reynolds = 100;
+  settings.cfl = c.cfl;
+  settings.xi_over_dx = c.xi_over_dx;
+  return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
+    const double dt = c.cfl * h / U;
+    const long steps = long((c.cycles + 0.25) * period / dt + 0.5);  // ends with a full cycle in Dütsch's phase
+    // Dütsch's phase: t/T = 0 when the cylinder passes x0 moving at −U, i.e. f t − 1/4 here.
+    const double t_last = (c.cycles - 0.75) * period;  // start of the last full cycle in Dütsch's phase
+    Result r;
+    Progress progress((c.cycles + 0.25) * period, 10.0);
+    for (long n = 0; n < steps; ++n) {
+      coupling.step(flow, body, dt);
+      r.history.push_back({flow.time(), (flow.time() - t_last) / period, 2 * coupling.loads()[0].force[0]});
+      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
+    }
+    r.wall_seconds = progress.elapsed();
+    measure(r);
+    return r;
+  });
+}
+
+}  // namespace oscillating_cylinder

@@ -1,0 +1,89 @@
+#pragma once
+// The interface methods the examples compare, by name on their command lines, and the one place
+// that builds each: SPM with two projections or one (thesis chapter 3; ξ from (3-29), ×1.3 for
+// one projection as section 5.3 has it), and SIM, hybridised or with fresh-node interpolation
+// alone (section 3.1.4).
+#include <string>
+#include <type_traits>
+
+#include "dfsi/dfsi.hpp"
+#include "dfsi/sim/sharp_interface.hpp"
+#include "dfsi/spm/one_projection.hpp"
+#include "dfsi/spm/two_projection.hpp"
+
+namespace examples {
+
+enum class Interface { Spm2P, Spm1P, Sim, SimFreshOnly };
+
+inline const char* name(Interface m) {
+  switch (m) {
+    case Interface::Spm2P: return "2p";
+    case Interface::Spm1P: return "1p";
+    case Interface::Sim: return "sim";
+    case Interface::SimFreshOnly: return "sim-fresh";
+  }
+  return "?";
+}
+// "SPM 2P", "SIM fresh only": for tables and plots.
+inline const char* label(Interface m) {
+  switch (m) {
+    case Interface::Spm2P: return "SPM 2P";
+    case Interface::Spm1P: return "SPM 1P";
+    case Interface::Sim: return "SIM";
+    case Interface::SimFreshOnly: return "SIM fresh only";
+  }
+  return "?";
+}
+inline Interface parse_interface(const std::string& text) {
+  for (Interface m : {Interface::Spm2P, Interface::Spm1P, Interface::Sim, Interface::SimFreshOnly})
+    if (text == name(m)) return m;
+  dfsi::fail("the interface method is 2p, 1p, sim or sim-fresh, not '{}'", text);
+}
+
+template <class Form>
+struct IsSharp : std::false_type {};
+template <int dim, class Real>
+struct IsSharp<dfsi::sim::SharpInterface<dim, Real>> : std::true_type {};
+// Whether an interface policy (the type f of with_interface() is called with) is SIM.
+template <class Form>
+constexpr bool is_sharp = IsSharp<std::decay_t<Form>>::value;
+
+// What an example sets for either family; the interface thickness is filled in per SPM form.
+template <int dim>
+struct InterfaceSettings {
+  double length = 1;      // the body's diameter: the length scale of (3-29)
+  double reynolds = 1;    // of (3-29)
+  double cfl = 0.5;       // of (3-29)
+  double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
+  double xi_over_dx = 0;        // ξ in cells instead, if > 0
+  dfsi::spm::Parameters<dim> spm;  // density, gravity, penalty, …
+  dfsi::sim::Parameters<dim> sim;  // density, gravity, ghost options; hybridisation is set by the method
+};
+
+// Calls f(form) with the interface policy of method m built on grid g, and returns its result.
+template <int dim, class F>
+decltype(auto) with_interface(Interface m, const dfsi::grid::Grid<dim>& g, const InterfaceSettings<dim>& s, F&& f) {
+  auto spm = [&](auto tag) -> decltype(auto) {
+    using Form = typename decltype(tag)::type;
+    const double h = g.min_spacing();
+    auto parameters = s.spm;
+    parameters.interface_thickness =
+        s.xi_over_dx > 0 ? s.xi_over_dx * h
+                         : (s.thickness_factor > 0 ? s.thickness_factor : Form::thickness_factor) *
+                               dfsi::spm::interface_thickness(h / s.length, s.reynolds, s.cfl) * s.length;
+    Form form(g, parameters);
+    return f(form);
+  };
+  switch (m) {
+    case Interface::Spm2P: return spm(std::common_type<dfsi::spm::TwoProjection<dim>>{});
+    case Interface::Spm1P: return spm(std::common_type<dfsi::spm::OneProjection<dim>>{});
+    default: {
+      auto parameters = s.sim;
+      parameters.ghost.hybridised = m == Interface::Sim;
+      dfsi::sim::SharpInterface<dim> form(g, parameters);
+      return f(form);
+    }
+  }
+}
+
+}  // namespace examples
