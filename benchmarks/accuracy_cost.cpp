@@ -8,9 +8,11 @@
 //   couplings   the settling disk at 16 cells per diameter with explicit, constant, Aitken and
 //               quasi-Newton coupling: mean sub-iterations, wall time and error;
 //   efficiency  the three cases of thesis section 5.3 on identical grids: the fixed sphere at
-//               Re 50 with explicit coupling (D/Δx 5), a heavy free disk (ρs/ρf = 20, the
-//               channel of examples/09 at d/Δx 8, Aitken; error: |V − V_ref| at T = 3 against
-//               SPM 2P at d/Δx 16, run once first) and the settling disk (d/Δx 16, Aitken).
+//               Re 50 with explicit coupling (D/Δx 5, T = 20), a heavy free disk (ρs/ρf = 20,
+//               the channel of examples/09 at d/Δx 16, Aitken; error: |V − V_ref| at T = 3
+//               against SPM 2P at d/Δx 32, run once first) and the settling disk (d/Δx 16,
+//               Aitken, the disk's CFL 0.25: SIM needs the body to move less than about a
+//               third of a cell a step, see docs/sim.md).
 // Every configuration runs `reps` times, interleaved, so that the machine's noise falls on all
 // alike; the plot script takes medians. SIM is left out of the sphere at 8 cells per diameter
 // (about 25 min a run).
@@ -35,9 +37,11 @@ struct Row {
   std::string status = "ok";
 };
 
-Row settling_disk_row(const std::string& study, int cells, Interface form, coupling::Method method, int rep) {
+Row settling_disk_row(const std::string& study, int cells, Interface form, coupling::Method method, int rep,
+                      double cfl = 0.5) {
   settling_disk::Case c;
   c.cells_per_diameter = cells;
+  c.cfl = cfl;
   c.interface = form;
   c.method = method;
   Row row{study, examples::label(form), coupling::name(method), cells, rep};
@@ -77,8 +81,8 @@ disk_in_channel::Form channel_form(Interface form) {
 }
 
 Row heavy_disk_row(Interface form, double reference_velocity, int rep) {
-  const auto r = disk_in_channel::run(20, coupling::Method::Aitken, channel_form(form), 8, 3);
-  Row row{"heavy disk", examples::label(form), "aitken", 8, rep, std::abs(r.final_velocity - reference_velocity),
+  const auto r = disk_in_channel::run(20, coupling::Method::Aitken, channel_form(form), 16, 3);
+  Row row{"heavy disk", examples::label(form), "aitken", 16, rep, std::abs(r.final_velocity - reference_velocity),
           r.wall_seconds, r.mean_subiterations};
   if (!r.stable) row.status = "diverged";
   return row;
@@ -100,10 +104,10 @@ int main(int argc, char** argv) try {
   };
   double heavy_reference = 0;
   if (study == "efficiency") {
-    const auto ref = disk_in_channel::run(20, coupling::Method::Aitken, disk_in_channel::Form::TwoProjection, 16, 3);
+    const auto ref = disk_in_channel::run(20, coupling::Method::Aitken, disk_in_channel::Form::TwoProjection, 32, 3);
     if (!ref.stable) fail("accuracy_cost: the heavy disk's reference run failed: {}", ref.failure);
     heavy_reference = ref.final_velocity;
-    fmt::print("heavy disk reference (SPM 2P, d/dx 16): V = {:.5f} at T = 3\n", heavy_reference);
+    fmt::print("heavy disk reference (SPM 2P, d/dx 32): V = {:.5f} at T = 3\n", heavy_reference);
   }
   for (int rep = 0; rep < reps; ++rep)
     for (Interface form : {Interface::Spm2P, Interface::Spm1P, Interface::Sim}) {
@@ -123,7 +127,7 @@ int main(int argc, char** argv) try {
       else if (study == "efficiency") {
         record(sphere_row("fixed sphere", 5, form, 20, rep));
         record(heavy_disk_row(form, heavy_reference, rep));
-        record(settling_disk_row("settling disk", 16, form, coupling::Method::Aitken, rep));
+        record(settling_disk_row("settling disk", 16, form, coupling::Method::Aitken, rep, 0.25));
       } else
         fail("accuracy_cost: the study is disk, sphere, oscillating, couplings or efficiency, not '{}'", study);
     }

@@ -28,7 +28,7 @@ TEST_CASE("Stability map: 1P runs to 1e-6, 1P lagged stops above 1e-3, 2P explic
 
 // SIM's passes start from the accepted pressure (FractionalStep::restart_pressure()); carrying
 // the pressure from pass to pass, no relaxation but quasi-Newton converged at ρs/ρf = 1.
-TEST_CASE("SIM sub-iterations converge with Aitken and constant relaxation; Aitken runs at 0.06, not at 0.02", "[validation][stability]") {
+TEST_CASE("SIM sub-iterations converge with Aitken and constant relaxation; Aitken runs at 0.04, not at 0.014", "[validation][stability]") {
   using disk_in_channel::Form;
   for (auto method : {dfsi::coupling::Method::Aitken, dfsi::coupling::Method::Constant}) {
     const auto r = disk_in_channel::run(1, method, Form::SharpInterface, 8, 0.5);
@@ -37,9 +37,9 @@ TEST_CASE("SIM sub-iterations converge with Aitken and constant relaxation; Aitk
     CHECK(r.stable);
     CHECK(r.mean_subiterations < 8);  // measured 3.9 (Aitken) and 6.0 (constant)
   }
-  // the map's SIM Aitken limit at d/dx 8 (examples/09): runs at 0.039, fails at 0.037
-  const auto light = disk_in_channel::run(0.06, dfsi::coupling::Method::Aitken, Form::SharpInterface, 8, 3);
-  const auto lighter = disk_in_channel::run(0.02, dfsi::coupling::Method::Aitken, Form::SharpInterface, 8, 3);
+  // the map's SIM Aitken limit at d/dx 8 (examples/09): runs at 0.022, fails at 0.021
+  const auto light = disk_in_channel::run(0.04, dfsi::coupling::Method::Aitken, Form::SharpInterface, 8, 3);
+  const auto lighter = disk_in_channel::run(0.014, dfsi::coupling::Method::Aitken, Form::SharpInterface, 8, 3);
   CHECK(light.stable);
   CHECK(!lighter.stable);
 }

@@ -2,12 +2,14 @@
 // The sharp-interface method as an interface policy of dfsi::Solver, beside spm::OneProjection
 // and spm::TwoProjection: the coupled step of coupling::CoupledStep with the flow iterated
 // through the ghost-fluid boundary (ghost_fluid.hpp) and the loads from the surface tractions.
-// The nodes and extrapolation rows are placed once a step, for the bodies where the step begins
-// (or, prescribed, where they will be), and held through its sub-iterations, whose passes
+// The nodes and extrapolation rows are placed once a step, for the bodies where they will be at
+// its end (prescribed; free ones with their velocities held), and held through its
+// sub-iterations, whose passes
 // change only the walls' velocities: a body moving within the step would flip nodes between
 // fluid and ghost from one pass to the next, and the loads would jump, so that sub-iterations
 // could not converge (measured: no convergence in 100 at ρs/ρf = 10 for the disk in a
-// channel). The geometry is then explicit, one step behind a free body; its velocity is not.
+// channel). The geometry is then explicit for a free body, second order in the step; its
+// velocity is not.
 // Each pass also starts from the accepted pressure (FractionalStep::restart_pressure()), so that
 // the sub-iterations solve for the bodies' velocities alone.
 #include <vector>
@@ -54,8 +56,12 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
       if (p.motion() == particles::Motion::Prescribed) {
         p.body().set_trial(p.prescribed_state(flow.time() + dt));  // the wall where the flow's new level sees it
         moved = true;
-      } else {
-        moved = moved || moves(p);
+      } else if (moves(p)) {
+        // placed where it will be with its velocity held over the step (the BDF kinematics), so
+        // that the held placement lags the converged one by O(Δt²), not by V Δt
+        const auto& now = p.state();
+        p.body().move(dt, now.velocity, now.angular_velocity);
+        moved = true;
       }
     if (moved) rebuild(particles, dt);
   }
