@@ -5,12 +5,8 @@
 #include <cmath>
 #include <map>
 #include <string>
-#include <type_traits>
 
-#include "dfsi/dfsi.hpp"
-#include "dfsi/spm/one_projection.hpp"
-#include "dfsi/spm/two_projection.hpp"
-#include "dfsi/sim/sharp_interface.hpp"
+#include "interface_method.hpp"
 
 namespace disk_in_channel {
 
@@ -46,8 +42,7 @@ struct Run {
 
 // The channel is 20 × 12 (the thesis's is 50 long; the start-up transient, where the coupling
 // fails if it does, is over long before the disk has moved a few diameters downstream).
-template <class Interface>
-Run run_with(double density_ratio, coupling::Method method, bool linearised_loads, int cells, double end_time) {
+inline Run run(double density_ratio, coupling::Method method, Form form, int cells, double end_time) {
   constexpr double length = 20, height = 12, reynolds = 400, cfl = 0.3;
   const double h = 1.0 / cells;
   grid::Grid<2> g({int(length * cells), int(height * cells)}, Vec<2>(0, 0), Vec<2>(length, height));
@@ -61,50 +56,43 @@ Run run_with(double density_ratio, coupling::Method method, bool linearised_load
   s.position = Vec<2>(6, 6);
   std::vector<particles::Particle<2>> disk;
   disk.emplace_back(0, geometry::Sphere<2>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
-  auto coupling = [&] {
-    if constexpr (std::is_same_v<Interface, sim::SharpInterface<2>>) {
-      return Interface(g, sim::Parameters<2>{});
-    } else {
-      spm::Parameters<2> parameters;
-      parameters.interface_thickness = Interface::thickness_factor * spm::interface_thickness(h, reynolds, cfl);
-      parameters.linearised_loads = linearised_loads;
-      return Interface(g, parameters);
-    }
-  }();
-  coupling::Options options;
-  options.method = method;
-  options.converge_fluid = false;
-  options.max_subiterations = 100;
-
+  examples::InterfaceSettings<2> settings;
+  settings.reynolds = reynolds;
+  settings.cfl = cfl;
+  settings.spm.linearised_loads = form != Form::OneProjectionLagged;
+  const auto interface = form == Form::TwoProjection    ? examples::Interface::Spm2P
+                         : form == Form::SharpInterface ? examples::Interface::Sim
+                                                        : examples::Interface::Spm1P;
   Run r;
-  Progress progress(end_time, 10.0);
-  long subiterations = 0;
-  try {
-    while (flow.time() < end_time - 1e-12) {
-      const double dt = cfl / std::max(1.0 / h, flow.speed_over_spacing());
-      subiterations += coupling.step(flow, disk, dt, options);
-      const auto& state = disk[0].state();
-      // the disk is carried up to the stream's speed: anything far beyond it is the coupling's
-      if (!std::isfinite(state.velocity.norm()) || state.velocity.norm() > 3 || std::abs(state.angular_velocity[0]) > 20)
-        fail("disk in channel: the particle velocity diverged (|V| = {:.3g}, ω = {:.3g}) at t = {:.4g}",
-             state.velocity.norm(), state.angular_velocity[0], flow.time());
-      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
-    }
-  } catch (const dfsi::Error& e) {
-    r.stable = false;
-    r.failed_at = flow.time();
-    r.failure = e.what();
-  }
-  r.final_velocity = disk[0].state().velocity[0];
-  r.mean_subiterations = flow.steps() ? double(subiterations) / double(flow.steps()) : 0;
-  r.wall_seconds = progress.elapsed();
-  return r;
-}
+  examples::with_interface(interface, g, settings, [&](auto& coupling) {
+    coupling::Options options;
+    options.method = method;
+    options.converge_fluid = false;
+    options.max_subiterations = 100;
 
-inline Run run(double density_ratio, coupling::Method method, Form form, int cells, double end_time) {
-  if (form == Form::TwoProjection) return run_with<spm::TwoProjection<2>>(density_ratio, method, false, cells, end_time);
-  if (form == Form::SharpInterface) return run_with<sim::SharpInterface<2>>(density_ratio, method, false, cells, end_time);
-  return run_with<spm::OneProjection<2>>(density_ratio, method, form == Form::OneProjection, cells, end_time);
+    Progress progress(end_time, 10.0);
+    long subiterations = 0;
+    try {
+      while (flow.time() < end_time - 1e-12) {
+        const double dt = cfl / std::max(1.0 / h, flow.speed_over_spacing());
+        subiterations += coupling.step(flow, disk, dt, options);
+        const auto& state = disk[0].state();
+        // the disk is carried up to the stream's speed: anything far beyond it is the coupling's
+        if (!std::isfinite(state.velocity.norm()) || state.velocity.norm() > 3 || std::abs(state.angular_velocity[0]) > 20)
+          fail("disk in channel: the particle velocity diverged (|V| = {:.3g}, ω = {:.3g}) at t = {:.4g}",
+               state.velocity.norm(), state.angular_velocity[0], flow.time());
+        progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+      }
+    } catch (const dfsi::Error& e) {
+      r.stable = false;
+      r.failed_at = flow.time();
+      r.failure = e.what();
+    }
+    r.mean_subiterations = flow.steps() ? double(subiterations) / double(flow.steps()) : 0;
+    r.wall_seconds = progress.elapsed();
+  });
+  r.final_velocity = disk[0].state().velocity[0];
+  return r;
 }
 
 // The critical density ratio between 1e-6 and 10, by bisection on log ρs/ρf to a factor of 1.1.
