@@ -34,6 +34,7 @@ inline const char* label(Interface m) {
   }
   return "?";
 }
+inline bool is_sim(Interface m) { return m == Interface::Sim || m == Interface::SimFreshOnly; }
 inline Interface parse_interface(const std::string& text) {
   for (Interface m : {Interface::Spm2P, Interface::Spm1P, Interface::Sim, Interface::SimFreshOnly})
     if (text == name(m)) return m;

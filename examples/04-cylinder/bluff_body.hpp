@@ -23,7 +23,7 @@ struct Case {
   double cfl = 0.5;
   double xi_over_dx = 0;  // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
   Interface method = Interface::Spm2P;
-  sim::PressureGhost pressure_ghost = sim::PressureGhost::Extrapolated;  // SIM
+  sim::PressureGhost pressure_ghost = sim::PressureGhost::WallMomentum;  // SIM
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
 };
@@ -34,8 +34,28 @@ struct Result {
   long steps = 0;
 };
 
-template <int dim = 2>
-Result run(const Case& c) {
+// The loads of the body now, as coefficients on the frontal area (ρ = U = 1, D = 1).
+template <int dim, class Coupling>
+Result loads_now(const Coupling& coupling) {
+  Result r;
+  const double area = dim == 2 ? 1.0 : M_PI / 4;
+  r.cd = 2 * coupling.loads()[0].force[0] / area;
+  r.cl = 2 * coupling.loads()[0].force[1] / area;
+  if constexpr (examples::is_sharp<Coupling>) {
+    r.cd_pressure = 2 * coupling.surface_loads()[0].pressure_force[0] / area;
+    r.cd_viscous = 2 * coupling.surface_loads()[0].viscous_force[0] / area;
+  }
+  return r;
+}
+
+struct NoObserver {
+  void operator()(double, const Result&) const {}
+};
+
+// The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time;
+// on_step(t, loads) sees the loads after every step.
+template <int dim = 2, class OnStep = NoObserver>
+Result run(const Case& c, OnStep&& on_step = {}) {
   const double h = 1.0 / c.cells_per_diameter;
   std::array<int, dim> cells;
   cells.fill(int(2 * c.half_height * c.cells_per_diameter + 0.5));
@@ -65,18 +85,11 @@ Result run(const Case& c) {
     Progress progress(c.end_time, 5.0);
     for (long n = 0; n < steps; ++n) {
       coupling.step(flow, body, dt);
+      on_step(flow.time(), loads_now<dim>(coupling));
       progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
     }
-    Result r;
-    const double area = dim == 2 ? 1.0 : M_PI / 4;  // frontal area for D = 1
-    r.cd = 2 * coupling.loads()[0].force[0] / area;  // ρ = U = 1
-    r.cl = 2 * coupling.loads()[0].force[1] / area;
-    if constexpr (examples::is_sharp<decltype(coupling)>) {
-      r.cd_pressure = 2 * coupling.surface_loads()[0].pressure_force[0] / area;
-      r.cd_viscous = 2 * coupling.surface_loads()[0].viscous_force[0] / area;
-    } else {
-      r.xi_over_dx = coupling.parameters().interface_thickness / h;
-    }
+    Result r = loads_now<dim>(coupling);
+    if constexpr (!examples::is_sharp<decltype(coupling)>) r.xi_over_dx = coupling.parameters().interface_thickness / h;
     r.wall_seconds = progress.elapsed();
     r.steps = steps;
     return r;

@@ -2,19 +2,139 @@
 // fresh nodes alone): drag against Dennis & Chang (1970).
 //   usage: cylinder [Re = 20] [cells per diameter = 16] [CFL = 0.5] [xi/dx, 0 = (3-29)] [2p|1p|sim|sim-fresh]
 //                   [SIM's pressure ghost: extrapolated|neumann]
+//          cylinder impulsive [cells per diameter = 32] [2p|1p|sim|sim-fresh] [CFL = 0.2] [T = Ut/R to 4.9]
+//                   the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard
+//                   (1995), C_D history (with SIM's pressure and friction parts) as CSV
+//          cylinder moving-frame [cells per diameter = 16] [cells crossed a step = 0.25] [2p|1p|sim|sim-fresh]
+//                   [SIM's pressure ghost = wall-momentum]: the Galilean check of moving_frame.hpp
+//          cylinder moving-frame sweep: D/dx 16, 32 × 0.1–0.75 cells a step × SIM's three pressure
+//                   ghosts, fresh-only SIM and SPM, as CSV
 #include <cstdlib>
 #include <string>
 
 #include "bluff_body.hpp"
+#include "moving_frame.hpp"
+#include "reference_curve.hpp"
+
+namespace {
+
+using namespace dfsi;
+
+// Koumoutsakos & Leonard's curves for Re 1000 beside this file, in their time T = U t / R.
+examples::ReferenceCurve koumoutsakos_leonard(const char* part) {
+  return examples::ReferenceCurve(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder" /
+                                  fmt::format("kl1995_cylinder_cd{}_Re1000.dat", part));
+}
+
+// Deviation of a history from a reference over the reference's range from T = 1 (before it the
+// drag of an impulsive start is singular, C_D ~ T^(-1/2), and resolves no grid): largest and RMS.
+struct Deviation {
+  double largest = 0, rms = 0;
+  int points = 0;
+  void add(double value, double reference) {
+    if (std::isnan(reference)) return;
+    if (!std::isfinite(value)) value = INFINITY;  // a run that blew up
+    largest = std::max(largest, std::abs(value - reference));
+    rms += (value - reference) * (value - reference);
+    ++points;
+  }
+  double root_mean_square() const { return points > 0 ? std::sqrt(rms / points) : NAN; }
+};
+
+int impulsive(int argc, char** argv) {
+  bluff_body::Case c;
+  c.reynolds = 1000;
+  c.cells_per_diameter = argc > 2 ? std::atoi(argv[2]) : 32;
+  c.method = argc > 3 ? examples::parse_interface(argv[3]) : examples::Interface::Spm2P;
+  // The extrapolated central convection is stable to CFL 0.2 here and not at 0.25 (D/dx 32,
+  // 2P): at Re 1000 viscosity no longer damps what it excites near the body, where |u| ≈ 2 U.
+  c.cfl = argc > 4 ? std::atof(argv[4]) : 0.2;
+  const double end_T = argc > 5 ? std::atof(argv[5]) : 4.9;
+  c.end_time = end_T / 2;  // t U / D = T / 2
+  // Short times: the wake is some 2.5 D long at T = 5, so a 12 × 12 D box (blockage 1/12) does.
+  c.upstream = 4;
+  c.downstream = 8;
+  c.half_height = 6;
+  const auto total = koumoutsakos_leonard(""), pressure = koumoutsakos_leonard("_pressure"),
+             friction = koumoutsakos_leonard("_friction");
+  io::CsvWriter csv(io::results_dir() / fmt::format("impulsive_cylinder_{}_{}.csv", examples::name(c.method), c.cells_per_diameter),
+                    {"T", "cd", "cd_pressure", "cd_friction", "cd_kl", "cd_pressure_kl", "cd_friction_kl"});
+  Deviation d_total, d_pressure, d_friction;
+  const auto r = bluff_body::run(c, [&](double t, const bluff_body::Result& now) {
+    const double T = 2 * t;
+    csv.row({T, now.cd, now.cd_pressure, now.cd_viscous, total(T), pressure(T), friction(T)});
+    if (T < 1) return;
+    d_total.add(now.cd, total(T));
+    if (std::isnan(now.cd_pressure) && std::isnan(now.cd_viscous)) return;  // SPM's volume integral has no parts
+    d_pressure.add(now.cd_pressure, pressure(T));
+    d_friction.add(now.cd_viscous, friction(T));
+  });
+  fmt::print("impulsive cylinder Re 1000, D/dx = {}, CFL {:g}, {}: C_D(T = {:g}) = {:.4f} (K&L {:.4f}); from T = 1, |C_D - K&L| "
+             "largest {:.4f}, RMS {:.4f}",
+             c.cells_per_diameter, c.cfl, examples::name(c.method), end_T, r.cd, total(end_T), d_total.largest,
+             d_total.root_mean_square());
+  if (d_pressure.points > 0)
+    fmt::print("; pressure part largest {:.4f}, RMS {:.4f}; friction part largest {:.4f}, RMS {:.4f}", d_pressure.largest,
+               d_pressure.root_mean_square(), d_friction.largest, d_friction.root_mean_square());
+  fmt::print("; {} steps in {:.0f} s\nCSV in {}\n", r.steps, r.wall_seconds, csv.path().string());
+  return 0;
+}
+
+void print(const moving_frame::Case& c, const moving_frame::Result& r) {
+  fmt::print("moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
+             "largest {:.4f}; {:.0f} s\n",
+             c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::name(c.method), examples::is_sim(c.method) ? ", " : "",
+             examples::is_sim(c.method) ? sim::name(c.pressure_ghost) : "", r.mean_difference, r.spurious_rms, r.largest_difference,
+             r.wall_seconds);
+}
+
+int moving(int argc, char** argv) {
+  moving_frame::Case c;
+  if (argc > 2 && std::string(argv[2]) == "sweep") {
+    io::CsvWriter csv(io::results_dir() / "moving_frame.csv", {"cells_per_diameter", "cells_per_step", "method", "pressure_ghost",
+                                                               "mean_difference", "spurious_rms", "largest_difference", "wall_seconds"});
+    using examples::Interface;
+    const std::vector<std::pair<Interface, sim::PressureGhost>> variants{
+        {Interface::Sim, sim::PressureGhost::WallMomentum}, {Interface::Sim, sim::PressureGhost::Neumann},
+        {Interface::Sim, sim::PressureGhost::Extrapolated}, {Interface::SimFreshOnly, sim::PressureGhost::WallMomentum},
+        {Interface::Spm2P, sim::PressureGhost::WallMomentum}, {Interface::Spm1P, sim::PressureGhost::WallMomentum}};
+    for (int cells : {16, 32})
+      for (double per_step : {0.1, 0.25, 0.5, 0.75})
+        for (const auto& [method, ghost] : variants) {
+          c.cells_per_diameter = cells;
+          c.cells_per_step = per_step;
+          c.method = method;
+          c.pressure_ghost = ghost;
+          const auto r = moving_frame::run(c);
+          print(c, r);
+          csv.row({double(cells), per_step, double(int(method)), double(int(ghost)), r.mean_difference, r.spurious_rms,
+                   r.largest_difference, r.wall_seconds});
+        }
+    fmt::print("CSV in {} (method: 0 2P, 1 1P, 2 SIM, 3 SIM fresh only; pressure ghost: 0 extrapolated, 1 Neumann, 2 wall "
+               "momentum)\n",
+               csv.path().string());
+    return 0;
+  }
+  if (argc > 2) c.cells_per_diameter = std::atoi(argv[2]);
+  if (argc > 3) c.cells_per_step = std::atof(argv[3]);
+  if (argc > 4) c.method = examples::parse_interface(argv[4]);
+  if (argc > 5) c.pressure_ghost = sim::parse_pressure_ghost(argv[5]);
+  print(c, moving_frame::run(c));
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) try {
+  if (argc > 1 && std::string(argv[1]) == "impulsive") return impulsive(argc, argv);
+  if (argc > 1 && std::string(argv[1]) == "moving-frame") return moving(argc, argv);
   bluff_body::Case c;
   if (argc > 1) c.reynolds = std::atof(argv[1]);
   if (argc > 2) c.cells_per_diameter = std::atoi(argv[2]);
   if (argc > 3) c.cfl = std::atof(argv[3]);
   if (argc > 4) c.xi_over_dx = std::atof(argv[4]);
   if (argc > 5) c.method = examples::parse_interface(argv[5]);
-  if (argc > 6) c.pressure_ghost = std::string(argv[6]) == "neumann" ? dfsi::sim::PressureGhost::Neumann : dfsi::sim::PressureGhost::Extrapolated;
+  if (argc > 6) c.pressure_ghost = dfsi::sim::parse_pressure_ghost(argv[6]);
   const auto r = bluff_body::run(c);
   const double ref = bluff_body::reference_cd(c.reynolds);
   fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}, {}: C_D = {:.4f} (Dennis & Chang {:.3f}, {:+.1f}%), C_L = {:.1e}",

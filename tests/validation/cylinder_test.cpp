@@ -6,6 +6,7 @@
 #include <map>
 
 #include "04-cylinder/bluff_body.hpp"
+#include "04-cylinder/moving_frame.hpp"
 
 // The lateral free-stream boundaries at ±8 D confine the flow (blockage 1/16): SPM 2P converges
 // to about 6% above the unbounded drag, so the gate is 10% against Dennis & Chang, and the two
@@ -63,22 +64,44 @@ TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL nu
 }
 
 // SIM on the same cylinder (D/Δx = 8, Re 20): the drag within 8% of Dennis & Chang with the
-// plain pressure ghost, its pressure and viscous parts apart; the Neumann ghost ∂p/∂n = 0
-// (which leaves out the wall's viscous term) lands farther off.
-TEST_CASE("SIM cylinder drag: pressure and viscous parts, and the pressure ghost that matters", "[validation][sim]") {
+// wall-momentum pressure condition (3-11), its pressure and viscous parts apart.
+TEST_CASE("SIM cylinder drag: pressure and viscous parts", "[validation][sim]") {
   bluff_body::Case c;
   c.reynolds = 20;
   c.cells_per_diameter = 8;
   c.method = bluff_body::Interface::Sim;
-  const auto plain = bluff_body::run(c);
-  c.pressure_ghost = dfsi::sim::PressureGhost::Neumann;
-  const auto neumann = bluff_body::run(c);
+  const auto r = bluff_body::run(c);
   const double ref = bluff_body::reference_cd(20);
-  fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (pressure {:.4f}, viscous {:.4f}) in {:.1f} s; Neumann ghost {:.4f}\n",
-             plain.cd, plain.cd_pressure, plain.cd_viscous, plain.wall_seconds, neumann.cd);
-  CHECK(std::abs(plain.cd / ref - 1) < 0.08);  // measured +5.8%
-  CHECK(plain.cd_pressure + plain.cd_viscous == Approx(plain.cd).epsilon(1e-9));
-  CHECK(plain.cd_pressure > 0);
-  CHECK(plain.cd_viscous > 0.2 * plain.cd);  // measured 0.29 of the total
-  CHECK(std::abs(neumann.cd / ref - 1) > std::abs(plain.cd / ref - 1));  // measured +14.1%
+  fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (pressure {:.4f}, viscous {:.4f}) in {:.1f} s\n", r.cd, r.cd_pressure,
+             r.cd_viscous, r.wall_seconds);
+  CHECK(std::abs(r.cd / ref - 1) < 0.08);  // measured +1.1%
+  CHECK(r.cd_pressure + r.cd_viscous == Approx(r.cd).epsilon(1e-9));
+  CHECK(r.cd_pressure > 0);
+  CHECK(r.cd_viscous > 0.2 * r.cd);  // measured 0.31 of the total
+}
+
+// The Galilean check of moving_frame.hpp at D/Δx 16: the cylinder moving half a cell a step
+// through fluid at rest feels the drag of the fixed one in the moving stream, up to the spurious
+// force of its nodes changing type, with the wall-momentum pressure ghost; the plain
+// extrapolated ghost blows up there, and without hybrid nodes the spurious force is larger.
+TEST_CASE("SIM moving body: the Galilean check, and what keeps it stable", "[validation][sim]") {
+  moving_frame::Case c;
+  c.cells_per_step = 0.5;
+  const auto wall_momentum = moving_frame::run(c);
+  c.pressure_ghost = dfsi::sim::PressureGhost::Extrapolated;
+  const auto extrapolated = moving_frame::run(c);
+  c.pressure_ghost = dfsi::sim::PressureGhost::WallMomentum;
+  c.cells_per_step = 0.25;
+  const auto hybridised = moving_frame::run(c);
+  c.method = examples::Interface::SimFreshOnly;
+  const auto fresh_only = moving_frame::run(c);
+  fmt::print("moving frame D/dx 16: 0.5 cells a step, mean difference {:+.4f}, spurious RMS {:.4f} (extrapolated ghost: {}); "
+             "0.25 cells a step, spurious RMS {:.4f} hybridised, {:.4f} fresh only\n",
+             wall_momentum.mean_difference, wall_momentum.spurious_rms, extrapolated.ran() ? "runs" : "blows up",
+             hybridised.spurious_rms, fresh_only.spurious_rms);
+  REQUIRE(wall_momentum.ran());
+  CHECK(std::abs(wall_momentum.mean_difference) < 0.1);  // measured −0.011 (C_D about 1.5)
+  CHECK(wall_momentum.spurious_rms < 0.35);              // measured 0.209
+  CHECK_FALSE(extrapolated.ran());
+  CHECK(fresh_only.spurious_rms > 3 * hybridised.spurious_rms);
 }

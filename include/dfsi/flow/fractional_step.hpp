@@ -57,7 +57,9 @@ class EmbeddedBoundary {
   virtual int solve_increment(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
                               const Precondition& precondition) = 0;
   virtual void extend_velocity(grid::VectorField<dim, Real>& u) const = 0;
-  virtual void extend_pressure(grid::Field<dim, Real>& p) const = 0;
+  // p's ghost values; u is the latest velocity iterate and ν the viscosity, for a wall condition
+  // on the pressure that carries the viscous term of the momentum balance.
+  virtual void extend_pressure(grid::Field<dim, Real>& p, const grid::VectorField<dim, Real>& u, Real viscosity) const = 0;
 };
 
 // Wall time spent in the linear solves since construction (benchmarks read it).
@@ -184,7 +186,7 @@ class FractionalStep {
       for (int comp = 0; comp < dim; ++comp) ops::convection(w_[comp], face_u_, grid_, convection_[comp]);
     if (penalty && embedded_) fail("flow: a penalty (SPM) and a sharp embedded boundary (SIM) in one step");
     decomposition_.fill_ghosts(p_iter_, pressure_rules_);
-    if (embedded_) embedded_->extend_pressure(p_iter_);
+    if (embedded_) embedded_->extend_pressure(p_iter_, subiteration_ == 0 ? u_ : w_, nu_);
     for (int d = 0; d < dim; ++d) ops::cell_gradient(p_iter_, d, grid_.spacing(d), grad_p_[d]);
     for (int comp = 0; comp < dim; ++comp) {  // (3-5)/(4-1)
       Real* r = rhs_.data();

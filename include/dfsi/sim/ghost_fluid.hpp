@@ -2,7 +2,7 @@
 // The sharp-interface method (thesis section 3.1.4) as an embedded boundary of the flow solver:
 // the bodies' level sets classify the nodes (Table 3-1); each ghost, hybrid and fresh node gets
 // a least-squares extrapolation from the fluid nodes around its closest interface point, for
-// the velocity (Dirichlet: the body's velocity there) and for the pressure (Neumann). In the
+// the velocity (Dirichlet: the body's velocity there) and for the pressure (Neumann, (3-11)). In the
 // momentum and pressure-increment solves the row of such a node is
 //   (1 − α_H) · (the grid's row) + α_H · D (u − Σ w_j u_j − w_b g)            (3-26)
 // with D the grid row's diagonal, so ghost and fresh nodes (α_H = 1) carry the extrapolation
@@ -18,6 +18,7 @@
 // visited (DESIGN decision 5).
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "dfsi/flow/fractional_step.hpp"
@@ -30,12 +31,30 @@
 namespace dfsi::sim {
 
 // How the pressure is extended into the ghost nodes for the pressure gradient of the fluid nodes
-// next to a body: Extrapolated, the plain least-squares fit of the fluid values (no condition;
-// the default), or Neumann, ∂p/∂n = −a·n (the wall's acceleration), which leaves out the
-// viscous term ν ∇²u·n of the wall's normal momentum balance. That term matters: on the fixed
-// cylinder at Re 20, D/Δx = 8, the Neumann ghost gives C_D = 2.333 (pressure part 1.685), the
-// extrapolated one 2.164 (1.529), against Dennis & Chang's 2.045 (examples/04-cylinder).
-enum class PressureGhost { Extrapolated, Neumann };
+// next to a body. WallMomentum (the default) is the thesis's condition (3-11), the normal
+// momentum balance at the wall, ∂p/∂n = −a·n + ν ∇²u·n (a the wall's acceleration, ∇²u from the
+// quadratic Dirichlet fit of the velocity), imposed on pⁿ since the increment has ∂φ/∂n = 0.
+// Neumann drops the viscous term. Extrapolated is the plain least-squares fit of the fluid
+// values, with no condition: on a fixed body it is as accurate (cylinder at Re 20, D/Δx 8, 12,
+// 16: C_D 2.164, 2.230, 2.218 against WallMomentum's 2.068, 2.158, 2.191, both towards about
+// 2.20 in that domain), but on a moving body it is unstable: the Galilean check
+// (examples/04-cylinder/moving_frame.hpp) blows up at D/Δx 16 from 0.35 cells crossed a step
+// and at D/Δx 32 from 0.25, where WallMomentum runs.
+enum class PressureGhost { Extrapolated, Neumann, WallMomentum };
+
+inline const char* name(PressureGhost g) {
+  switch (g) {
+    case PressureGhost::Extrapolated: return "extrapolated";
+    case PressureGhost::Neumann: return "neumann";
+    case PressureGhost::WallMomentum: return "wall-momentum";
+  }
+  return "?";
+}
+inline PressureGhost parse_pressure_ghost(const std::string& text) {
+  for (PressureGhost g : {PressureGhost::Extrapolated, PressureGhost::Neumann, PressureGhost::WallMomentum})
+    if (text == name(g)) return g;
+  fail("sim: the pressure ghost is extrapolated, neumann or wall-momentum, not '{}'", text);
+}
 
 template <int dim, class Real = double>
 class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
@@ -46,7 +65,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   struct Options {
     bool hybridised = true;              // false: fresh nodes alone get the ghost treatment
-    PressureGhost pressure_ghost = PressureGhost::Extrapolated;
+    PressureGhost pressure_ghost = PressureGhost::WallMomentum;
     ExtrapolationOptions extrapolation;  // basis degree and cloud radius
     Real tolerance = Real(1e-8);         // of the BiCGSTAB solves, relative to the right-hand side
     int max_iterations = 500;
@@ -64,6 +83,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     Real wall_pressure_gradient = 0;      // ∂p/∂n there: −a·n, a the wall's acceleration (per unit density)
     std::size_t begin = 0, end = 0;      // its cloud in cloud_ and the weights
     Real dirichlet_boundary = 0, neumann_boundary = 0;  // w_b of each condition
+    Real laplacian_boundary = 0;  // w_b of ∇²u of the Dirichlet fit (the wall's viscous term)
   };
 
   using Angular = geometry::AngularVector<dim, Real>;
@@ -107,6 +127,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     cloud_.clear();
     dirichlet_.clear();
     neumann_.clear();
+    laplacian_.clear();
     plain_.clear();
     const Real h = grid_.min_spacing();
     const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;  // the rows' clouds and the loads' band
@@ -169,9 +190,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   // The tractions −p n + μ (∇u + ∇uᵀ) n integrated over each body's surface (bodies as in the
   // last update; u and p with their ghost values). The surface integral is a sum over the
   // cells of the band |ψ| < 2h, each weighted by the cosine delta δ(ψ) h^d and the ratio of
-  // surface elements (level_set.hpp), and evaluated at the cell's closest surface point: the wall pressure from a plain fit of the fluid nodes around
-  // it (the Neumann datum −a·n lacks the viscous term), the wall velocity gradient from their
-  // Dirichlet fit.
+  // surface elements (level_set.hpp), and evaluated at the cell's closest surface point: the
+  // wall velocity gradient from the Dirichlet fit of the fluid nodes around it, the wall
+  // pressure from their fit under the pressure ghost's condition.
   std::vector<SurfaceLoads> surface_loads(const std::vector<Particle>& bodies, const grid::VectorField<dim, Real>& u,
                                           const grid::Field<dim, Real>& p, Real viscosity, Real density = 1) {
     std::vector<SurfaceLoads> loads(bodies.size());
@@ -187,10 +208,23 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
               const Real delta = (1 + std::cos(Real(M_PI) * level_[m] / width)) / (2 * width);
               const auto wall = surface_point(shape, s, grid_.cell_centre(i, j, k), h);
               gather_cloud(wall.point, -1);
-              least_squares_.weights(wall.point, wall, Condition::None, points_, weights_);
-              const Real p_wall = density * sum(weights_, p);
               least_squares_.gradient_weights(wall, Condition::Dirichlet, points_, gradient_weights_, gradient_boundary_);
               const Point v = body.trial_velocity_at(wall.point);
+              // the wall pressure from the fit the pressure ghost uses, so that the loads read the
+              // condition the flow was solved with (the plain fit on a Neumann-ghosted field gave
+              // C_D 2.303, 2.306, 2.276 at D/Δx 8, 12, 16 on the cylinder at Re 20, where this gives
+              // 2.068, 2.158, 2.191, towards SPM's extrapolated 2.20)
+              Real p_wall = 0;
+              if (options_.pressure_ghost == PressureGhost::Extrapolated) {
+                least_squares_.weights(wall.point, wall, Condition::None, points_, weights_);
+                p_wall = sum(weights_, p);
+              } else {
+                const Real laplacian_boundary = least_squares_.laplacian_weights(weights_);  // of the Dirichlet fit above
+                const Real dp_dn = pressure_condition(-wall_acceleration(body, wall.point, dt_).dot(wall.normal), wall.normal, v,
+                                                      cells_.data(), weights_.data(), cells_.size(), laplacian_boundary, u, viscosity);
+                p_wall = least_squares_.weights(wall.point, wall, Condition::Neumann, points_, weights_) * dp_dn + sum(weights_, p);
+              }
+              p_wall *= density;
               Eigen::Matrix<Real, dim, dim> G;  // G(c, d) = ∂u_c/∂x_d at the wall
               for (int c = 0; c < dim; ++c)
                 for (int d = 0; d < dim; ++d)
@@ -237,14 +271,20 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     for (const Solid& n : solid_)
       for (int c = 0; c < dim; ++c) u[c](n.cell[0], n.cell[1], n.cell[2]) = n.velocity[c];
   }
-  // Ghost pressures by the plain extrapolation or by the Neumann one with ∂p/∂n = −a·n
-  // (Options::pressure_ghost).
-  void extend_pressure(grid::Field<dim, Real>& p) const override {
-    for (const Row& r : rows_)
-      if (r.kind == Node::Ghost)
-        p(r.cell[0], r.cell[1], r.cell[2]) = options_.pressure_ghost == PressureGhost::Neumann
-                                                 ? extrapolate(p, r, neumann_, r.neumann_boundary * r.wall_pressure_gradient)
-                                                 : extrapolate(p, r, plain_, Real(0));
+  // Ghost pressures by the Neumann extrapolation with the condition of Options::pressure_ghost,
+  // or by the plain one.
+  void extend_pressure(grid::Field<dim, Real>& p, const grid::VectorField<dim, Real>& u, Real viscosity) const override {
+    for (const Row& r : rows_) {
+      if (r.kind != Node::Ghost) continue;
+      Real& ghost = p(r.cell[0], r.cell[1], r.cell[2]);
+      if (options_.pressure_ghost == PressureGhost::Extrapolated) {
+        ghost = extrapolate(p, r, plain_, Real(0));
+        continue;
+      }
+      const Real dp_dn = pressure_condition(r.wall_pressure_gradient, r.surface.normal, r.wall_velocity, cloud_.data() + r.begin,
+                                            laplacian_.data() + r.begin, r.end - r.begin, r.laplacian_boundary, u, viscosity);
+      ghost = extrapolate(p, r, neumann_, r.neumann_boundary * dp_dn);
+    }
   }
 
  private:
@@ -286,6 +326,17 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
            geometry::cross(decltype(w)((w - now.orientation.to_world(now.angular_velocity)) / dt), r);
     }
     return a;
+  }
+
+  // ∂p/∂n at a wall point under the pressure ghost's condition: −a·n, plus ν ∇²u·n for
+  // WallMomentum (3-11), ∇²u of the Dirichlet fit with cloud weights w over n cells and wall
+  // weight w_b.
+  Real pressure_condition(Real minus_a_n, const Point& normal, const Point& wall_velocity, const std::ptrdiff_t* cells,
+                          const Real* w, std::size_t n, Real w_b, const grid::VectorField<dim, Real>& u, Real viscosity) const {
+    Real dp_dn = minus_a_n;
+    if (options_.pressure_ghost == PressureGhost::WallMomentum)
+      for (int c = 0; c < dim; ++c) dp_dn += viscosity * normal[c] * (w_b * wall_velocity[c] + weighted(cells, w, n, u[c]));
+    return dp_dn;
   }
 
   // The fluid-side nodes within the cloud radius of a surface point, but the node `self`, into
@@ -349,10 +400,18 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       r.end = cloud_.size();
       r.dirichlet_boundary = least_squares_.weights(x, r.surface, Condition::Dirichlet, points_, weights_);
       dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
+      if (options_.pressure_ghost == PressureGhost::WallMomentum) {
+        r.laplacian_boundary = least_squares_.laplacian_weights(weights_);
+        laplacian_.insert(laplacian_.end(), weights_.begin(), weights_.end());
+      } else {
+        laplacian_.resize(cloud_.size(), Real(0));
+      }
       r.neumann_boundary = least_squares_.weights(x, r.surface, Condition::Neumann, points_, weights_);
       neumann_.insert(neumann_.end(), weights_.begin(), weights_.end());
-      least_squares_.weights(x, r.surface, Condition::None, points_, weights_);
-      plain_.insert(plain_.end(), weights_.begin(), weights_.end());
+      if (options_.pressure_ghost == PressureGhost::Extrapolated) {
+        least_squares_.weights(x, r.surface, Condition::None, points_, weights_);
+        plain_.insert(plain_.end(), weights_.begin(), weights_.end());
+      }
       rows_.push_back(r);
     });
   }
@@ -462,7 +521,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   };
   std::vector<Solid> solid_;
   std::vector<std::ptrdiff_t> cloud_;
-  std::vector<Real> dirichlet_, neumann_, plain_;
+  std::vector<Real> dirichlet_, neumann_, laplacian_, plain_;
   std::vector<std::ptrdiff_t> cells_;
   std::vector<Point> points_;
   std::vector<Real> weights_;

@@ -68,6 +68,19 @@ class LeastSquares {
     return solve(weights);
   }
 
+  // The weights of ∇² of the last fit (weights() or gradient_weights()), anywhere: the quadratic
+  // basis has a constant Laplacian, the linear one none (all weights 0).
+  Real laplacian_weights(std::vector<Real>& weights) {
+    target_.setZero(n_);
+    if (options_.degree == 2) {
+      int c = 1 + dim;
+      for (int d = 0; d < dim; ++d)
+        for (int e = d; e < dim; ++e, ++c)
+          if (d == e) target_[c] = 2 / (h_ * h_);
+    }
+    return solve(weights);
+  }
+
   // Likewise for ∂/∂x_d of the fit at x_b itself, d = 0 … dim−1 (the wall gradient a traction
   // needs); one factorisation serves all of them.
   void gradient_weights(const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud,

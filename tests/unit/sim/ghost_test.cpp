@@ -19,6 +19,7 @@ template <int dim>
 struct Field {
   std::function<double(const Vec<dim>&)> value;
   std::function<Vec<dim>(const Vec<dim>&)> gradient;
+  std::function<double(const Vec<dim>&)> laplacian;
 };
 
 template <int dim>
@@ -37,7 +38,8 @@ Field<dim> quadratic() {
               g[2] = 0.5 - 1.6 * x[2] + 0.6 * x[1];
             }
             return g;
-          }};
+          },
+          [](const Vec<dim>&) { return dim == 2 ? 4.4 : 2.8; }};
 }
 
 template <int dim>
@@ -49,7 +51,8 @@ Field<dim> linear() {
             g[1] = -1.1;
             if constexpr (dim == 3) g[2] = 0.5;
             return g;
-          }};
+          },
+          [](const Vec<dim>&) { return 0.0; }};
 }
 
 template <int dim>
@@ -64,13 +67,19 @@ Field<dim> smooth() {
             g[1] = -3 * std::sin(2 * x[0] + 1) * std::sin(3 * x[1] - 0.5) * z;
             if constexpr (dim == 3) g[2] = -std::sin(2 * x[0] + 1) * std::cos(3 * x[1] - 0.5) * std::sin(x[2]);
             return g;
+          },
+          [](const Vec<dim>& x) {
+            return -(dim == 2 ? 13.0 : 14.0) * std::sin(2 * x[0] + 1) * std::cos(3 * x[1] - 0.5) *
+                   (dim == 3 ? std::cos(x[dim - 1]) : 1.0);
           }};
 }
 
 // The largest error of the extrapolated value over all ghost nodes of a ball of radius 0.5 at
-// an off-grid centre, on a grid of spacing h.
+// an off-grid centre, on a grid of spacing h; and, if asked, of the fit's Laplacian at the
+// ghosts' closest surface points (the wall's viscous term of the pressure condition (3-11)).
 template <int dim>
-double ghost_error(const Field<dim>& f, sim::Condition condition, int degree, double h, int* ghosts = nullptr) {
+double ghost_error(const Field<dim>& f, sim::Condition condition, int degree, double h, int* ghosts = nullptr,
+                   double* laplacian_error = nullptr) {
   const int n = int(std::lround(2 / h));
   std::array<int, dim> cells;
   cells.fill(n);
@@ -110,6 +119,11 @@ double ghost_error(const Field<dim>& f, sim::Condition condition, int degree, do
     double value = wb * (condition == sim::Condition::Dirichlet ? f.value(b.point) : f.gradient(b.point).dot(b.normal));
     for (std::size_t m = 0; m < cloud.size(); ++m) value += w[m] * f.value(cloud[m]);
     worst = std::max(worst, std::abs(value - f.value(x)));
+    if (laplacian_error) {
+      double laplacian = ls.laplacian_weights(w) * f.value(b.point);
+      for (std::size_t m = 0; m < cloud.size(); ++m) laplacian += w[m] * f.value(cloud[m]);
+      *laplacian_error = std::max(*laplacian_error, std::abs(laplacian - f.laplacian(b.point)));
+    }
   });
   if (ghosts) *ghosts = count;
   return worst;
@@ -160,6 +174,24 @@ TEST_CASE("Ghost extrapolation error shrinks at second order (linear basis) and 
   }
 }
 
+// The Laplacian of the quadratic Dirichlet fit, which the wall pressure condition (3-11) reads:
+// exact on quadratic fields, first order on smooth ones (a second derivative of a quadratic fit).
+TEST_CASE("The Dirichlet fit's wall Laplacian is exact on quadratics and converges on smooth fields", "[sim]") {
+  double exact2 = 0, exact3 = 0;
+  ghost_error<2>(quadratic<2>(), sim::Condition::Dirichlet, 2, 1.0 / 16, nullptr, &exact2);
+  ghost_error<3>(quadratic<3>(), sim::Condition::Dirichlet, 2, 1.0 / 16, nullptr, &exact3);
+  CHECK(exact2 < 1e-8);
+  CHECK(exact3 < 1e-8);
+  std::vector<double> errors;
+  for (double h : {1.0 / 32, 1.0 / 64, 1.0 / 128}) {
+    errors.push_back(0);
+    ghost_error<2>(smooth<2>(), sim::Condition::Dirichlet, 2, h, nullptr, &errors.back());
+  }
+  INFO("wall Laplacian errors " << errors[0] << " " << errors[1] << " " << errors[2] << " (|∇²u| ≤ 13)");
+  CHECK(std::log2(errors[0] / errors[2]) / 2 > 0.8);
+  CHECK(errors[2] < 0.5);
+}
+
 TEST_CASE("Node classification follows Table 3-1, with the hybrid band and fresh nodes", "[sim]") {
   const double h = 0.1, threshold = sim::hybrid_threshold(true, h);
   CHECK(threshold == Approx(std::sqrt(2.0) * h));
@@ -193,9 +225,11 @@ TEST_CASE("Ghost extrapolation refuses a cloud that cannot determine it", "[sim]
 
 // Surface loads from fields whose loads are known by the divergence theorem: p = g·x gives the
 // pressure force −g V; u = (|x − c|² − r²) e, zero on the wall, gives the viscous force
-// μ (2 dim + 2) V e. What is left is the error of the surface quadrature.
+// μ (2 dim + 2) V e. With g = 2 dim μ e the pair meets the wall-momentum condition (3-11) of a
+// fixed wall, ∂p/∂n = μ ∇²u·n, so the wall pressure of its Neumann fit is exact too. What is
+// left is the error of the surface quadrature.
 template <int dim>
-std::array<double, 2> load_errors(double h) {
+std::array<double, 2> load_errors(double h, sim::PressureGhost ghost) {
   const int n = int(std::lround(2 / h));
   std::array<int, dim> cells;
   cells.fill(n);
@@ -204,10 +238,14 @@ std::array<double, 2> load_errors(double h) {
   for (int d = 0; d < dim; ++d) s.position[d] = 0.031 * (d + 1) - 0.02;
   std::vector<particles::Particle<dim>> body;
   body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, s, particles::Motion::Fixed);
-  sim::GhostFluid<dim> sharp(g);
+  typename sim::GhostFluid<dim>::Options options;
+  options.pressure_ghost = ghost;
+  sim::GhostFluid<dim> sharp(g, options);
   sharp.update(body);
-  Vec<dim> gp = Vec<dim>::Zero(), e = Vec<dim>::Zero();
-  gp[0] = 0.7, gp[1] = -0.4, e[0] = 0.6, e[1] = 0.8;
+  const double mu = 0.3;
+  Vec<dim> e = Vec<dim>::Zero();
+  e[0] = 0.6, e[1] = 0.8;
+  const Vec<dim> gp = 2 * dim * mu * e;
   grid::VectorField<dim> u;
   for (int c = 0; c < dim; ++c) u[c] = grid::Field<dim>(g.box(), 2);
   grid::Field<dim> p(g.box(), 2);
@@ -216,23 +254,27 @@ std::array<double, 2> load_errors(double h) {
     p(i, j, k) = gp.dot(x);
     for (int c = 0; c < dim; ++c) u[c](i, j, k) = ((x - s.position).squaredNorm() - 0.25) * e[c];
   });
-  const double mu = 0.3, volume = geometry::Sphere<dim>{0.5}.volume();
+  const double volume = geometry::Sphere<dim>{0.5}.volume();
   const auto loads = sharp.surface_loads(body, u, p, mu, 1.0)[0];
   return {(loads.pressure_force + gp * volume).norm() / (gp.norm() * volume),
           (loads.viscous_force - mu * (2 * dim + 2) * volume * e).norm() / (mu * (2 * dim + 2) * volume)};
 }
 
 TEST_CASE("SIM surface loads: pressure and viscous forces converge to their volume integrals", "[sim]") {
-  const auto coarse = load_errors<2>(1.0 / 16), fine = load_errors<2>(1.0 / 32), finer = load_errors<2>(1.0 / 64);
-  for (int part : {0, 1}) {
-    INFO((part == 0 ? "pressure" : "viscous") << " errors " << coarse[part] << " " << fine[part] << " " << finer[part]);
-    CHECK(coarse[part] < 1e-3);
-    CHECK(finer[part] < 1e-3);
+  for (auto ghost : {sim::PressureGhost::WallMomentum, sim::PressureGhost::Extrapolated}) {
+    INFO(sim::name(ghost) << " pressure ghost");
+    const auto coarse = load_errors<2>(1.0 / 16, ghost), fine = load_errors<2>(1.0 / 32, ghost),
+               finer = load_errors<2>(1.0 / 64, ghost);
+    for (int part : {0, 1}) {
+      INFO((part == 0 ? "pressure" : "viscous") << " errors " << coarse[part] << " " << fine[part] << " " << finer[part]);
+      CHECK(coarse[part] < 1e-3);
+      CHECK(finer[part] < 1e-3);
+    }
+    const auto sphere = load_errors<3>(1.0 / 16, ghost);
+    INFO("sphere errors " << sphere[0] << " " << sphere[1]);
+    CHECK(sphere[0] < 1e-3);
+    CHECK(sphere[1] < 1e-3);
   }
-  const auto sphere = load_errors<3>(1.0 / 16);
-  INFO("sphere errors " << sphere[0] << " " << sphere[1]);
-  CHECK(sphere[0] < 1e-3);
-  CHECK(sphere[1] < 1e-3);
 }
 
 // A body carried by a uniform stream at the stream's speed leaves it uniform, through fresh and
