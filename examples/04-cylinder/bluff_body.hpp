@@ -49,13 +49,14 @@ Result loads_now(const Coupling& coupling) {
 }
 
 struct NoObserver {
-  void operator()(double, const Result&) const {}
+  template <class... Args>
+  void operator()(const Args&...) const {}
 };
 
 // The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time;
-// on_step(t, loads) sees the loads after every step.
-template <int dim = 2, class OnStep = NoObserver>
-Result run(const Case& c, OnStep&& on_step = {}) {
+// on_step(t, loads) sees the loads after every step, on_end(flow) the flow at the end.
+template <int dim = 2, class OnStep = NoObserver, class OnEnd = NoObserver>
+Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   const double h = 1.0 / c.cells_per_diameter;
   std::array<int, dim> cells;
   cells.fill(int(2 * c.half_height * c.cells_per_diameter + 0.5));
@@ -88,6 +89,7 @@ Result run(const Case& c, OnStep&& on_step = {}) {
       on_step(flow.time(), loads_now<dim>(coupling));
       progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
     }
+    on_end(flow);
     Result r = loads_now<dim>(coupling);
     if constexpr (!examples::is_sharp<decltype(coupling)>) r.xi_over_dx = coupling.parameters().interface_thickness / h;
     r.wall_seconds = progress.elapsed();

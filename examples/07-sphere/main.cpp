@@ -3,10 +3,15 @@
 // Patel (1999). The same template as the cylinder, instantiated in 3D.
 //   usage: sphere [Re = 50] [cells per diameter = 8] [CFL = 0.4] [2p|1p|sim|sim-fresh] [end time = 30]
 //          sphere study [end time = 30]     Re 10, 50, 100 × D/dx 5, 6, 8 × SPM 2P, 1P, as CSV
+//          sphere wake [Re list = 50,100,200] [cells per diameter = 8] [methods = 2p,1p,sim] [end time = 25]
+//                 the steady wake (wake.hpp) and C_D against Johnson & Patel (Table 3-2), as CSV
 #include <cstdlib>
+#include <map>
 #include <string>
 
 #include "../04-cylinder/bluff_body.hpp"
+#include "command_line.hpp"
+#include "wake.hpp"
 
 namespace {
 
@@ -24,9 +29,43 @@ bluff_body::Result drag(double re, int cells, double cfl, examples::Interface me
   return r;
 }
 
+// Table 3-2: the wake at each Re for each method against Johnson & Patel, from the sphere's centre.
+int wake(int argc, char** argv) {
+  const auto reynolds = examples::split(argc > 2 ? argv[2] : "50,100,200");
+  const int cells = argc > 3 ? std::atoi(argv[3]) : 8;
+  const auto methods = examples::split(argc > 4 ? argv[4] : "2p,1p,sim");
+  const double end_time = argc > 5 ? std::atof(argv[5]) : 25;
+  std::map<double, std::vector<double>> reference;  // Re → x_c, r_c, separation angle, length
+  for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_wake.csv"))
+    reference[row[0]] = {row[1], row[2], row[3], row[4]};
+  io::CsvWriter csv(io::results_dir() / "sphere_wake.csv",
+                    {"reynolds", "cells_per_diameter", "method", "cd", "cd_johnson_patel", "centre_x", "centre_x_jp", "centre_r",
+                     "centre_r_jp", "separation_angle", "separation_angle_jp", "length", "length_jp", "wall_seconds"},
+                    true);
+  for (const auto& re_text : reynolds)
+    for (const auto& method_text : methods) {
+      const double re = std::stod(re_text);
+      const auto method = examples::parse_interface(method_text);
+      sphere_wake::Wake w;
+      const auto r = bluff_body::run<3>(bluff_body::sphere_case(re, cells, 0.4, method, end_time), bluff_body::NoObserver{},
+                                        [&](const auto& flow) { w = sphere_wake::measure(flow.velocity(), flow.grid(), Vec<3>::Zero()); });
+      const auto ref = reference.count(re) ? reference[re] : std::vector<double>(4, NAN);
+      const double jp = bluff_body::johnson_patel_cd(re);
+      fmt::print("sphere wake Re {:g}, D/dx = {}, {}: vortex centre ({:.2f}, {:.2f}) [J&P ({:.2f}, {:.2f})], separation {:.1f}° "
+                 "[{:g}°], length {:.2f} [{:.2f}]; C_D {:.4f} [{:.4f}, {:+.1f}%]; {:.0f} s\n",
+                 re, cells, examples::label(method), w.centre_x, w.centre_r, ref[0], ref[1], w.separation_angle, ref[2], w.length,
+                 ref[3], r.cd, jp, jp > 0 ? 100 * (r.cd / jp - 1) : NAN, r.wall_seconds);
+      csv.row({re, double(cells), double(int(method)), r.cd, jp, w.centre_x, ref[0], w.centre_r, ref[1], w.separation_angle, ref[2],
+               w.length, ref[3], r.wall_seconds});
+    }
+  fmt::print("CSV in {} (appended; method 0 2P, 1 1P, 2 SIM, 3 SIM fresh only)\n", csv.path().string());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
+  if (argc > 1 && std::string(argv[1]) == "wake") return wake(argc, argv);
   if (argc > 1 && std::string(argv[1]) == "study") {
     const double end_time = argc > 2 ? std::atof(argv[2]) : 30;
     io::CsvWriter csv(io::results_dir() / "sphere_study.csv",

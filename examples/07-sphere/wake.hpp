@@ -1,0 +1,96 @@
+#pragma once
+// The steady axisymmetric wake of a fixed sphere (Johnson & Patel 1999; thesis Table 3-2),
+// measured on the velocity field in meridional half-planes through the axis: the recirculation
+// length behind the sphere, the separation angle from the front stagnation point, and the centre
+// of the recirculating vortex from the sphere's centre. Each is the mean over four half-planes
+// (±y, ±z), which the Cartesian grid makes differ slightly.
+#include <array>
+#include <cmath>
+
+#include "dfsi/grid/field.hpp"
+#include "dfsi/grid/grid.hpp"
+
+namespace sphere_wake {
+
+using dfsi::Vec;
+
+struct Wake {
+  double length = 0;            // from the rear surface to the end of reversed flow on the axis, in D
+  double separation_angle = 0;  // degrees from the front stagnation point, where the flow leaves the wall
+  double centre_x = 0, centre_r = 0;  // of the vortex, from the sphere's centre, in D (NaN without one)
+};
+
+// The cell-centred field f trilinearly interpolated at x (clamped to the grid).
+inline double sample(const dfsi::grid::Field<3>& f, const dfsi::grid::Grid<3>& g, const Vec<3>& x) {
+  std::array<int, 3> i0{};
+  std::array<double, 3> a{};
+  for (int d = 0; d < 3; ++d) {
+    const double s = std::clamp((x[d] - g.lower(d)) / g.spacing(d) - 0.5, 0.0, double(g.cells(d) - 1) - 1e-9);
+    i0[std::size_t(d)] = std::min(int(s), g.cells(d) - 2);
+    a[std::size_t(d)] = s - i0[std::size_t(d)];
+  }
+  double v = 0;
+  for (int c = 0; c < 8; ++c) {
+    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+    const double w = (di ? a[0] : 1 - a[0]) * (dj ? a[1] : 1 - a[1]) * (dk ? a[2] : 1 - a[2]);
+    v += w * f(i0[0] + di, i0[1] + dj, i0[2] + dk);
+  }
+  return v;
+}
+
+// The wake of a sphere of diameter D = 1 centred at `centre`, in a stream along +x; h is the
+// grid spacing, which sets the sampling step and the wall distance of the separation test.
+inline Wake measure(const dfsi::grid::VectorField<3>& u, const dfsi::grid::Grid<3>& g, const Vec<3>& centre) {
+  const double R = 0.5, h = g.min_spacing(), step = h / 4;
+  auto velocity = [&](const Vec<3>& x) { return Vec<3>(sample(u[0], g, x), sample(u[1], g, x), sample(u[2], g, x)); };
+  Wake w;
+  // the axis: reversed flow from the rear surface to its first zero
+  double x = R + step, previous = velocity(centre + Vec<3>(x, 0, 0))[0];
+  if (previous < 0) {
+    for (; centre[0] + x < g.upper(0); x += step) {
+      const double ux = velocity(centre + Vec<3>(x + step, 0, 0))[0];
+      if (ux >= 0) {
+        w.length = x + step * (-previous / (ux - previous)) - R;  // the zero, linearly between samples
+        break;
+      }
+      previous = ux;
+    }
+  }
+  const std::array<Vec<3>, 4> radial{Vec<3>(0, 1, 0), Vec<3>(0, -1, 0), Vec<3>(0, 0, 1), Vec<3>(0, 0, -1)};
+  for (const Vec<3>& e : radial) {
+    // separation: the tangential velocity half a cell off the wall (the sign of the wall shear)
+    // changes sign
+    const double r = R + h / 2;
+    double angle = 180, last = 0;
+    for (double theta = 90; theta <= 180; theta += 0.25) {
+      const double t = theta * M_PI / 180;
+      const Vec<3> at = centre + r * (-std::cos(t) * Vec<3>::UnitX() + std::sin(t) * e);
+      const Vec<3> tangent = std::sin(t) * Vec<3>::UnitX() + std::cos(t) * e;  // towards the rear along the wall
+      const double ut = velocity(at).dot(tangent);
+      if (theta > 90 && ut < 0 && last >= 0) {
+        angle = theta - 0.25 * ut / (ut - last);
+        break;
+      }
+      last = ut;
+    }
+    w.separation_angle += angle / 4;
+    // the vortex centre: the minimum of the Stokes stream function ψ = ∫ u_x r dr, zero on the
+    // axis and on the sphere (one streamline), inside the recirculation
+    double lowest = 0, bx = NAN, br = NAN;
+    for (double sx = step; sx < R + w.length; sx += step) {
+      const double start = sx < R ? std::sqrt(R * R - sx * sx) : 0.0;
+      double psi = 0, last_flux = 0;
+      for (double sr = start + step; sr <= R + 0.5; sr += step) {
+        const double flux = velocity(centre + sx * Vec<3>::UnitX() + sr * e)[0] * sr;
+        psi += 0.5 * (flux + last_flux) * step;
+        last_flux = flux;
+        if (psi < lowest) lowest = psi, bx = sx, br = sr;
+      }
+    }
+    w.centre_x += bx / 4;
+    w.centre_r += br / 4;
+  }
+  return w;
+}
+
+}  // namespace sphere_wake
