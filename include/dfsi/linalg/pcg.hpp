@@ -12,36 +12,60 @@
 
 namespace dfsi::linalg {
 
+// The sizes, strides and face weights laplacian / h_d² of op's stencil.
+template <int dim, class Real>
+struct Stencil {
+  std::array<int, 3> n{1, 1, 1};
+  std::array<std::ptrdiff_t, 3> stride{1, 1, 1};
+  std::array<Real, 3> weight{};
+  explicit Stencil(const GridOperator<dim, Real>& op) {
+    for (int d = 0; d < dim; ++d) {
+      n[d] = op.cells[d];
+      weight[d] = op.laplacian / (op.spacing[d] * op.spacing[d]);
+    }
+    stride = {1, n[0], std::ptrdiff_t(n[0]) * n[1]};
+  }
+};
+
+// Row m of (diagonal + extra_m) x − laplacian L_h x at the cell idx, with the conditions of op.
+template <int dim, class Real>
+Real apply_at(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, Real extra, const Real* x, std::ptrdiff_t m,
+              const int (&idx)[3]) {
+  Real sum = (op.diagonal + extra) * x[m];
+  for (int d = 0; d < dim; ++d)
+    for (int s = 0; s < 2; ++s) {
+      const bool at_boundary = s == 0 ? idx[d] == 0 : idx[d] == st.n[d] - 1;
+      const Side side = op.side_of(d, s);
+      if (!at_boundary || side == Side::Periodic) {
+        std::ptrdiff_t nb = m + (s == 0 ? -st.stride[d] : st.stride[d]);
+        if (at_boundary) nb += (s == 0 ? 1 : -1) * std::ptrdiff_t(st.n[d]) * st.stride[d];
+        sum += st.weight[d] * (x[m] - x[nb]);
+      } else if (side == Side::Dirichlet) {
+        sum += 2 * st.weight[d] * x[m];  // ghost = −x
+      }
+    }
+  return sum;
+}
+
 // y = (diagonal + extra) x − laplacian L_h x on contiguous arrays, with the conditions of op
 // (the same operator assemble() builds).
 template <int dim, class Real>
 void apply(const GridOperator<dim, Real>& op, const Real* extra, const Real* x, Real* y) {
-  const int nx = op.cells[0], ny = op.cells[1], nz = dim == 3 ? op.cells[dim - 1] : 1;
-  const std::ptrdiff_t sy = nx, sz = std::ptrdiff_t(nx) * ny;
-  const std::array<std::ptrdiff_t, 3> stride{1, sy, sz};
-  const std::array<int, 3> n{nx, ny, nz};
-  std::array<Real, 3> w{};
-  for (int d = 0; d < dim; ++d) w[d] = op.laplacian / (op.spacing[d] * op.spacing[d]);
+  const Stencil<dim, Real> st(op);
   std::ptrdiff_t m = 0;
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i, ++m) {
+  for (int k = 0; k < st.n[2]; ++k)
+    for (int j = 0; j < st.n[1]; ++j)
+      for (int i = 0; i < st.n[0]; ++i, ++m) {
         const int idx[3] = {i, j, k};
-        Real sum = (op.diagonal + (extra ? extra[m] : Real(0))) * x[m];
-        for (int d = 0; d < dim; ++d)
-          for (int s = 0; s < 2; ++s) {
-            const bool at_boundary = s == 0 ? idx[d] == 0 : idx[d] == n[d] - 1;
-            const Side side = op.side_of(d, s);
-            if (!at_boundary || side == Side::Periodic) {
-              std::ptrdiff_t nb = m + (s == 0 ? -stride[d] : stride[d]);
-              if (at_boundary) nb += (s == 0 ? 1 : -1) * std::ptrdiff_t(n[d]) * stride[d];
-              sum += w[d] * (x[m] - x[nb]);
-            } else if (side == Side::Dirichlet) {
-              sum += 2 * w[d] * x[m];  // ghost = −x
-            }
-          }
-        y[m] = sum;
+        y[m] = apply_at(op, st, extra ? extra[m] : Real(0), x, m, idx);
       }
+}
+
+// Row m of the operator alone (no extra diagonal): one cell's value of apply().
+template <int dim, class Real>
+Real apply_row(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, const Real* x, std::ptrdiff_t m) {
+  const int idx[3] = {int(m % st.n[0]), int((m / st.n[0]) % st.n[1]), int(m / st.stride[2])};
+  return apply_at(op, st, Real(0), x, m, idx);
 }
 
 // Work vectors kept between solves, so that a time step allocates nothing.

@@ -23,6 +23,7 @@
 
 #include "dfsi/flow/fractional_step.hpp"
 #include "dfsi/linalg/bicgstab.hpp"
+#include "dfsi/linalg/capacitance.hpp"
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/sim/least_squares.hpp"
 #include "dfsi/sim/level_set.hpp"
@@ -69,6 +70,10 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     ExtrapolationOptions extrapolation;  // basis degree and cloud radius
     Real tolerance = Real(1e-8);         // of the BiCGSTAB solves, relative to the right-hand side
     int max_iterations = 500;
+    // Rows held for more than a step (fixed bodies) are solved exactly by the capacitance matrix
+    // (linalg/capacitance.hpp) instead of BiCGSTAB, up to this many replaced rows (its dense
+    // matrix has their square of entries); 0 always iterates.
+    std::size_t direct_max_rows = 4000;
   };
 
   // A node whose row is replaced: ghost, hybrid or fresh.
@@ -122,6 +127,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       });
     boxes_.clear();
     spread_ready_ = false;
+    held_steps_ = 0;
+    direct_.clear();
     rows_.clear();
     solid_.clear();
     cloud_.clear();
@@ -185,6 +192,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   void accept() {
     previous_ = level_;
     have_previous_ = true;
+    ++held_steps_;
   }
 
   // The tractions −p n + μ (∇u + ∇uᵀ) n integrated over each body's surface (bodies as in the
@@ -475,6 +483,35 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       replaced(solution, work_.data());
       return b_p - work_[std::size_t(pinned)];
     };
+    // the rows' differences from the grid's rows (and the pinned row's), for the capacitance
+    // matrix: v_jᵀ x = α (D (x_r − Σ w x_cloud) − (A x)_r)
+    const linalg::Stencil<dim, Real> stencil(op);
+    auto v_dot = [&](int j, const Real* in) {
+      if (std::size_t(j) == rows_.size()) return D * in[pinned] - linalg::apply_row(op, stencil, in, pinned);
+      const Row& r = rows_[std::size_t(j)];
+      Real extrapolation = in[r.index];
+      for (std::size_t q = r.begin; q < r.end; ++q) extrapolation -= w[q] * in[cloud_[q]];
+      return r.alpha * (D * extrapolation - linalg::apply_row(op, stencil, in, r.index));
+    };
+    linalg::Capacitance<Real>* direct = nullptr;
+    if (held_steps_ > 0 && rows_.size() <= options_.direct_max_rows) {
+      for (Direct& d : direct_)
+        if (d.diagonal == op.diagonal && d.laplacian == op.laplacian && d.weights == &w) direct = &d.solver;
+      if (!direct) {
+        if (direct_.size() >= 3) direct_.erase(direct_.begin());  // momentum at a new step size
+        direct_.push_back({op.diagonal, op.laplacian, &w, {}});
+        std::vector<std::ptrdiff_t> replaced_rows;
+        for (const Row& r : rows_) replaced_rows.push_back(r.index);
+        if (pinned >= 0) replaced_rows.push_back(pinned);
+        direct = &direct_.back().solver;
+        direct->build(n, replaced_rows, v_dot, pinned >= 0 ? -D / Real(n) : Real(0), invertible);
+      }
+    }
+    auto solve_system = [&](const Real* b, Real* solution) {
+      if (!direct) return krylov_.solve(n, apply, invertible, b, solution, options_.tolerance, options_.max_iterations);
+      direct->solve(b, solution, v_dot, invertible);
+      return 1;
+    };
     try {
       if (pinned >= 0 && !spread_ready_) {
         source_.assign(std::size_t(n), 0);
@@ -483,7 +520,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
           if (node_[std::size_t(m)] == Node::Fluid) source_[std::size_t(m)] = D;
         const Real s_p = source_[std::size_t(pinned)];
         source_[std::size_t(pinned)] = 0;
-        krylov_.solve(n, apply, invertible, source_.data(), spread_.data(), options_.tolerance, options_.max_iterations);
+        solve_system(source_.data(), spread_.data());
         spread_defect_ = defect(s_p, spread_.data());
         spread_ready_ = true;
       }
@@ -492,7 +529,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
         rhs[pinned] = 0;
         x[pinned] = 0;
       }
-      iterations_ = krylov_.solve(n, apply, invertible, rhs, x, options_.tolerance, options_.max_iterations);
+      iterations_ = solve_system(rhs, x);
       if (pinned >= 0) {
         defect_ = defect(b_p, x) / spread_defect_;
         for (std::ptrdiff_t m = 0; m < n; ++m) x[m] -= defect_ * spread_[std::size_t(m)];
@@ -534,6 +571,15 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::vector<Real> source_, spread_, work_;
   Real spread_defect_ = 0, defect_ = 0;
   bool spread_ready_ = false;
+  // the capacitance solvers of the held rows, per operator (momentum at each BDF order, the
+  // increment), and the steps the rows have been held for
+  struct Direct {
+    Real diagonal, laplacian;
+    const std::vector<Real>* weights;
+    linalg::Capacitance<Real> solver;
+  };
+  std::vector<Direct> direct_;
+  int held_steps_ = 0;
 };
 
 }  // namespace dfsi::sim
