@@ -11,11 +11,9 @@
 //               Re 50 with explicit coupling (D/Δx 5, T = 20), a heavy free disk (ρs/ρf = 20,
 //               the channel of examples/09 at d/Δx 16, Aitken; error: |V − V_ref| at T = 3
 //               against SPM 2P at d/Δx 32, run once first) and the settling disk (d/Δx 16,
-//               Aitken, the disk's CFL 0.25: SIM needs the body to move less than about a
-//               third of a cell a step, see docs/sim.md).
+//               Aitken, the disk's CFL 0.5 of examples/05).
 // Every configuration runs `reps` times, interleaved, so that the machine's noise falls on all
-// alike; the plot script takes medians. SIM is left out of the sphere at 8 cells per diameter
-// (about 25 min a run).
+// alike; the plot script takes medians.
 //   usage: accuracy_cost <disk|sphere|oscillating|couplings|efficiency> [reps = 3] [csv file]
 #include <cstdlib>
 #include <string>
@@ -37,11 +35,9 @@ struct Row {
   std::string status = "ok";
 };
 
-Row settling_disk_row(const std::string& study, int cells, Interface form, coupling::Method method, int rep,
-                      double cfl = 0.5) {
+Row settling_disk_row(const std::string& study, int cells, Interface form, coupling::Method method, int rep) {
   settling_disk::Case c;
   c.cells_per_diameter = cells;
-  c.cfl = cfl;
   c.interface = form;
   c.method = method;
   Row row{study, examples::label(form), coupling::name(method), cells, rep};
@@ -111,13 +107,10 @@ int main(int argc, char** argv) try {
   }
   for (int rep = 0; rep < reps; ++rep)
     for (Interface form : {Interface::Spm2P, Interface::Spm1P, Interface::Sim}) {
-      const bool sharp = form == Interface::Sim;
       if (study == "disk")
         for (int cells : {12, 16, 24}) record(settling_disk_row(study, cells, form, coupling::Method::Aitken, rep));
       else if (study == "sphere")
-        for (int cells : {5, 6, 8}) {
-          if (!(sharp && cells == 8)) record(sphere_row(study, cells, form, 30, rep));
-        }
+        for (int cells : {5, 6, 8}) record(sphere_row(study, cells, form, 30, rep));
       else if (study == "oscillating")
         for (int cells : {16, 24}) record(oscillating_row(cells, form, rep));
       else if (study == "couplings")
@@ -127,7 +120,7 @@ int main(int argc, char** argv) try {
       else if (study == "efficiency") {
         record(sphere_row("fixed sphere", 5, form, 20, rep));
         record(heavy_disk_row(form, heavy_reference, rep));
-        record(settling_disk_row("settling disk", 16, form, coupling::Method::Aitken, rep, 0.25));
+        record(settling_disk_row("settling disk", 16, form, coupling::Method::Aitken, rep));
       } else
         fail("accuracy_cost: the study is disk, sphere, oscillating, couplings or efficiency, not '{}'", study);
     }

@@ -23,7 +23,7 @@ struct Case {
   double cfl = 0.5;
   double xi_over_dx = 0;  // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
   Interface method = Interface::Spm2P;
-  sim::PressureGhost pressure_ghost = sim::PressureGhost::WallMomentum;  // SIM
+  sim::PressureGhost pressure_ghost = sim::PressureGhost::ByMotion;  // SIM
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
 };

@@ -42,11 +42,17 @@ int study(int argc, char** argv) {
         c.cells_per_diameter = std::stoi(cells);
         c.cfl = std::stod(cfl);
         c.method = examples::parse_interface(method);
-        const Result r = run(c);
-        write_history(c, r);
-        print(c, r);
-        csv.row({double(c.cells_per_diameter), c.cfl, double(int(c.method)), double(c.cycles), r.max_deviation, r.spurious_rms,
-                 r.wall_seconds});
+        try {
+          const Result r = run(c);
+          write_history(c, r);
+          print(c, r);
+          csv.row({double(c.cells_per_diameter), c.cfl, double(int(c.method)), double(c.cycles), r.max_deviation, r.spurious_rms,
+                   r.wall_seconds});
+        } catch (const Error& e) {  // a run that fails is a result of the study, not its end
+          fmt::print("oscillating cylinder {}, D/dx = {}, CFL {:g}: failed: {}\n", examples::label(c.method), c.cells_per_diameter,
+                     c.cfl, e.what());
+          csv.row({double(c.cells_per_diameter), c.cfl, double(int(c.method)), double(c.cycles), NAN, NAN, NAN});
+        }
       }
   fmt::print("CSV in {} (appended; method 0 2P, 1 1P, 2 SIM, 3 SIM fresh only)\n", csv.path().string());
   return 0;

@@ -63,8 +63,8 @@ TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL nu
   CHECK(by_cfl.back() < by_cfl.front());
 }
 
-// SIM on the same cylinder (D/Δx = 8, Re 20): the drag within 8% of Dennis & Chang with the
-// wall-momentum pressure condition (3-11), its pressure and viscous parts apart.
+// SIM on the same cylinder (D/Δx = 8, Re 20): the drag within 8% of Dennis & Chang (the fixed
+// body takes the plain pressure extrapolation), its pressure and viscous parts apart.
 TEST_CASE("SIM cylinder drag: pressure and viscous parts", "[validation][sim]") {
   bluff_body::Case c;
   c.reynolds = 20;
@@ -74,10 +74,10 @@ TEST_CASE("SIM cylinder drag: pressure and viscous parts", "[validation][sim]") 
   const double ref = bluff_body::reference_cd(20);
   fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (pressure {:.4f}, viscous {:.4f}) in {:.1f} s\n", r.cd, r.cd_pressure,
              r.cd_viscous, r.wall_seconds);
-  CHECK(std::abs(r.cd / ref - 1) < 0.08);  // measured +1.1%
+  CHECK(std::abs(r.cd / ref - 1) < 0.08);  // measured +5.8%
   CHECK(r.cd_pressure + r.cd_viscous == Approx(r.cd).epsilon(1e-9));
   CHECK(r.cd_pressure > 0);
-  CHECK(r.cd_viscous > 0.2 * r.cd);  // measured 0.31 of the total
+  CHECK(r.cd_viscous > 0.2 * r.cd);  // measured 0.29 of the total
 }
 
 // The Galilean check of moving_frame.hpp at D/Δx 16: the cylinder moving half a cell a step

@@ -32,19 +32,26 @@
 namespace dfsi::sim {
 
 // How the pressure is extended into the ghost nodes for the pressure gradient of the fluid nodes
-// next to a body. WallMomentum (the default) is the thesis's condition (3-11), the normal
+// next to a body, and read at the wall for its loads (the same fit, so that the loads read the
+// condition the flow was solved with). WallMomentum is the thesis's condition (3-11), the normal
 // momentum balance at the wall, ∂p/∂n = −a·n + ν ∇²u·n (a the wall's acceleration, ∇²u from the
-// quadratic Dirichlet fit of the velocity), imposed on pⁿ since the increment has ∂φ/∂n = 0.
-// Neumann drops the viscous term. Extrapolated is the plain least-squares fit of the fluid
-// values, with no condition: on a fixed body it is as accurate (cylinder at Re 20, D/Δx 8, 12,
-// 16: C_D 2.164, 2.230, 2.218 against WallMomentum's 2.068, 2.158, 2.191, both towards about
-// 2.20 in that domain), but on a moving body it is unstable: the Galilean check
-// (examples/04-cylinder/moving_frame.hpp) blows up at D/Δx 16 from 0.35 cells crossed a step
-// and at D/Δx 32 from 0.25, where WallMomentum runs.
-enum class PressureGhost { Extrapolated, Neumann, WallMomentum };
+// quadratic Dirichlet fit of the velocity), imposed on pⁿ since the increment has ∂φ/∂n = 0;
+// Neumann drops the viscous term. Extrapolated is the plain least-squares fit of the fluid values,
+// with no condition. ByMotion (the default) takes Extrapolated for fixed bodies and WallMomentum
+// for the others, from these measurements:
+// - a moving body blows up with Extrapolated: the Galilean check (examples/04-cylinder/
+//   moving_frame.hpp) from 0.35 cells crossed a step at D/Δx 16 and from 0.25 at D/Δx 32; with
+//   WallMomentum it runs, and the moving and fixed drags agree to 0.01 in the mean (C_D ≈ 1.5);
+// - on a fixed sphere (Re 50, D/Δx 8) both Neumann conditions lose the recirculation behind it
+//   (C_D 1.409 and 1.385), where Extrapolated has a bubble of 0.34 D, like SPM (C_D 1.700);
+// - on the fixed cylinder at Re 20 all converge to SPM's limit (about 2.20 in that domain):
+//   C_D 2.164, 2.230, 2.218 (Extrapolated) and 2.068, 2.158, 2.191 (WallMomentum) at D/Δx 8,
+//   12, 16.
+enum class PressureGhost { ByMotion, Extrapolated, Neumann, WallMomentum };
 
 inline const char* name(PressureGhost g) {
   switch (g) {
+    case PressureGhost::ByMotion: return "by-motion";
     case PressureGhost::Extrapolated: return "extrapolated";
     case PressureGhost::Neumann: return "neumann";
     case PressureGhost::WallMomentum: return "wall-momentum";
@@ -52,9 +59,9 @@ inline const char* name(PressureGhost g) {
   return "?";
 }
 inline PressureGhost parse_pressure_ghost(const std::string& text) {
-  for (PressureGhost g : {PressureGhost::Extrapolated, PressureGhost::Neumann, PressureGhost::WallMomentum})
+  for (PressureGhost g : {PressureGhost::ByMotion, PressureGhost::Extrapolated, PressureGhost::Neumann, PressureGhost::WallMomentum})
     if (text == name(g)) return g;
-  fail("sim: the pressure ghost is extrapolated, neumann or wall-momentum, not '{}'", text);
+  fail("sim: the pressure ghost is by-motion, extrapolated, neumann or wall-momentum, not '{}'", text);
 }
 
 template <int dim, class Real = double>
@@ -66,7 +73,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   struct Options {
     bool hybridised = true;              // false: fresh nodes alone get the ghost treatment
-    PressureGhost pressure_ghost = PressureGhost::WallMomentum;
+    PressureGhost pressure_ghost = PressureGhost::ByMotion;
     ExtrapolationOptions extrapolation;  // basis degree and cloud radius
     Real tolerance = Real(1e-8);         // of the BiCGSTAB solves, relative to the right-hand side
     int max_iterations = 500;
@@ -89,6 +96,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     std::size_t begin = 0, end = 0;      // its cloud in cloud_ and the weights
     Real dirichlet_boundary = 0, neumann_boundary = 0;  // w_b of each condition
     Real laplacian_boundary = 0;  // w_b of ∇²u of the Dirichlet fit (the wall's viscous term)
+    PressureGhost pressure = PressureGhost::WallMomentum;  // the condition of its body
   };
 
   using Angular = geometry::AngularVector<dim, Real>;
@@ -223,12 +231,13 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
               // C_D 2.303, 2.306, 2.276 at D/Δx 8, 12, 16 on the cylinder at Re 20, where this gives
               // 2.068, 2.158, 2.191, towards SPM's extrapolated 2.20)
               Real p_wall = 0;
-              if (options_.pressure_ghost == PressureGhost::Extrapolated) {
+              const PressureGhost condition = pressure_ghost(body);
+              if (condition == PressureGhost::Extrapolated) {
                 least_squares_.weights(wall.point, wall, Condition::None, points_, weights_);
                 p_wall = sum(weights_, p);
               } else {
                 const Real laplacian_boundary = least_squares_.laplacian_weights(weights_);  // of the Dirichlet fit above
-                const Real dp_dn = pressure_condition(-wall_acceleration(body, wall.point, dt_).dot(wall.normal), wall.normal, v,
+                const Real dp_dn = pressure_condition(condition, -wall_acceleration(body, wall.point, dt_).dot(wall.normal), wall.normal, v,
                                                       cells_.data(), weights_.data(), cells_.size(), laplacian_boundary, u, viscosity);
                 p_wall = least_squares_.weights(wall.point, wall, Condition::Neumann, points_, weights_) * dp_dn + sum(weights_, p);
               }
@@ -285,11 +294,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     for (const Row& r : rows_) {
       if (r.kind != Node::Ghost) continue;
       Real& ghost = p(r.cell[0], r.cell[1], r.cell[2]);
-      if (options_.pressure_ghost == PressureGhost::Extrapolated) {
+      if (r.pressure == PressureGhost::Extrapolated) {
         ghost = extrapolate(p, r, plain_, Real(0));
         continue;
       }
-      const Real dp_dn = pressure_condition(r.wall_pressure_gradient, r.surface.normal, r.wall_velocity, cloud_.data() + r.begin,
+      const Real dp_dn = pressure_condition(r.pressure, r.wall_pressure_gradient, r.surface.normal, r.wall_velocity, cloud_.data() + r.begin,
                                             laplacian_.data() + r.begin, r.end - r.begin, r.laplacian_boundary, u, viscosity);
       ghost = extrapolate(p, r, neumann_, r.neumann_boundary * dp_dn);
     }
@@ -336,13 +345,20 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     return a;
   }
 
+  // The pressure ghost of a body: Options::pressure_ghost, or by its motion for ByMotion.
+  PressureGhost pressure_ghost(const Particle& p) const {
+    if (options_.pressure_ghost != PressureGhost::ByMotion) return options_.pressure_ghost;
+    return p.motion() == particles::Motion::Fixed ? PressureGhost::Extrapolated : PressureGhost::WallMomentum;
+  }
+
   // ∂p/∂n at a wall point under the pressure ghost's condition: −a·n, plus ν ∇²u·n for
   // WallMomentum (3-11), ∇²u of the Dirichlet fit with cloud weights w over n cells and wall
   // weight w_b.
-  Real pressure_condition(Real minus_a_n, const Point& normal, const Point& wall_velocity, const std::ptrdiff_t* cells,
-                          const Real* w, std::size_t n, Real w_b, const grid::VectorField<dim, Real>& u, Real viscosity) const {
+  Real pressure_condition(PressureGhost condition, Real minus_a_n, const Point& normal, const Point& wall_velocity,
+                                 const std::ptrdiff_t* cells, const Real* w, std::size_t n, Real w_b,
+                                 const grid::VectorField<dim, Real>& u, Real viscosity) const {
     Real dp_dn = minus_a_n;
-    if (options_.pressure_ghost == PressureGhost::WallMomentum)
+    if (condition == PressureGhost::WallMomentum)
       for (int c = 0; c < dim; ++c) dp_dn += viscosity * normal[c] * (w_b * wall_velocity[c] + weighted(cells, w, n, u[c]));
     return dp_dn;
   }
@@ -408,18 +424,19 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       r.end = cloud_.size();
       r.dirichlet_boundary = least_squares_.weights(x, r.surface, Condition::Dirichlet, points_, weights_);
       dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
-      if (options_.pressure_ghost == PressureGhost::WallMomentum) {
+      r.pressure = pressure_ghost(p);
+      if (r.pressure == PressureGhost::WallMomentum) {
         r.laplacian_boundary = least_squares_.laplacian_weights(weights_);
         laplacian_.insert(laplacian_.end(), weights_.begin(), weights_.end());
-      } else {
-        laplacian_.resize(cloud_.size(), Real(0));
       }
+      laplacian_.resize(cloud_.size(), Real(0));  // zeros where unused: the weight arrays share the cloud's offsets
       r.neumann_boundary = least_squares_.weights(x, r.surface, Condition::Neumann, points_, weights_);
       neumann_.insert(neumann_.end(), weights_.begin(), weights_.end());
-      if (options_.pressure_ghost == PressureGhost::Extrapolated) {
+      if (r.pressure == PressureGhost::Extrapolated) {
         least_squares_.weights(x, r.surface, Condition::None, points_, weights_);
         plain_.insert(plain_.end(), weights_.begin(), weights_.end());
       }
+      plain_.resize(cloud_.size(), Real(0));
       rows_.push_back(r);
     });
   }
