@@ -7,8 +7,8 @@
 //                   (1995), C_D history (with SIM's pressure and friction parts) as CSV
 //          cylinder moving-frame [cells per diameter = 16] [cells crossed a step = 0.25] [2p|1p|sim|sim-fresh]
 //                   [SIM's pressure ghost = wall-momentum]: the Galilean check of moving_frame.hpp
-//          cylinder moving-frame sweep: D/dx 16, 32 × 0.1–0.75 cells a step × SIM's three pressure
-//                   ghosts, fresh-only SIM and SPM, as CSV
+//          cylinder moving-frame sweep: D/dx 16, 32 × 0.1, 0.25, 0.5 cells a step × SIM with the
+//                   wall-momentum and the extrapolated pressure ghost, fresh-only SIM and SPM, as CSV
 #include <cstdlib>
 #include <string>
 
@@ -95,11 +95,11 @@ int moving(int argc, char** argv) {
                                                                "mean_difference", "spurious_rms", "largest_difference", "wall_seconds"});
     using examples::Interface;
     const std::vector<std::pair<Interface, sim::PressureGhost>> variants{
-        {Interface::Sim, sim::PressureGhost::WallMomentum}, {Interface::Sim, sim::PressureGhost::Neumann},
-        {Interface::Sim, sim::PressureGhost::Extrapolated}, {Interface::SimFreshOnly, sim::PressureGhost::WallMomentum},
+        {Interface::Sim, sim::PressureGhost::WallMomentum}, {Interface::Sim, sim::PressureGhost::Extrapolated},
+        {Interface::SimFreshOnly, sim::PressureGhost::WallMomentum},
         {Interface::Spm2P, sim::PressureGhost::WallMomentum}, {Interface::Spm1P, sim::PressureGhost::WallMomentum}};
     for (int cells : {16, 32})
-      for (double per_step : {0.1, 0.25, 0.5, 0.75})
+      for (double per_step : {0.1, 0.25, 0.5})  // at 0.75 the fixed run's convection blows up too
         for (const auto& [method, ghost] : variants) {
           c.cells_per_diameter = cells;
           c.cells_per_step = per_step;
@@ -110,8 +110,7 @@ int moving(int argc, char** argv) {
           csv.row({double(cells), per_step, double(int(method)), double(int(ghost)), r.mean_difference, r.spurious_rms,
                    r.largest_difference, r.wall_seconds});
         }
-    fmt::print("CSV in {} (method: 0 2P, 1 1P, 2 SIM, 3 SIM fresh only; pressure ghost: 0 extrapolated, 1 Neumann, 2 wall "
-               "momentum)\n",
+    fmt::print("CSV in {} (method: 0 2P, 1 1P, 2 SIM, 3 SIM fresh only; pressure ghost: 1 extrapolated, 3 wall momentum)\n",
                csv.path().string());
     return 0;
   }
