@@ -21,7 +21,7 @@ if "-o" in args:
     out = Path(args[i + 1])
     del args[i:i + 2]
 labels = {"disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken, CFL 0.5)"),
-          "settling disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken, CFL 0.25)"),
+          "settling disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken, CFL 0.5)"),
           "sphere": ("|C_D / C_D(Johnson & Patel) - 1|", "Fixed sphere, Re 50"),
           "heavy disk": ("|V - V(SPM 2P, d/dx 32)| at T = 3", "Heavy disk, rho_s/rho_f = 20 (Aitken)"),
           "oscillating": ("largest |C_D - C_D(Dütsch)|, last cycle", "Oscillating cylinder, CFL 0.2")}
