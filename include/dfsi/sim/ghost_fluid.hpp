@@ -41,7 +41,7 @@ namespace dfsi::sim {
 // for the others, from these measurements:
 // - a moving body blows up with Extrapolated: the Galilean check (examples/04-cylinder/
 //   moving_frame.hpp) from 0.35 cells crossed a step at D/Δx 16 and from 0.25 at D/Δx 32; with
-//   WallMomentum it runs, and the moving and fixed drags agree to 0.01 in the mean (C_D ≈ 1.5);
+//   WallMomentum it runs, and the moving and fixed drags agree within 0.06 in the mean (C_D ≈ 1.5);
 // - on a fixed sphere (Re 50, D/Δx 8) both Neumann conditions lose the recirculation behind it
 //   (C_D 1.409 and 1.385), where Extrapolated has a bubble of 0.34 D, like SPM (C_D 1.700);
 // - on the fixed cylinder at Re 20 all converge to SPM's limit (about 2.20 in that domain):
