@@ -49,10 +49,8 @@ class Capacitance {
     for (int i = 0; i < m; ++i)
       if (!(std::abs(lu_.matrixLU()(i, i)) > 0)) fail("capacitance: the matrix of {} replaced rows is singular", k);
     t_.resize(m);
+    y_.resize(m);
   }
-
-  bool ready() const { return n_ > 0; }
-  std::size_t size() const { return rows_.size(); }
 
   // x = A⁻¹ b (x and b may not alias), with the v_dot and solve_b of build().
   template <class VDot, class SolveB>
@@ -61,9 +59,9 @@ class Capacitance {
     solve_b(b, x);
     for (int j = 0; j < k; ++j) t_[j] = v_dot(j, x);
     if (m > k) t_[k] = constant_ * sum(x);
-    const Vector y = lu_.solve(t_);
-    std::fill(unit_.begin(), unit_.end(), m > k ? y[k] : Real(0));
-    for (int j = 0; j < k; ++j) unit_[std::size_t(rows_[std::size_t(j)])] += y[j];
+    y_ = lu_.solve(t_);  // into the sized y_: no allocation
+    std::fill(unit_.begin(), unit_.end(), m > k ? y_[k] : Real(0));
+    for (int j = 0; j < k; ++j) unit_[std::size_t(rows_[std::size_t(j)])] += y_[j];
     solve_b(unit_.data(), column_.data());
     for (std::ptrdiff_t q = 0; q < n_; ++q) x[q] -= column_[std::size_t(q)];
   }
@@ -80,7 +78,7 @@ class Capacitance {
   Real constant_ = 0;
   Eigen::PartialPivLU<Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>> lu_;
   std::vector<Real> unit_, column_;  // work vectors: a solve allocates nothing
-  Vector t_;
+  Vector t_, y_;
 };
 
 }  // namespace dfsi::linalg

@@ -355,8 +355,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   // WallMomentum (3-11), ∇²u of the Dirichlet fit with cloud weights w over n cells and wall
   // weight w_b.
   Real pressure_condition(PressureGhost condition, Real minus_a_n, const Point& normal, const Point& wall_velocity,
-                                 const std::ptrdiff_t* cells, const Real* w, std::size_t n, Real w_b,
-                                 const grid::VectorField<dim, Real>& u, Real viscosity) const {
+                          const std::ptrdiff_t* cells, const Real* w, std::size_t n, Real w_b,
+                          const grid::VectorField<dim, Real>& u, Real viscosity) const {
     Real dp_dn = minus_a_n;
     if (condition == PressureGhost::WallMomentum)
       for (int c = 0; c < dim; ++c) dp_dn += viscosity * normal[c] * (w_b * wall_velocity[c] + weighted(cells, w, n, u[c]));
