@@ -27,11 +27,12 @@ struct Stencil {
   }
 };
 
-// Row m of (diagonal + extra_m) x − laplacian L_h x at the cell idx, with the conditions of op.
-template <int dim, class Real>
-Real apply_at(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, Real extra, const Real* x, std::ptrdiff_t m,
-              const int (&idx)[3]) {
-  Real sum = (op.diagonal + extra) * x[m];
+// The entries of row m of (diagonal + extra_m) I − laplacian L_h at the cell idx, with the
+// conditions of op: f(column, coefficient) for the diagonal and then each face's neighbour.
+template <int dim, class Real, class F>
+void for_each_entry(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, Real extra, std::ptrdiff_t m,
+                    const int (&idx)[3], F&& f) {
+  Real diagonal = op.diagonal + extra;
   for (int d = 0; d < dim; ++d)
     for (int s = 0; s < 2; ++s) {
       const bool at_boundary = s == 0 ? idx[d] == 0 : idx[d] == st.n[d] - 1;
@@ -39,11 +40,21 @@ Real apply_at(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, R
       if (!at_boundary || side == Side::Periodic) {
         std::ptrdiff_t nb = m + (s == 0 ? -st.stride[d] : st.stride[d]);
         if (at_boundary) nb += (s == 0 ? 1 : -1) * std::ptrdiff_t(st.n[d]) * st.stride[d];
-        sum += st.weight[d] * (x[m] - x[nb]);
+        diagonal += st.weight[d];
+        f(nb, -st.weight[d]);
       } else if (side == Side::Dirichlet) {
-        sum += 2 * st.weight[d] * x[m];  // ghost = −x
+        diagonal += 2 * st.weight[d];  // ghost = −x
       }
     }
+  f(m, diagonal);
+}
+
+// Row m of (diagonal + extra_m) x − laplacian L_h x at the cell idx.
+template <int dim, class Real>
+Real apply_at(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, Real extra, const Real* x, std::ptrdiff_t m,
+              const int (&idx)[3]) {
+  Real sum = 0;
+  for_each_entry(op, st, extra, m, idx, [&](std::ptrdiff_t column, Real coefficient) { sum += coefficient * x[column]; });
   return sum;
 }
 
@@ -61,11 +72,18 @@ void apply(const GridOperator<dim, Real>& op, const Real* extra, const Real* x, 
       }
 }
 
-// Row m of the operator alone (no extra diagonal): one cell's value of apply().
+// The cell index of entry m.
 template <int dim, class Real>
-Real apply_row(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, const Real* x, std::ptrdiff_t m) {
-  const int idx[3] = {int(m % st.n[0]), int((m / st.n[0]) % st.n[1]), int(m / st.stride[2])};
-  return apply_at(op, st, Real(0), x, m, idx);
+std::array<int, 3> cell_index(const Stencil<dim, Real>& st, std::ptrdiff_t m) {
+  return {int(m % st.n[0]), int((m / st.n[0]) % st.n[1]), int(m / st.stride[2])};
+}
+
+// The entries of row m of the operator alone (no extra diagonal), as for_each_entry().
+template <int dim, class Real, class F>
+void for_each_row_entry(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, std::ptrdiff_t m, F&& f) {
+  const auto c = cell_index(st, m);
+  const int idx[3] = {c[0], c[1], c[2]};
+  for_each_entry(op, st, Real(0), m, idx, f);
 }
 
 // Work vectors kept between solves, so that a time step allocates nothing.

@@ -11,8 +11,10 @@
 // are given the body's rigid velocity: left to itself, the field inside a moving body, driven
 // by the ghost values and its own convection, grew without bound (measured: the settling disk
 // at d/Δx = 16, |u| 7e18 inside after 54 steps, which then swamped the solver's tolerance). A
-// node that leaves the body then starts from the rigid motion. The grid's own solver (FFT by
-// default) preconditions BiCGSTAB, so only the replaced rows are left to iterate on.
+// node that leaves the body then starts from the rigid motion. The systems are solved exactly
+// by the capacitance matrix of the replaced rows on the grid's own solver (FFT by default), its
+// columns kept for moving bodies (linalg/capacitance.hpp); BiCGSTAB preconditioned with the
+// grid's solver takes over where they would not fit.
 //
 // Only the cells of each body's box, widened by the hybrid band and the cloud radius, are
 // visited (DESIGN decision 5).
@@ -77,10 +79,13 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     ExtrapolationOptions extrapolation;  // basis degree and cloud radius
     Real tolerance = Real(1e-8);         // of the BiCGSTAB solves, relative to the right-hand side
     int max_iterations = 500;
-    // Rows held for more than a step (fixed bodies) are solved exactly by the capacitance matrix
-    // (linalg/capacitance.hpp) instead of BiCGSTAB, up to this many replaced rows (its dense
-    // matrix has their square of entries); 0 always iterates.
+    // The replaced rows are solved exactly by the capacitance matrix (linalg/capacitance.hpp)
+    // instead of BiCGSTAB, up to this many (its dense matrix has their square of entries); 0
+    // always iterates. Moving bodies keep the columns of their rows, up to this many bytes per
+    // operator, so that a step solves only for the rows new to it; rows whose columns do not
+    // fit iterate.
     std::size_t direct_max_rows = 4000;
+    std::size_t direct_max_bytes = std::size_t(512) << 20;
   };
 
   // A node whose row is replaced: ghost, hybrid or fresh.
@@ -135,8 +140,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       });
     boxes_.clear();
     spread_ready_ = false;
-    held_steps_ = 0;
-    direct_.clear();
+    ++placement_version_;
     rows_.clear();
     solid_.clear();
     cloud_.clear();
@@ -146,6 +150,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     plain_.clear();
     const Real h = grid_.min_spacing();
     const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;  // the rows' clouds and the loads' band
+    moving_ = false;
+    for (const Particle& p : bodies) moving_ = moving_ || p.motion() != particles::Motion::Fixed;
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const Particle& p = bodies[b];
       const auto& s = placement_[b];
@@ -200,7 +206,6 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   void accept() {
     previous_ = level_;
     have_previous_ = true;
-    ++held_steps_;
   }
 
   // The tractions −p n + μ (∇u + ∇uᵀ) n integrated over each body's surface (bodies as in the
@@ -500,33 +505,10 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       replaced(solution, work_.data());
       return b_p - work_[std::size_t(pinned)];
     };
-    // the rows' differences from the grid's rows (and the pinned row's), for the capacitance
-    // matrix: v_jᵀ x = α (D (x_r − Σ w x_cloud) − (A x)_r)
-    const linalg::Stencil<dim, Real> stencil(op);
-    auto v_dot = [&](int j, const Real* in) {
-      if (std::size_t(j) == rows_.size()) return D * in[pinned] - linalg::apply_row(op, stencil, in, pinned);
-      const Row& r = rows_[std::size_t(j)];
-      Real extrapolation = in[r.index];
-      for (std::size_t q = r.begin; q < r.end; ++q) extrapolation -= w[q] * in[cloud_[q]];
-      return r.alpha * (D * extrapolation - linalg::apply_row(op, stencil, in, r.index));
-    };
-    linalg::Capacitance<Real>* direct = nullptr;
-    if (held_steps_ > 0 && rows_.size() <= options_.direct_max_rows) {
-      for (Direct& d : direct_)
-        if (d.diagonal == op.diagonal && d.laplacian == op.laplacian && d.weights == &w) direct = &d.solver;
-      if (!direct) {
-        if (direct_.size() >= 3) direct_.erase(direct_.begin());  // momentum at a new step size
-        direct_.push_back({op.diagonal, op.laplacian, &w, {}});
-        std::vector<std::ptrdiff_t> replaced_rows;
-        for (const Row& r : rows_) replaced_rows.push_back(r.index);
-        if (pinned >= 0) replaced_rows.push_back(pinned);
-        direct = &direct_.back().solver;
-        direct->build(n, replaced_rows, v_dot, pinned >= 0 ? -D / Real(n) : Real(0), invertible);
-      }
-    }
+    linalg::Capacitance<Real>* direct = capacitance(op, w, D, pinned, invertible);
     auto solve_system = [&](const Real* b, Real* solution) {
       if (!direct) return krylov_.solve(n, apply, invertible, b, solution, options_.tolerance, options_.max_iterations);
-      direct->solve(b, solution, v_dot, invertible);
+      direct->solve(b, solution, invertible);
       return 1;
     };
     try {
@@ -555,6 +537,57 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       fail("sim: the {} solve with {} replaced rows failed: {}", what, rows_.size(), e.what());
     }
     return iterations_;
+  }
+
+  // The capacitance solver of op with the rows' weights w (linalg/capacitance.hpp), built for
+  // the current rows, or null where iterating is cheaper: more rows than Options::direct_max_rows,
+  // or rows that move and whose columns cannot be kept. The rows' differences from the grid's
+  // rows are v_jᵀ x = α (D (x_r − Σ w x_cloud) − (A x)_r), and the pinned row's D x_p − (A x)_p.
+  template <class SolveB>
+  linalg::Capacitance<Real>* capacitance(const linalg::GridOperator<dim, Real>& op, const std::vector<Real>& w, Real D,
+                                         std::ptrdiff_t pinned, SolveB&& solve_b) {
+    if (rows_.size() > options_.direct_max_rows) return nullptr;
+    Direct* d = nullptr;
+    for (Direct& e : direct_)
+      if (e.weights == &w && same_operator(e.op, op)) d = &e;
+    if (!d) {
+      if (direct_.size() >= 4) direct_.erase(direct_.begin());  // momentum at a new step size
+      std::array<int, 3> cells{1, 1, 1};
+      for (int a = 0; a < dim; ++a) cells[std::size_t(a)] = op.cells[std::size_t(a)];
+      direct_.push_back({op, &w, linalg::ColumnCache<dim, Real>(cells, options_.direct_max_bytes), {}, -1});
+      d = &direct_.back();
+    }
+    if (d->placement == placement_version_) return &d->solver;
+    const linalg::Stencil<dim, Real> stencil(op);
+    std::vector<std::ptrdiff_t>& replaced = replaced_rows_;
+    linalg::SparseRows<Real>& v = differences_;
+    replaced.clear();
+    v.clear();
+    for (const Row& r : rows_) {
+      replaced.push_back(r.index);
+      v.add(r.index, r.alpha * D);
+      for (std::size_t q = r.begin; q < r.end; ++q) v.add(cloud_[q], -r.alpha * D * w[q]);
+      linalg::for_each_row_entry(op, stencil, r.index, [&](std::ptrdiff_t c, Real a) { v.add(c, -r.alpha * a); });
+      v.end_row();
+    }
+    if (pinned >= 0) {
+      replaced.push_back(pinned);
+      v.add(pinned, D);
+      linalg::for_each_row_entry(op, stencil, pinned, [&](std::ptrdiff_t c, Real a) { v.add(c, -a); });
+      v.end_row();
+    }
+    const bool keep = moving_;
+    if (keep && !d->columns.prepare(v.column, replaced.size() + 1)) return nullptr;
+    d->solver.build(op.size(), replaced, v, pinned >= 0 ? -D / Real(op.size()) : Real(0),
+                    [&](int i, const std::vector<std::ptrdiff_t>& support, Real* out) {
+                      const std::ptrdiff_t r = std::size_t(i) < replaced.size() ? replaced[std::size_t(i)] : -1;
+                      return d->columns.gather(r, support, out, solve_b, keep);
+                    });
+    d->placement = placement_version_;
+    return &d->solver;
+  }
+  static bool same_operator(const linalg::GridOperator<dim, Real>& a, const linalg::GridOperator<dim, Real>& b) {
+    return a.diagonal == b.diagonal && a.laplacian == b.laplacian && a.side == b.side && a.cells == b.cells && a.spacing == b.spacing;
   }
 
   grid::Grid<dim, Real> grid_;
@@ -588,15 +621,20 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::vector<Real> source_, spread_, work_;
   Real spread_defect_ = 0, defect_ = 0;
   bool spread_ready_ = false;
-  // the capacitance solvers of the held rows, per operator (momentum at each BDF order, the
-  // increment), and the steps the rows have been held for
+  // the capacitance solvers per operator (momentum at each BDF order and step, the increment),
+  // with their kept columns; the placement (update()) the rows are for; whether a body moves
   struct Direct {
-    Real diagonal, laplacian;
+    linalg::GridOperator<dim, Real> op;
     const std::vector<Real>* weights;
+    linalg::ColumnCache<dim, Real> columns;
     linalg::Capacitance<Real> solver;
+    long placement;
   };
   std::vector<Direct> direct_;
-  int held_steps_ = 0;
+  std::vector<std::ptrdiff_t> replaced_rows_;
+  linalg::SparseRows<Real> differences_;
+  long placement_version_ = 0;
+  bool moving_ = false;
 };
 
 }  // namespace dfsi::sim

@@ -332,51 +332,59 @@ TEST_CASE("SIM stops with a clear error for touching or overlapping bodies", "[s
   CHECK_THROWS_WITH(sharp.update(pair(-0.2)), Catch::Contains("overlapping"));
 }
 
-// Rows held over a step are solved by the capacitance matrix instead of BiCGSTAB: the same
-// solution, for the momentum (Helmholtz, Dirichlet faces) and the singular pressure increment
-// (every face Neumann, the defect spread over the fluid).
-TEST_CASE("SIM: the capacitance solve of held rows matches BiCGSTAB", "[sim]") {
+// The replaced rows are solved by the capacitance matrix instead of BiCGSTAB: the same solution,
+// for the momentum (Helmholtz, Dirichlet faces) and the singular pressure increment (every face
+// Neumann, the defect spread over the fluid), for a fixed body and for a moving one, whose
+// columns are kept and reused after it has moved.
+TEST_CASE("SIM: the capacitance solve matches BiCGSTAB, for fixed and moving rows", "[sim]") {
   grid::Grid<2> g({48, 40}, Vec<2>(0, 0), Vec<2>(3, 2.5));
-  rigid::State<2> s;
-  s.position = Vec<2>(1.51, 1.27);
-  std::vector<particles::Particle<2>> body;
-  body.emplace_back(0, geometry::Sphere<2>{0.4}, 1.0, s, particles::Motion::Fixed);
   using linalg::Side;
-  for (bool singular : {false, true}) {
-    INFO((singular ? "pressure increment" : "momentum"));
-    std::array<Side, 4> sides;
-    sides.fill(singular ? Side::Neumann : Side::Dirichlet);
-    const linalg::GridOperator<2> op(g, sides, singular ? 0.0 : 40.0, singular ? 1.0 : 0.01);
-    typename linalg::Fft::solver<2, double> fft;
-    fft.setup(op, FFTW_ESTIMATE);
-    auto precondition = [&](const double* in, double* out) { fft.solve(in, out); };
-    sim::GhostFluid<2> sharp(g);
-    sharp.update(body);
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> value(-1, 1);
-    std::vector<double> b(std::size_t(op.size()));
-    for (double& v : b) v = value(rng);
-    auto solve = [&](std::vector<double> rhs) {
-      std::vector<double> x(rhs.size(), 0.0);
-      if (singular)
-        sharp.solve_increment(op, rhs.data(), x.data(), precondition);
-      else
-        sharp.solve_momentum(0, op, rhs.data(), x.data(), precondition);
-      return x;
-    };
-    const auto iterative = solve(b);
-    const int iterations = sharp.last_iterations();
-    sharp.accept();  // the rows are now held: the next solves are direct
-    const auto direct = solve(b), again = solve(b);
-    double largest = 0, difference = 0;
-    for (std::size_t m = 0; m < b.size(); ++m) {
-      largest = std::max(largest, std::abs(iterative[m]));
-      difference = std::max(difference, std::abs(direct[m] - iterative[m]));
+  for (auto motion : {particles::Motion::Fixed, particles::Motion::Free})
+    for (bool singular : {false, true}) {
+      INFO((motion == particles::Motion::Fixed ? "fixed, " : "moving, ") << (singular ? "pressure increment" : "momentum"));
+      std::array<Side, 4> sides;
+      sides.fill(singular ? Side::Neumann : Side::Dirichlet);
+      const linalg::GridOperator<2> op(g, sides, singular ? 0.0 : 40.0, singular ? 1.0 : 0.01);
+      typename linalg::Fft::solver<2, double> fft;
+      fft.setup(op, FFTW_ESTIMATE);
+      auto precondition = [&](const double* in, double* out) { fft.solve(in, out); };
+      sim::GhostFluid<2>::Options iterate;
+      iterate.direct_max_rows = 0;
+      sim::GhostFluid<2> iterative(g, iterate), direct(g);
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<double> value(-1, 1);
+      std::vector<double> b(std::size_t(op.size()));
+      for (double& v : b) v = value(rng);
+      auto solve = [&](sim::GhostFluid<2>& sharp) {
+        std::vector<double> rhs = b, x(b.size(), 0.0);
+        if (singular)
+          sharp.solve_increment(op, rhs.data(), x.data(), precondition);
+        else
+          sharp.solve_momentum(0, op, rhs.data(), x.data(), precondition);
+        return x;
+      };
+      for (double shift : {0.0, 0.013, 0.041}) {  // the moving body a fraction of a cell on
+        INFO("moved " << shift);
+        rigid::State<2> s;
+        s.position = Vec<2>(1.51 + (motion == particles::Motion::Fixed ? 0 : shift), 1.27);
+        std::vector<particles::Particle<2>> body;
+        body.emplace_back(0, geometry::Sphere<2>{0.4}, 1.0, s, motion);
+        iterative.update(body);
+        direct.update(body);
+        const auto reference = solve(iterative);
+        const int iterations = iterative.last_iterations();
+        const auto exact = solve(direct), again = solve(direct);
+        double largest = 0, difference = 0;
+        for (std::size_t m = 0; m < b.size(); ++m) {
+          largest = std::max(largest, std::abs(reference[m]));
+          difference = std::max(difference, std::abs(exact[m] - reference[m]));
+        }
+        INFO("BiCGSTAB iterations " << iterations << ", direct " << direct.last_iterations() << ", difference "
+                                    << difference / largest);
+        CHECK(iterations > 3);
+        CHECK(direct.last_iterations() == 1);
+        CHECK(difference < 1e-6 * largest);
+        CHECK(again == exact);
+      }
     }
-    INFO("BiCGSTAB iterations " << iterations << ", direct " << sharp.last_iterations() << ", difference " << difference / largest);
-    CHECK(iterations > 3);
-    CHECK(sharp.last_iterations() == 1);
-    CHECK(difference < 1e-6 * largest);
-    CHECK(again == direct);
-  }
 }
