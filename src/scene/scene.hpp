@@ -1,6 +1,6 @@
 #pragma once
 // A scene file (TOML): domain, fluid, boundaries, particles (inline or from a CSV file), method
-// (SPM with one or two projections), coupling, integrator, time and output. Every key is
+// (SPM with one or two projections, SIM hybridised or with fresh nodes alone), coupling, integrator, time and output. Every key is
 // checked: an unknown key, a missing one or a value out of range stops with the file, line,
 // key and reason (DESIGN decision 6).
 #include <array>
@@ -35,8 +35,8 @@ struct Scene {
   std::array<double, 3> gravity{};
   std::array<double, 3> initial_velocity{};  // of the fluid, uniform
   std::array<Face, 6> faces;  // x_low, x_high, y_low, y_high, z_low, z_high
-  std::string interface = "spm-2p";
-  double interface_thickness = 0, reynolds = 0;  // ξ = 0: (3-29) from Δx, Re and CFL
+  std::string interface = "spm-2p";               // spm-1p, spm-2p, sim, sim-fresh
+  double interface_thickness = 0, reynolds = 0;  // SPM's ξ; 0: (3-29) from Δx, Re and CFL
   std::string coupling = "aitken", integrator = "bdf3";
   double relaxation = 0.5, epsilon = 0.01, velocity_scale = 1, length_scale = 1;
   int max_subiterations = 100;

@@ -5,6 +5,7 @@
 #include "dfsi/dfsi.hpp"
 #include "dfsi/solver.hpp"
 #include "dfsi/diagnostics/trajectory.hpp"
+#include "dfsi/sim/sharp_interface.hpp"
 #include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
 #include "scene.hpp"
@@ -57,19 +58,33 @@ particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Sch
   return particle;
 }
 
+// The parameters of the scene's interface form: SPM's with its thickness, or SIM's.
+template <int dim, class Form>
+auto interface_parameters(const Scene& s, double h) {
+  if constexpr (std::is_same_v<Form, sim::SharpInterface<dim>>) {
+    sim::Parameters<dim> parameters;
+    parameters.fluid_density = s.fluid_density;
+    parameters.gravity = vec<dim>(s.gravity);
+    parameters.ghost.hybridised = s.interface != "sim-fresh";
+    return parameters;
+  } else {
+    spm::Parameters<dim> parameters;
+    parameters.fluid_density = s.fluid_density;
+    parameters.gravity = vec<dim>(s.gravity);
+    parameters.interface_thickness = s.interface_thickness > 0 ? s.interface_thickness
+                                                               : Form::thickness_factor *
+                                                                     spm::interface_thickness(h, s.reynolds > 0 ? s.reynolds : 1.0, s.cfl);
+    return parameters;
+  }
+}
+
 template <int dim, class Policies>
 int run_scene(const Scene& s) {
   std::array<int, dim> cells;
   for (int d = 0; d < dim; ++d) cells[d] = s.cells[d];
   grid::Grid<dim> g(cells, vec<dim>(s.lower), vec<dim>(s.upper));
-  const double h = g.min_spacing();
-  spm::Parameters<dim> parameters;
-  parameters.fluid_density = s.fluid_density;
-  parameters.gravity = vec<dim>(s.gravity);
   using Form = typename Policies::template interface<dim>;
-  parameters.interface_thickness =
-      s.interface_thickness > 0 ? s.interface_thickness : Form::thickness_factor * spm::interface_thickness(h, s.reynolds > 0 ? s.reynolds : 1.0, s.cfl);
-  Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity, parameters);
+  Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity, interface_parameters<dim, Form>(s, g.min_spacing()));
   const Vec<dim> u0 = vec<dim>(s.initial_velocity);
   solver.flow().set_initial([u0](const Vec<dim>&) { return u0; });
 
@@ -125,9 +140,16 @@ struct TwoProjectionPolicies : DefaultPolicies {
   using interface = spm::TwoProjection<d>;
 };
 
+struct SharpInterfacePolicies : DefaultPolicies {
+  template <int d>
+  using interface = sim::SharpInterface<d>;
+};
+
 template <int dim>
 int run_dim(const Scene& s) {
-  return s.interface == "spm-1p" ? run_scene<dim, OneProjectionPolicies>(s) : run_scene<dim, TwoProjectionPolicies>(s);
+  if (s.interface == "spm-1p") return run_scene<dim, OneProjectionPolicies>(s);
+  if (s.interface == "spm-2p") return run_scene<dim, TwoProjectionPolicies>(s);
+  return run_scene<dim, SharpInterfacePolicies>(s);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "dfsi/core/error.hpp"
 #include "scene.hpp"
@@ -143,6 +145,37 @@ position = [0.5, 0.75]
   }
   CHECK(rows > 2);
   CHECK(header.rfind("t,id,x,y,vx,vy", 0) == 0);
+}
+
+// The same falling disk with SPM and with SIM, hybridised or not: the scene names the method.
+TEST_CASE("A scene runs SIM as it runs SPM", "[scene]") {
+  const std::string disk = R"(
+[[particle]]
+shape = "disk"
+radius = 0.15
+density = 2.0
+position = [0.5, 0.75]
+)";
+  auto final_fall_speed = [&](const std::string& method) {
+    std::string text = std::string(base_scene) + disk;
+    text.replace(text.find("interface = \"spm-1p\""), std::string("interface = \"spm-1p\"").size(), "interface = \"" + method + "\"");
+    text.replace(text.find("cells = [16, 24]"), std::string("cells = [16, 24]").size(), "cells = [32, 48]");  // d/dx 9.6
+    text.replace(text.find("folder = \"out\""), std::string("folder = \"out\"").size(), "folder = \"out_" + method + "\"");
+    const auto s = dfsi::scene::read(write("method_" + method + ".toml", text));
+    REQUIRE(dfsi::scene::run(s) == 0);
+    std::ifstream in(s.output / "trajectory.csv");
+    std::string line, last;
+    while (std::getline(in, line)) last = line;
+    std::vector<double> values;
+    std::stringstream row(last);
+    for (std::string cell; std::getline(row, cell, ',');) values.push_back(std::stod(cell));
+    return -values.at(5);  // t, id, x, y, vx, vy
+  };
+  const double spm = final_fall_speed("spm-2p"), sim = final_fall_speed("sim"), fresh = final_fall_speed("sim-fresh");
+  INFO("fall speed at t = 0.1: SPM 2P " << spm << ", SIM " << sim << ",\nSIM fresh only " << fresh);
+  CHECK(spm > 0.01);
+  CHECK(std::abs(sim - spm) < 0.3 * spm);
+  CHECK(std::abs(fresh - spm) < 0.3 * spm);
 }
 
 TEST_CASE("A Gaussian bump is a fixed body whose origin may lie below the wall", "[scene]") {

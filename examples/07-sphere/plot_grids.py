@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""The fixed sphere's drag over grids (build/examples/sphere grids 3|150 ..., sphere_grids.csv), the
+analogue of the thesis's Figures 3-8 and 3-9: C_D against dx per method with SIM's pressure and
+viscous parts, and the error against the reference ((3-28) at Re 3, Johnson & Patel at Re 150).
+usage: plot_grids.py <sphere_grids.csv> [-o out.png]"""
+import argparse
+import csv
+import math
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+parser = argparse.ArgumentParser()
+parser.add_argument("csv")
+parser.add_argument("-o", "--output", default="sphere_grids.png")
+args = parser.parse_args()
+
+labels = {0: "SPM 2P", 1: "SPM 1P", 2: "SIM", 3: "SIM fresh only"}
+runs = {}  # (Re, method) -> {cells: row}; a later row of the same run replaces an earlier one
+for row in csv.DictReader(open(args.csv)):
+    runs.setdefault((float(row["reynolds"]), int(float(row["method"]))), {})[int(float(row["cells_per_diameter"]))] = row
+if not runs:
+    raise SystemExit(f"no rows in {args.csv}")
+
+reynolds = sorted({re for re, _ in runs})
+fig, axes = plt.subplots(2, len(reynolds), figsize=(6 * len(reynolds), 8), squeeze=False)
+for column, re in enumerate(reynolds):
+    drag, error = axes[0][column], axes[1][column]
+    reference = None
+    for (run_re, method), by_cells in sorted(runs.items()):
+        if run_re != re:
+            continue
+        cells = sorted(by_cells)
+        dx = [1 / c for c in cells]
+        rows = [by_cells[c] for c in cells]
+        first = rows[0]
+        reference = float(first["cd_johnson_patel"]) if first["cd_johnson_patel"] != "nan" else float(first["cd_correlation"])
+        cd = [float(r["cd"]) for r in rows]
+        line, = drag.plot(dx, cd, "o-", label=labels.get(method, method))
+        error.loglog(dx, [abs(c / reference - 1) for c in cd], "o-", color=line.get_color(), label=labels.get(method, method))
+        if method in (2, 3):
+            drag.plot(dx, [float(r["cd_pressure"]) for r in rows], "s--", color=line.get_color(), ms=4,
+                      label=f"{labels[method]}: pressure part")
+            drag.plot(dx, [float(r["cd_viscous"]) for r in rows], "^:", color=line.get_color(), ms=4,
+                      label=f"{labels[method]}: viscous part")
+    name = "Johnson & Patel" if re == 150 else "(3-28)"
+    drag.axhline(reference, color="k", lw=1.5, label=f"{name}: {reference:.3f}")
+    drag.set_xlabel("dx / D")
+    drag.set_ylabel("C_D")
+    drag.set_title(f"Fixed sphere, Re {re:g}: C_D and SIM's parts")
+    error.set_xlabel("dx / D")
+    error.set_ylabel(f"|C_D / C_D,ref - 1|, ref {name}")
+    error.set_title(f"Re {re:g}: error against {name}")
+    for ax in (drag, error):
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+fig.tight_layout()
+fig.savefig(args.output, dpi=110)
+print(f"wrote {args.output}")
