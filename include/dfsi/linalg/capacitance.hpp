@@ -166,10 +166,13 @@ class ColumnCache {
     auto found = columns_.find(r);
     if (found == columns_.end()) {
       const std::size_t n = std::size_t(cells_[0]) * std::size_t(cells_[1]) * std::size_t(cells_[2]);
-      unit_.assign(n, r < 0 ? Real(1) : Real(0));
-      if (r >= 0) unit_[std::size_t(r)] = 1;
+      if (unit_.size() != n) unit_.assign(n, Real(0));  // kept zero between columns
+      if (r < 0) std::fill(unit_.begin(), unit_.end(), Real(1));
+      else unit_[std::size_t(r)] = 1;
       full_.resize(n);
       solve_b(unit_.data(), full_.data());
+      if (r < 0) std::fill(unit_.begin(), unit_.end(), Real(0));
+      else unit_[std::size_t(r)] = 0;
       Real total = 0;
       for (Real x : full_) total += x;
       if (!keep) {
