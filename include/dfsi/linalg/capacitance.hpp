@@ -193,7 +193,15 @@ class ColumnCache {
     return c.sum;
   }
 
+  // The columns kept.
   std::size_t size() const { return columns_.size(); }
+  // How many of the columns of `rows` (and of the constant vector, if asked) are not kept:
+  // the solves with B a build would cost.
+  std::size_t missing(const std::vector<std::ptrdiff_t>& rows, bool constant) const {
+    std::size_t count = constant && !columns_.count(-1) ? 1 : 0;
+    for (std::ptrdiff_t r : rows) count += columns_.count(r) ? 0 : 1;
+    return count;
+  }
 
  private:
   struct Column {

@@ -310,6 +310,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   }
 
  private:
+  struct Direct;  // a capacitance solver and its columns, per operator (below)
+
   static constexpr Real far() { return std::numeric_limits<Real>::max(); }
 
   std::ptrdiff_t linear(int i, int j, int k) const {
@@ -505,9 +507,14 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       replaced(solution, work_.data());
       return b_p - work_[std::size_t(pinned)];
     };
-    linalg::Capacitance<Real>* direct = capacitance(op, w, D, pinned, invertible);
+    Direct* entry = nullptr;
+    linalg::Capacitance<Real>* direct = capacitance(op, w, D, pinned, invertible, entry);
     auto solve_system = [&](const Real* b, Real* solution) {
-      if (!direct) return krylov_.solve(n, apply, invertible, b, solution, options_.tolerance, options_.max_iterations);
+      if (!direct) {
+        const int iterations = krylov_.solve(n, apply, invertible, b, solution, options_.tolerance, options_.max_iterations);
+        if (entry) entry->credit += 2 * std::size_t(iterations);  // two solves with B an iteration
+        return iterations;
+      }
       direct->solve(b, solution, invertible);
       return 1;
     };
@@ -541,20 +548,25 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   // The capacitance solver of op with the rows' weights w (linalg/capacitance.hpp), built for
   // the current rows, or null where iterating is cheaper: more rows than Options::direct_max_rows,
-  // or rows that move and whose columns cannot be kept. The rows' differences from the grid's
-  // rows are v_jᵀ x = α (D (x_r − Σ w x_cloud) − (A x)_r), and the pinned row's D x_p − (A x)_p.
+  // rows that move and whose columns cannot be kept, or a build from no kept columns that would
+  // cost more solves with B than iterating with this operator has spent so far (its credit;
+  // `entry` is where solve() adds what iterating spends). That rule costs at most twice the
+  // cheaper of the two: the first-order step of a body iterates, and its second-order operator
+  // is factored after a few steps. Once a moving body's columns are kept, each step builds
+  // (only the rows new to it cost a solve). The rows' differences from the grid's rows are
+  // v_jᵀ x = α (D (x_r − Σ w x_cloud) − (A x)_r), and the pinned row's D x_p − (A x)_p.
   template <class SolveB>
   linalg::Capacitance<Real>* capacitance(const linalg::GridOperator<dim, Real>& op, const std::vector<Real>& w, Real D,
-                                         std::ptrdiff_t pinned, SolveB&& solve_b) {
+                                         std::ptrdiff_t pinned, SolveB&& solve_b, Direct*& entry) {
     if (rows_.size() > options_.direct_max_rows) return nullptr;
-    Direct* d = nullptr;
+    Direct*& d = entry;
     for (Direct& e : direct_)
       if (e.weights == &w && same_operator(e.op, op)) d = &e;
     if (!d) {
       if (direct_.size() >= 4) direct_.erase(direct_.begin());  // momentum at a new step size
       std::array<int, 3> cells{1, 1, 1};
       for (int a = 0; a < dim; ++a) cells[std::size_t(a)] = op.cells[std::size_t(a)];
-      direct_.push_back({op, &w, linalg::ColumnCache<dim, Real>(cells, options_.direct_max_bytes), {}, -1});
+      direct_.push_back({op, &w, linalg::ColumnCache<dim, Real>(cells, options_.direct_max_bytes), {}, -1, 0});
       d = &direct_.back();
     }
     if (d->placement == placement_version_) return &d->solver;
@@ -578,6 +590,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     }
     const bool keep = moving_;
     if (keep && !d->columns.prepare(v.column, replaced.size() + 1)) return nullptr;
+    const std::size_t cost = keep ? d->columns.missing(replaced, pinned >= 0) : replaced.size() + (pinned >= 0 ? 1 : 0);
+    if (cost > d->credit && (!keep || d->columns.size() == 0)) return nullptr;
+    d->credit -= std::min(cost, d->credit);
     d->solver.build(op.size(), replaced, v, pinned >= 0 ? -D / Real(op.size()) : Real(0),
                     [&](int i, const std::vector<std::ptrdiff_t>& support, Real* out) {
                       const std::ptrdiff_t r = std::size_t(i) < replaced.size() ? replaced[std::size_t(i)] : -1;
@@ -629,6 +644,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     linalg::ColumnCache<dim, Real> columns;
     linalg::Capacitance<Real> solver;
     long placement;
+    std::size_t credit;  // solves with B spent iterating and not yet spent on columns
   };
   std::vector<Direct> direct_;
   std::vector<std::ptrdiff_t> replaced_rows_;

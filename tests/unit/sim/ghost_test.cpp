@@ -373,6 +373,13 @@ TEST_CASE("SIM: the capacitance solve matches BiCGSTAB, for fixed and moving row
         direct.update(body);
         const auto reference = solve(iterative);
         const int iterations = iterative.last_iterations();
+        // the matrix is built once iterating has cost what building it does: soon on the first
+        // placement and on each of a fixed body (its columns are not kept), at once or after a
+        // solve when a moving body's columns are mostly kept
+        int solves = 1;
+        for (solve(direct); direct.last_iterations() > 1 && solves < 50; ++solves) solve(direct);
+        INFO("solves until direct " << solves);
+        CHECK(solves <= (shift == 0 || motion == particles::Motion::Fixed ? 40 : 2));
         const auto exact = solve(direct), again = solve(direct);
         double largest = 0, difference = 0;
         for (std::size_t m = 0; m < b.size(); ++m) {
