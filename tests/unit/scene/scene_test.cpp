@@ -97,7 +97,7 @@ TEST_CASE("Scene errors name the file, line, key and reason", "[scene]") {
     std::string text = base_scene;
     text.replace(text.find("\"spm-1p\""), 8, "\"ibm\"");
     CHECK_THROWS_WITH(dfsi::scene::read(write("choice.toml", text)),
-                      Catch::Contains("[method] interface: 'ibm' is not one of spm-1p, spm-2p"));
+                      Catch::Contains("[method] interface: 'ibm' is not one of sim, sim-fresh, spm-1p, spm-2p"));
   }
   SECTION("a particle outside the domain") {
     const auto file = write("outside.toml", std::string(base_scene) + R"(
