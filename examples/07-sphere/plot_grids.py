@@ -11,6 +11,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from matplotlib.ticker import NullFormatter
 
 parser = argparse.ArgumentParser()
 parser.add_argument("csv")
@@ -53,7 +54,11 @@ for column, re in enumerate(reynolds):
     error.set_xlabel("dx / D")
     error.set_ylabel(f"|C_D / C_D,ref - 1|, ref {name}")
     error.set_title(f"Re {re:g}: error against {name}")
+    grids = sorted({c for (run_re, _), by_cells in runs.items() if run_re == re for c in by_cells})
+    error.xaxis.set_minor_formatter(NullFormatter())
     for ax in (drag, error):
+        ax.set_xticks([1 / c for c in grids])
+        ax.set_xticklabels([f"1/{c}" for c in grids])
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=7)
 fig.tight_layout()
