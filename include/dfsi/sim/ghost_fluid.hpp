@@ -18,6 +18,7 @@
 //
 // Only the cells of each body's box, widened by the hybrid band and the cloud radius, are
 // visited (DESIGN decision 5).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -563,12 +564,15 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     for (Direct& e : direct_)
       if (e.weights == &w && same_operator(e.op, op)) d = &e;
     if (!d) {
-      if (direct_.size() >= 4) direct_.erase(direct_.begin());  // momentum at a new step size
+      if (direct_.size() >= 4)  // momentum at a new step size: the one unused for longest goes
+        direct_.erase(std::min_element(direct_.begin(), direct_.end(),
+                                       [](const Direct& a, const Direct& b) { return a.used < b.used; }));
       std::array<int, 3> cells{1, 1, 1};
       for (int a = 0; a < dim; ++a) cells[std::size_t(a)] = op.cells[std::size_t(a)];
-      direct_.push_back({op, &w, linalg::ColumnCache<dim, Real>(cells, options_.direct_max_bytes), {}, -1, 0});
+      direct_.push_back({op, &w, linalg::ColumnCache<dim, Real>(cells, options_.direct_max_bytes), {}, -1, 0, 0});
       d = &direct_.back();
     }
+    d->used = ++solves_;
     if (d->placement == placement_version_) return &d->solver;
     const linalg::Stencil<dim, Real> stencil(op);
     std::vector<std::ptrdiff_t>& replaced = replaced_rows_;
@@ -645,11 +649,12 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     linalg::Capacitance<Real> solver;
     long placement;
     std::size_t credit;  // solves with B spent iterating and not yet spent on columns
+    long used;           // the solve it last served
   };
   std::vector<Direct> direct_;
   std::vector<std::ptrdiff_t> replaced_rows_;
   linalg::SparseRows<Real> differences_;
-  long placement_version_ = 0;
+  long placement_version_ = 0, solves_ = 0;
   bool moving_ = false;
 };
 
