@@ -25,7 +25,7 @@ labels = {"disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken, CFL 
           "sphere": ("|C_D / C_D(Johnson & Patel) - 1|", "Fixed sphere, Re 50"),
           "heavy disk": ("|V - V(SPM 2P, d/dx 32)| at T = 3", "Heavy disk, rho_s/rho_f = 20 (Aitken)"),
           "oscillating": ("largest |C_D - C_D(Dütsch)|, last cycle", "Oscillating cylinder, CFL 0.2")}
-same_case = {"fixed sphere": "sphere"}  # the efficiency study's sphere is the sphere study's case
+same_case = {"fixed sphere": "sphere", "settling disk": "disk"}  # the efficiency study's cases are the studies'
 methods = ["SPM 2P", "SPM 1P", "SIM", "SIM fresh only"]
 
 
