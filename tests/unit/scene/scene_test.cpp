@@ -158,9 +158,10 @@ position = [0.5, 0.75]
 )";
   auto final_fall_speed = [&](const std::string& method) {
     std::string text = std::string(base_scene) + disk;
-    text.replace(text.find("interface = \"spm-1p\""), std::string("interface = \"spm-1p\"").size(), "interface = \"" + method + "\"");
-    text.replace(text.find("cells = [16, 24]"), std::string("cells = [16, 24]").size(), "cells = [32, 48]");  // d/dx 9.6
-    text.replace(text.find("folder = \"out\""), std::string("folder = \"out\"").size(), "folder = \"out_" + method + "\"");
+    auto replace = [&text](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+    replace("interface = \"spm-1p\"", "interface = \"" + method + "\"");
+    replace("cells = [16, 24]", "cells = [32, 48]");  // d/dx 9.6
+    replace("folder = \"out\"", "folder = \"out_" + method + "\"");
     const auto s = dfsi::scene::read(write("method_" + method + ".toml", text));
     REQUIRE(dfsi::scene::run(s) == 0);
     std::ifstream in(s.output / "trajectory.csv");
