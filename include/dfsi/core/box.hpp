@@ -27,6 +27,14 @@ struct Box : DimensionCheck<dim> {
   std::ptrdiff_t count() const {
     return std::ptrdiff_t(size(0)) * size(1) * size(2);
   }
+  // The position of cell (i, j, k) in the box's storage order (i fastest), and its inverse.
+  std::ptrdiff_t index(int i, int j, int k) const {
+    return (i - lo[0]) + std::ptrdiff_t(size(0)) * ((j - lo[1]) + std::ptrdiff_t(size(1)) * (k - lo[2]));
+  }
+  std::array<int, 3> cell(std::ptrdiff_t m) const {
+    const std::ptrdiff_t layer = std::ptrdiff_t(size(0)) * size(1);
+    return {lo[0] + int(m % size(0)), lo[1] + int((m / size(0)) % size(1)), lo[2] + int(m / layer)};
+  }
   bool contains(int i, int j, int k) const {
     return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2];
   }

@@ -129,16 +129,16 @@ class Capacitance {
 template <int dim, class Real>
 class ColumnCache {
  public:
-  ColumnCache(std::array<int, 3> cells, std::size_t max_bytes) : cells_(cells), max_bytes_(max_bytes) {}
+  ColumnCache(Box<dim> cells, std::size_t max_bytes) : cells_(cells), max_bytes_(max_bytes) {}
 
   // Makes the window hold the nodes `support`, a new one if it does not; false if the columns of
   // `count` rows on it would exceed the bytes allowed (then none are kept).
   bool prepare(const std::vector<std::ptrdiff_t>& support, std::size_t count) {
     Box<dim> need;
-    need.lo = {cells_[0], cells_[1], cells_[2]};
+    need.lo = cells_.hi;
     need.hi = {0, 0, 0};
     for (std::ptrdiff_t m : support) {
-      const auto c = cell(m);
+      const auto c = cells_.cell(m);
       for (int d = 0; d < 3; ++d) {
         need.lo[d] = std::min(need.lo[d], c[d]);
         need.hi[d] = std::max(need.hi[d], c[d] + 1);
@@ -151,7 +151,7 @@ class ColumnCache {
       for (int d = 0; d < 3; ++d) {
         const int grow = need.size(d);
         window_.lo[d] = std::max(0, need.lo[d] - grow);
-        window_.hi[d] = std::min(cells_[d], need.hi[d] + grow);
+        window_.hi[d] = std::min(cells_.hi[d], need.hi[d] + grow);
       }
     }
     ++generation_;
@@ -165,7 +165,7 @@ class ColumnCache {
   Real gather(std::ptrdiff_t r, const std::vector<std::ptrdiff_t>& support, Real* out, SolveB&& solve_b, bool keep = true) {
     auto found = columns_.find(r);
     if (found == columns_.end()) {
-      const std::size_t n = std::size_t(cells_[0]) * std::size_t(cells_[1]) * std::size_t(cells_[2]);
+      const std::size_t n = std::size_t(cells_.count());
       if (unit_.size() != n) unit_.assign(n, Real(0));  // kept zero between columns
       if (r < 0) std::fill(unit_.begin(), unit_.end(), Real(1));
       else unit_[std::size_t(r)] = 1;
@@ -185,7 +185,7 @@ class ColumnCache {
       c.sum = total;
       c.values.resize(std::size_t(window_.count()));
       std::size_t q = 0;
-      for_each_cell(window_, [&](int i, int j, int k) { c.values[q++] = full_[std::size_t(linear(i, j, k))]; });
+      for_each_cell(window_, [&](int i, int j, int k) { c.values[q++] = full_[std::size_t(cells_.index(i, j, k))]; });
     }
     Column& c = found->second;
     c.used = generation_;
@@ -210,13 +210,9 @@ class ColumnCache {
     long used = 0;
   };
 
-  std::array<int, 3> cell(std::ptrdiff_t m) const {
-    return {int(m % cells_[0]), int((m / cells_[0]) % cells_[1]), int(m / (std::ptrdiff_t(cells_[0]) * cells_[1]))};
-  }
-  std::ptrdiff_t linear(int i, int j, int k) const { return i + std::ptrdiff_t(cells_[0]) * (j + std::ptrdiff_t(cells_[1]) * k); }
   std::ptrdiff_t in_window(std::ptrdiff_t m) const {
-    const auto c = cell(m);
-    return (c[0] - window_.lo[0]) + std::ptrdiff_t(window_.size(0)) * ((c[1] - window_.lo[1]) + std::ptrdiff_t(window_.size(1)) * (c[2] - window_.lo[2]));
+    const auto c = cells_.cell(m);
+    return window_.index(c[0], c[1], c[2]);
   }
   // Drops the columns the current build has not used, oldest first, until one more fits.
   void make_room() {
@@ -230,7 +226,7 @@ class ColumnCache {
     }
   }
 
-  std::array<int, 3> cells_;
+  Box<dim> cells_;  // the operator's, from 0
   std::size_t max_bytes_;
   Box<dim> window_;
   std::unordered_map<std::ptrdiff_t, Column> columns_;

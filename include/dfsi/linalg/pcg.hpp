@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "dfsi/core/box.hpp"
 #include "dfsi/linalg/grid_operator.hpp"
 #include "dfsi/linalg/matrix_solver.hpp"
 
@@ -72,16 +73,12 @@ void apply(const GridOperator<dim, Real>& op, const Real* extra, const Real* x, 
       }
 }
 
-// The cell index of entry m.
-template <int dim, class Real>
-std::array<int, 3> cell_index(const Stencil<dim, Real>& st, std::ptrdiff_t m) {
-  return {int(m % st.n[0]), int((m / st.n[0]) % st.n[1]), int(m / st.stride[2])};
-}
-
 // The entries of row m of the operator alone (no extra diagonal), as for_each_entry().
 template <int dim, class Real, class F>
 void for_each_row_entry(const GridOperator<dim, Real>& op, const Stencil<dim, Real>& st, std::ptrdiff_t m, F&& f) {
-  const auto c = cell_index(st, m);
+  Box<dim> cells;
+  cells.hi = st.n;
+  const auto c = cells.cell(m);
   const int idx[3] = {c[0], c[1], c[2]};
   for_each_entry(op, st, Real(0), m, idx, f);
 }

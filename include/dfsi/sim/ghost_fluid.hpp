@@ -315,13 +315,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   static constexpr Real far() { return std::numeric_limits<Real>::max(); }
 
-  std::ptrdiff_t linear(int i, int j, int k) const {
-    return i + std::ptrdiff_t(grid_.cells(0)) * (j + std::ptrdiff_t(grid_.cells(1)) * (dim == 3 ? k : 0));
-  }
-  std::array<int, 3> cell_of(std::ptrdiff_t m) const {
-    const int nx = grid_.cells(0), ny = grid_.cells(1);
-    return {int(m % nx), int((m / nx) % ny), dim == 3 ? int(m / (std::ptrdiff_t(nx) * ny)) : 0};
-  }
+  std::ptrdiff_t linear(int i, int j, int k) const { return grid_.box().index(i, j, dim == 3 ? k : 0); }
   bool inside_grid(int i, int j, int k) const {
     const int idx[3] = {i, j, k};
     for (int d = 0; d < dim; ++d)
@@ -389,7 +383,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   Real weighted(const std::ptrdiff_t* cells, const Real* w, std::size_t n, const grid::Field<dim, Real>& f) const {
     Real v = 0;
     for (std::size_t q = 0; q < n; ++q) {
-      const auto c = cell_of(cells[q]);
+      const auto c = grid_.box().cell(cells[q]);
       v += w[q] * f(c[0], c[1], c[2]);
     }
     return v;
@@ -567,8 +561,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       if (direct_.size() >= 4)  // momentum at a new step size: the one unused for longest goes
         direct_.erase(std::min_element(direct_.begin(), direct_.end(),
                                        [](const Direct& a, const Direct& b) { return a.used < b.used; }));
-      std::array<int, 3> cells{1, 1, 1};
-      for (int a = 0; a < dim; ++a) cells[std::size_t(a)] = op.cells[std::size_t(a)];
+      Box<dim> cells;
+      for (int a = 0; a < dim; ++a) cells.hi[std::size_t(a)] = op.cells[std::size_t(a)];
       direct_.push_back({op, &w, linalg::ColumnCache<dim, Real>(cells, options_.direct_max_bytes), {}, -1, 0, 0});
       d = &direct_.back();
     }
