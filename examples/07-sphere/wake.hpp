@@ -39,7 +39,7 @@ inline double sample(const dfsi::grid::Field<3>& f, const dfsi::grid::Grid<3>& g
 }
 
 // The wake of a sphere of diameter D = 1 centred at `centre`, in a stream along +x; h is the
-// grid spacing, which sets the sampling step and the wall distance of the separation test.
+// grid spacing, which sets the sampling step and the wall distances of the separation test.
 inline Wake measure(const dfsi::grid::VectorField<3>& u, const dfsi::grid::Grid<3>& g, const Vec<3>& centre) {
   const double R = 0.5, h = g.min_spacing(), step = h / 4;
   auto velocity = [&](const Vec<3>& x) { return Vec<3>(sample(u[0], g, x), sample(u[1], g, x), sample(u[2], g, x)); };
@@ -58,20 +58,22 @@ inline Wake measure(const dfsi::grid::VectorField<3>& u, const dfsi::grid::Grid<
   }
   const std::array<Vec<3>, 4> radial{Vec<3>(0, 1, 0), Vec<3>(0, -1, 0), Vec<3>(0, 0, 1), Vec<3>(0, 0, -1)};
   for (const Vec<3>& e : radial) {
-    // separation: the tangential velocity half a cell off the wall (the sign of the wall shear)
-    // changes sign
-    const double r = R + h / 2;
+    // separation: the wall shear changes sign. With u_t = τ δ + c δ² + O(δ³) off a no-slip wall,
+    // the tangential velocities at δ = h and 2h give 4 u_t(h) − u_t(2h) = 2 τ h + O(h³), the
+    // wall shear's sign. (u_t half a cell off the wall changes sign where the reversed layer is
+    // that thick, downstream of separation: 10–20° behind Johnson & Patel at D/Δx 8.)
     double angle = 180, last = 0;
     for (double theta = 90; theta <= 180; theta += 0.25) {
       const double t = theta * M_PI / 180;
-      const Vec<3> at = centre + r * (-std::cos(t) * Vec<3>::UnitX() + std::sin(t) * e);
+      const Vec<3> normal = -std::cos(t) * Vec<3>::UnitX() + std::sin(t) * e;
       const Vec<3> tangent = std::sin(t) * Vec<3>::UnitX() + std::cos(t) * e;  // towards the rear along the wall
-      const double ut = velocity(at).dot(tangent);
-      if (theta > 90 && ut < 0 && last >= 0) {
-        angle = theta - 0.25 * ut / (ut - last);
+      auto ut = [&](double delta) { return velocity(centre + (R + delta) * normal).dot(tangent); };
+      const double shear = 4 * ut(h) - ut(2 * h);
+      if (theta > 90 && shear < 0 && last >= 0) {
+        angle = theta - 0.25 * shear / (shear - last);
         break;
       }
-      last = ut;
+      last = shear;
     }
     w.separation_angle += angle / 4;
     // the vortex centre: the minimum of the Stokes stream function ψ = ∫ u_x r dr, zero on the

@@ -5,6 +5,8 @@
 
 #include "dfsi/diagnostics/forces.hpp"
 #include "dfsi/diagnostics/trajectory.hpp"
+#include "dfsi/grid/grid.hpp"
+#include "07-sphere/wake.hpp"
 
 using namespace dfsi;
 
@@ -41,4 +43,28 @@ TEST_CASE("Trajectories are written one row per particle and time", "[diagnostic
   CHECK(header == "t,id,x,y,z,vx,vy,vz,e1,e2,e3,eta,omega_body_x,omega_body_y,omega_body_z");
   CHECK(first.rfind("0,4,1,2,3,0,0,0,0,0,0,1,", 0) == 0);
   CHECK(second.rfind("0.5,4,", 0) == 0);
+}
+
+// A field along a sphere's wall, u_t = τ(θ) δ + c δ² at δ off the wall with τ = k (θ_s − θ):
+// the wall shear changes sign at θ_s = 120°. c > 0 (an adverse pressure gradient) keeps the
+// flow half a cell off the wall forward for longer: the sign of u_t there read 123.9°. The
+// wall-shear estimate reads 121.3°, the rest being the error of trilinear sampling.
+TEST_CASE("The sphere wake's separation angle is where the wall shear changes sign", "[diagnostics]") {
+  const int n = 48;
+  const grid::Grid<3> g({n, n, n}, Vec<3>(-1.5, -1.5, -1.5), Vec<3>(1.5, 1.5, 1.5));
+  const double R = 0.5, k = 1.0, c = 1.0, separation = 120 * M_PI / 180;
+  grid::VectorField<3> u{grid::Field<3>(g.box(), 1), grid::Field<3>(g.box(), 1), grid::Field<3>(g.box(), 1)};
+  for_each_cell(g.box(), [&](int i, int j, int l) {
+    const Vec<3> x = g.cell_centre(i, j, l);
+    const double r = x.norm(), rho = std::hypot(x[1], x[2]);
+    if (rho < 1e-12) return;
+    const double theta = std::acos(-x[0] / r), delta = r - R;
+    const Vec<3> e(0, x[1] / rho, x[2] / rho);
+    const Vec<3> tangent = std::sin(theta) * Vec<3>::UnitX() + std::cos(theta) * e;
+    const Vec<3> v = (k * (separation - theta) * delta + c * delta * delta) * tangent;
+    for (int d = 0; d < 3; ++d) u[std::size_t(d)](i, j, l) = v[d];
+  });
+  const auto w = sphere_wake::measure(u, g, Vec<3>::Zero());
+  CHECK(w.separation_angle == Approx(120).margin(1.5));
+  CHECK(w.length == 0);  // no reversed flow on the axis
 }
