@@ -2,13 +2,11 @@
 // 3.2.3.1): gravity is set so that the drag law (3-28) balances the net weight at U = 1,
 // Re = 30 (g = ¾ C_D(30) U² / ((ρs/ρf − 1) d), Froude number U²/(g d) = 5.63 as in the thesis),
 // so the terminal velocity should come out as 1. Writes the fall history as CSV.
-//   usage: settling_sphere [cells per diameter = 6] [2p|1p] [explicit|aitken] [width = 15] [height = 40] [end time = 40]
+//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh] [explicit|aitken] [width = 15] [height = 40] [end time = 40]
 #include <cstdlib>
 #include <string>
 
-#include "dfsi/dfsi.hpp"
-#include "dfsi/spm/one_projection.hpp"
-#include "dfsi/spm/two_projection.hpp"
+#include "interface_method.hpp"
 
 namespace {
 
@@ -24,9 +22,8 @@ struct Sample {
   double t, z, w;
 };
 
-template <class Form>
-std::vector<Sample> fall(int cells, coupling::Method method, double width, double height, double end_time,
-                         io::CsvWriter& csv) {
+std::vector<Sample> fall(int cells, examples::Interface interface, coupling::Method method, double width, double height,
+                         double end_time, io::CsvWriter& csv) {
   const double h = 1.0 / cells, gravity = 0.75 * drag_law(reynolds) / (density_ratio - 1);
   grid::Grid<3> g({int(width * cells), int(width * cells), int(height * cells)}, Vec<3>(0, 0, 0),
                   Vec<3>(width, width, height));
@@ -36,51 +33,53 @@ std::vector<Sample> fall(int cells, coupling::Method method, double width, doubl
   s.position = Vec<3>(width / 2, width / 2, height - 8);  // 8 diameters below the lid, as in the thesis
   std::vector<particles::Particle<3>> sphere;
   sphere.emplace_back(0, geometry::Sphere<3>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
-  spm::Parameters<3> parameters;
-  parameters.gravity = Vec<3>(0, 0, -gravity);
-  parameters.interface_thickness = Form::thickness_factor * spm::interface_thickness(h, reynolds, cfl);
-  Form coupling(g, parameters);
-  coupling::Options options;
-  options.method = method;
-  options.converge_fluid = false;
+  examples::InterfaceSettings<3> settings;
+  settings.reynolds = reynolds;
+  settings.cfl = cfl;
+  settings.spm.gravity = settings.sim.gravity = Vec<3>(0, 0, -gravity);
+  return examples::with_interface(interface, g, settings, [&](auto& coupling) {
+    coupling::Options options;
+    options.method = method;
+    options.converge_fluid = false;
 
-  std::vector<Sample> history{{0, s.position[2], 0}};
-  csv.row({0, s.position[2], 0});
-  Progress progress(end_time, 10.0);
-  long subiterations = 0;
-  while (flow.time() < end_time - 1e-12 && sphere[0].state().position[2] > 4) {  // stop 4 d above the floor
-    const double dt = cfl / std::max(1.0 / h, flow.speed_over_spacing());
-    subiterations += coupling.step(flow, sphere, dt, options);
-    const auto& st = sphere[0].state();
-    history.push_back({flow.time(), st.position[2], -st.velocity[2]});
-    csv.row({flow.time(), st.position[2], -st.velocity[2]});  // row by row: a run that dies keeps its history
-    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
-  }
-  fmt::print("{} steps, {:.1f} sub-iterations a step, {:.0f} s\n", flow.steps(), double(subiterations) / flow.steps(),
-             progress.elapsed());
-  return history;
+    std::vector<Sample> history{{0, s.position[2], 0}};
+    csv.row({0, s.position[2], 0});
+    Progress progress(end_time, 10.0);
+    long subiterations = 0;
+    while (flow.time() < end_time - 1e-12 && sphere[0].state().position[2] > 4) {  // stop 4 d above the floor
+      const double dt = cfl / std::max(1.0 / h, flow.speed_over_spacing());
+      subiterations += coupling.step(flow, sphere, dt, options);
+      const auto& st = sphere[0].state();
+      history.push_back({flow.time(), st.position[2], -st.velocity[2]});
+      csv.row({flow.time(), st.position[2], -st.velocity[2]});  // row by row: a run that dies keeps its history
+      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+    }
+    fmt::print("{} steps, {:.1f} sub-iterations a step, {:.0f} s\n", flow.steps(),
+               double(subiterations) / flow.steps(), progress.elapsed());
+    return history;
+  });
 }
 
 }  // namespace
 
 int main(int argc, char** argv) try {
   const int cells = argc > 1 ? std::atoi(argv[1]) : 6;
-  const bool one = argc > 2 && std::string(argv[2]) == "1p";
+  const auto interface = examples::parse_interface(argc > 2 ? argv[2] : "2p");
   const auto method = argc > 3 && std::string(argv[3]) == "aitken" ? coupling::Method::Aitken : coupling::Method::Explicit;
   const double width = argc > 4 ? std::atof(argv[4]) : 15, height = argc > 5 ? std::atof(argv[5]) : 40;
   const double end_time = argc > 6 ? std::atof(argv[6]) : 40;
   const auto out = io::results_dir() / "settling_sphere";
-  io::CsvWriter csv(out / fmt::format("settling_sphere_{}_{}.csv", cells, one ? "1p" : "2p"), {"t", "z", "fall_speed"});
-  const auto history = one ? fall<spm::OneProjection<3>>(cells, method, width, height, end_time, csv)
-                           : fall<spm::TwoProjection<3>>(cells, method, width, height, end_time, csv);
+  io::CsvWriter csv(out / fmt::format("settling_sphere_{}_{}.csv", cells, examples::name(interface)),
+                    {"t", "z", "fall_speed"});
+  const auto history = fall(cells, interface, method, width, height, end_time, csv);
   // terminal velocity: the speed at the end, with its change over the last 2 time units
   const Sample& last = history.back();
   std::size_t i = history.size() - 1;
   while (i > 0 && history[i].t > last.t - 2) --i;
   const double change = (last.w - history[i].w) / (last.t - history[i].t);
-  fmt::print("settling sphere, d/dx = {}, SPM {}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, still changing "
+  fmt::print("settling sphere, d/dx = {}, {}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, still changing "
              "by {:.2e} per unit time); CSV in {}\n",
-             cells, one ? "1P" : "2P", last.w, last.t, 100 * (last.w - 1), change, out.string());
+             cells, examples::label(interface), last.w, last.t, 100 * (last.w - 1), change, out.string());
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());
