@@ -2,7 +2,8 @@
 // 3.2.3.1): gravity is set so that the drag law (3-28) balances the net weight at U = 1,
 // Re = 30 (g = ¾ C_D(30) U² / ((ρs/ρf − 1) d), Froude number U²/(g d) = 5.63 as in the thesis),
 // so the terminal velocity should come out as 1. Writes the fall history as CSV.
-//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh] [explicit|aitken] [width = 15] [height = 40] [end time = 40]
+//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh] [explicit|aitken] [width = 15] [height = 40]
+//                          [end time = 40] [CFL = 0.2]
 #include <cstdlib>
 #include <string>
 
@@ -12,7 +13,7 @@ namespace {
 
 using namespace dfsi;
 
-constexpr double reynolds = 30, density_ratio = 10, cfl = 0.2;
+constexpr double reynolds = 30, density_ratio = 10;
 
 double drag_law(double re) {  // (3-28)
   return 24 / re * std::pow(1 + 0.27 * re, 0.43) + 0.47 * (1 - std::exp(-0.04 * std::pow(re, 0.38)));
@@ -23,7 +24,7 @@ struct Sample {
 };
 
 std::vector<Sample> fall(int cells, examples::Interface interface, coupling::Method method, double width, double height,
-                         double end_time, io::CsvWriter& csv) {
+                         double end_time, double cfl, io::CsvWriter& csv) {
   const double h = 1.0 / cells, gravity = 0.75 * drag_law(reynolds) / (density_ratio - 1);
   grid::Grid<3> g({int(width * cells), int(width * cells), int(height * cells)}, Vec<3>(0, 0, 0),
                   Vec<3>(width, width, height));
@@ -46,8 +47,9 @@ std::vector<Sample> fall(int cells, examples::Interface interface, coupling::Met
     csv.row({0, s.position[2], 0});
     Progress progress(end_time, 10.0);
     long subiterations = 0;
+    double dt = 0;
     while (flow.time() < end_time - 1e-12 && sphere[0].state().position[2] > 4) {  // stop 4 d above the floor
-      const double dt = cfl / std::max(1.0 / h, flow.speed_over_spacing());
+      dt = flow::held_step(dt, cfl / std::max(1.0 / h, flow.speed_over_spacing()));  // SIM's columns are per Δt
       subiterations += coupling.step(flow, sphere, dt, options);
       const auto& st = sphere[0].state();
       history.push_back({flow.time(), st.position[2], -st.velocity[2]});
@@ -67,19 +69,21 @@ int main(int argc, char** argv) try {
   const auto interface = examples::parse_interface(argc > 2 ? argv[2] : "2p");
   const auto method = argc > 3 && std::string(argv[3]) == "aitken" ? coupling::Method::Aitken : coupling::Method::Explicit;
   const double width = argc > 4 ? std::atof(argv[4]) : 15, height = argc > 5 ? std::atof(argv[5]) : 40;
-  const double end_time = argc > 6 ? std::atof(argv[6]) : 40;
+  const double end_time = argc > 6 ? std::atof(argv[6]) : 40, cfl = argc > 7 ? std::atof(argv[7]) : 0.2;
+  if (!(cfl > 0 && cfl <= 1)) fail("settling_sphere: the CFL number is in (0, 1], not {}", cfl);
   const auto out = io::results_dir() / "settling_sphere";
-  io::CsvWriter csv(out / fmt::format("settling_sphere_{}_{}.csv", cells, examples::name(interface)),
+  const std::string tag = cfl == 0.2 ? "" : fmt::format("_cfl{:g}", cfl);
+  io::CsvWriter csv(out / fmt::format("settling_sphere_{}_{}{}.csv", cells, examples::name(interface), tag),
                     {"t", "z", "fall_speed"});
-  const auto history = fall(cells, interface, method, width, height, end_time, csv);
+  const auto history = fall(cells, interface, method, width, height, end_time, cfl, csv);
   // terminal velocity: the speed at the end, with its change over the last 2 time units
   const Sample& last = history.back();
   std::size_t i = history.size() - 1;
   while (i > 0 && history[i].t > last.t - 2) --i;
   const double change = (last.w - history[i].w) / (last.t - history[i].t);
-  fmt::print("settling sphere, d/dx = {}, {}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, still changing "
+  fmt::print("settling sphere, d/dx = {}, {}, CFL {:g}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, still changing "
              "by {:.2e} per unit time); CSV in {}\n",
-             cells, examples::label(interface), last.w, last.t, 100 * (last.w - 1), change, out.string());
+             cells, examples::label(interface), cfl, last.w, last.t, 100 * (last.w - 1), change, out.string());
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());

@@ -20,6 +20,7 @@
 
 #include "dfsi/coupling/relaxation.hpp"
 #include "dfsi/flow/fractional_step.hpp"
+#include "dfsi/flow/step_size.hpp"
 #include "dfsi/linalg/fft.hpp"
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/spm/one_projection.hpp"
@@ -98,18 +99,20 @@ class Solver {
   // One time step of flow and particles under the bundle's coupling; returns the sub-iterations.
   int step(double dt) {
     const int k = interface_.step(flow_, particles_, dt, options_);
+    last_step_ = dt;
     if (!std::isfinite(flow_.speed_over_spacing()))
       fail("solver: the flow became NaN at step {} (t = {:.6g})", flow_.steps(), flow_.time());
     subiterations_ += k;
     return k;
   }
   // Δt for a CFL number from the fastest of the fluid and the particles, and at least the
-  // speed `scale` (which bounds Δt when everything starts at rest).
+  // speed `scale` (which bounds Δt when everything starts at rest); the last step while it
+  // stays within [0.7, 1] × that (flow/step_size.hpp).
   double time_step(double cfl, double scale = 1) const {
     const double h = flow_.grid().min_spacing();
     double speed = std::max(flow_.speed_over_spacing() * h, scale);
     for (const Particle& p : particles_) speed = std::max(speed, double(p.state().velocity.norm()));
-    return cfl * h / speed;
+    return flow::held_step(last_step_, cfl * h / speed);
   }
 
   double time() const { return flow_.time(); }
@@ -127,6 +130,7 @@ class Solver {
   std::vector<Particle> particles_;
   coupling::Options options_;
   long subiterations_ = 0;
+  double last_step_ = 0;
 };
 
 }  // namespace dfsi

@@ -9,6 +9,7 @@
 #include "dfsi/core/error.hpp"
 #include "dfsi/core/box.hpp"
 #include "dfsi/core/progress.hpp"
+#include "dfsi/flow/step_size.hpp"
 
 namespace dfsi::flow {
 
@@ -69,12 +70,7 @@ RunSummary run(Solver& solver, const RunOptions& o,
            "diverging; reduce the time step or the CFL target; the last good output is kept",
            cfl, o.cfl_limit, solver.steps(), solver.time());
     summary.max_cfl = std::max(summary.max_cfl, cfl);
-    if (!o.fixed_dt && s > 0) {
-      // Keep dt while the CFL stays in [0.7, 1] × target, so factored operators are reused.
-      const double cfl_now = s * dt;
-      if (cfl_now > o.cfl || cfl_now < 0.7 * o.cfl)
-        dt = std::min({o.cfl / s, o.max_step_growth * dt, o.dt_max});
-    }
+    if (!o.fixed_dt && s > 0) dt = std::min(held_step(dt, o.cfl / s, o.max_step_growth), o.dt_max);
     if (output && o.output_interval > 0 && solver.time() >= next_output - eps) {
       output(solver, summary.outputs++);
       next_output += o.output_interval;

@@ -60,3 +60,30 @@ TEST_CASE("Solver: particles are added and removed while it runs", "[solver]") {
   CHECK(solver.particles()[0].state().position[1] < before);
   CHECK(solver.mean_subiterations() >= 2);
 }
+
+TEST_CASE("The time step is held while its CFL stays within [0.7, 1] of the target", "[solver]") {
+  CHECK(flow::held_step(0, 0.1) == 0.1);          // the first step: the target's
+  CHECK(flow::held_step(0.08, 0.1) == 0.08);      // CFL 0.8 × target: kept
+  CHECK(flow::held_step(0.06, 0.1) == 0.1);       // 0.6 × target: too timid, the target's
+  CHECK(flow::held_step(0.12, 0.1) == Approx(0.09));  // above the target: cut below it
+  CHECK(flow::held_step(0.06, 0.1, 1.2) == Approx(0.072));  // growth bounded
+  // A flow speeding up by 2% a step: the step changes every sixth step or so, not every step,
+  // and its CFL never passes the target.
+  double dt = 0, speed = 1;
+  int changes = 0;
+  for (int n = 0; n < 30; ++n, speed *= 1.02) {
+    const double next = flow::held_step(dt, 0.5 / speed);
+    CHECK(next * speed <= 0.5 * (1 + 1e-12));
+    changes += n > 0 && next != dt;
+    dt = next;
+  }
+  CHECK(changes == 5);
+  // The solver holds the step it was last given while that stays in the band.
+  auto solver = box<TwoProjectionQuasiNewton>();
+  solver.add(disk(7, 0.5, 1.5));
+  const double target = solver.time_step(0.5);
+  solver.step(0.8 * target);
+  CHECK(solver.time_step(0.5) == 0.8 * target);
+  solver.step(0.5 * target);
+  CHECK(solver.time_step(0.5) == Approx(target).epsilon(0.05));  // too timid: back to the target
+}

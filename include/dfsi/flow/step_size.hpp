@@ -1,0 +1,23 @@
+#pragma once
+// The time step for a CFL target, changed only when it must: the previous step is kept while the
+// CFL it gives stays within [0.7, 1] × the target, so that what was factored for one step size is
+// reused — the momentum operator's solver, and SIM's capacitance columns, which belong to one Δt
+// (a settling sphere whose step followed the flow's speed each step rebuilt them each step and
+// spent its time in BiCGSTAB instead). A step that must shrink goes to 0.9 of the target's, so
+// that a flow that speeds up keeps the new step until it is 11% faster.
+#include <algorithm>
+#include <limits>
+
+namespace dfsi::flow {
+
+// previous: the last step (≤ 0: none yet); target: the step at the target CFL now; a new step
+// grows at most by max_growth over the previous one (the variable-step BDF2 ratio).
+inline double held_step(double previous, double target,
+                        double max_growth = std::numeric_limits<double>::infinity()) {
+  if (!(previous > 0)) return target;
+  if (previous > target) return 0.9 * target;
+  if (previous >= 0.7 * target) return previous;
+  return std::min(target, max_growth * previous);
+}
+
+}  // namespace dfsi::flow
