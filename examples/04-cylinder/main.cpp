@@ -6,9 +6,11 @@
 //                   the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard
 //                   (1995), C_D history (with SIM's pressure and friction parts) as CSV
 //          cylinder moving-frame [cells per diameter = 16] [cells crossed a step = 0.25] [2p|1p|sim|sim-fresh]
-//                   [SIM's pressure ghost = wall-momentum]: the Galilean check of moving_frame.hpp
-//          cylinder moving-frame sweep: D/dx 16, 32 × 0.1, 0.25, 0.5 cells a step × SIM with the
-//                   wall-momentum and the extrapolated pressure ghost, fresh-only SIM and SPM, as CSV
+//                   [SIM's pressure ghost = wall-momentum] [SIM's hybrid C_H = 0.25; 0 the thesis's, inf]:
+//                   the Galilean check of moving_frame.hpp
+//          cylinder moving-frame sweep: D/dx 16, 32 × 0.05, 0.1, 0.25, 0.5 cells a step × SIM with the
+//                   wall-momentum ghost and the hybrid blends C_H = 0.25, 0, inf, with the
+//                   extrapolated ghost, fresh-only SIM and SPM, as CSV
 #include <cstdlib>
 #include <string>
 
@@ -81,34 +83,48 @@ int impulsive(int argc, char** argv) {
 }
 
 void print(const moving_frame::Case& c, const moving_frame::Result& r) {
-  fmt::print("moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
-             "largest {:.4f}; {:.0f} s\n",
-             c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::name(c.method), examples::is_sim(c.method) ? ", " : "",
-             examples::is_sim(c.method) ? sim::name(c.pressure_ghost) : "", r.mean_difference, r.spurious_rms, r.largest_difference,
-             r.wall_seconds);
+  const std::string variant = c.method == examples::Interface::Sim
+                                  ? fmt::format(", {}, hybrid C_H {:g}", sim::name(c.pressure_ghost), c.hybrid_cells_a_step)
+                                  : c.method == examples::Interface::SimFreshOnly ? fmt::format(", {}", sim::name(c.pressure_ghost)) : "";
+  fmt::print("moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
+             "largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
+             c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::name(c.method), variant, r.mean_difference,
+             r.spurious_rms, r.largest_difference, r.fixed.empty() ? NAN : r.fixed.back(), r.wall_seconds);
 }
 
 int moving(int argc, char** argv) {
   moving_frame::Case c;
   if (argc > 2 && std::string(argv[2]) == "sweep") {
-    io::CsvWriter csv(io::results_dir() / "moving_frame.csv", {"cells_per_diameter", "cells_per_step", "method", "pressure_ghost",
-                                                               "mean_difference", "spurious_rms", "largest_difference", "wall_seconds"});
+    io::CsvWriter csv(io::results_dir() / "moving_frame.csv",
+                      {"cells_per_diameter", "cells_per_step", "method", "pressure_ghost", "hybrid_cells_a_step", "mean_difference",
+                       "spurious_rms", "largest_difference", "fixed_cd_end", "wall_seconds"});
     using examples::Interface;
-    const std::vector<std::pair<Interface, sim::PressureGhost>> variants{
-        {Interface::Sim, sim::PressureGhost::WallMomentum}, {Interface::Sim, sim::PressureGhost::Extrapolated},
-        {Interface::SimFreshOnly, sim::PressureGhost::WallMomentum},
-        {Interface::Spm2P, sim::PressureGhost::WallMomentum}, {Interface::Spm1P, sim::PressureGhost::WallMomentum}};
+    using Ghost = sim::PressureGhost;
+    const double thesis = 0, spatial = INFINITY, bounded = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;
+    struct Variant {
+      Interface method;
+      Ghost ghost;
+      double hybrid_cells_a_step;
+    };
+    const std::vector<Variant> variants{{Interface::Sim, Ghost::WallMomentum, bounded},
+                                        {Interface::Sim, Ghost::WallMomentum, thesis},
+                                        {Interface::Sim, Ghost::WallMomentum, spatial},
+                                        {Interface::Sim, Ghost::Extrapolated, bounded},
+                                        {Interface::SimFreshOnly, Ghost::WallMomentum, bounded},
+                                        {Interface::Spm2P, Ghost::WallMomentum, bounded},
+                                        {Interface::Spm1P, Ghost::WallMomentum, bounded}};
     for (int cells : {16, 32})
-      for (double per_step : {0.1, 0.25, 0.5})  // at 0.75 the fixed run's convection blows up too
-        for (const auto& [method, ghost] : variants) {
+      for (double per_step : {0.05, 0.1, 0.25, 0.5})  // at 0.75 the fixed run's convection blows up too
+        for (const Variant& v : variants) {
           c.cells_per_diameter = cells;
           c.cells_per_step = per_step;
-          c.method = method;
-          c.pressure_ghost = ghost;
+          c.method = v.method;
+          c.pressure_ghost = v.ghost;
+          c.hybrid_cells_a_step = v.hybrid_cells_a_step;
           const auto r = moving_frame::run(c);
           print(c, r);
-          csv.row({double(cells), per_step, double(int(method)), double(int(ghost)), r.mean_difference, r.spurious_rms,
-                   r.largest_difference, r.wall_seconds});
+          csv.row({double(cells), per_step, double(int(v.method)), double(int(v.ghost)), v.hybrid_cells_a_step, r.mean_difference,
+                   r.spurious_rms, r.largest_difference, r.fixed.empty() ? NAN : r.fixed.back(), r.wall_seconds});
         }
     fmt::print("CSV in {} (method: 0 2P, 1 1P, 2 SIM, 3 SIM fresh only; pressure ghost: 1 extrapolated, 3 wall momentum)\n",
                csv.path().string());
@@ -118,6 +134,7 @@ int moving(int argc, char** argv) {
   if (argc > 3) c.cells_per_step = std::atof(argv[3]);
   if (argc > 4) c.method = examples::parse_interface(argv[4]);
   if (argc > 5) c.pressure_ghost = sim::parse_pressure_ghost(argv[5]);
+  if (argc > 6) c.hybrid_cells_a_step = std::atof(argv[6]);
   print(c, moving_frame::run(c));
   return 0;
 }

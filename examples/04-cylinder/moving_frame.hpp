@@ -20,6 +20,7 @@ struct Case {
   double end_time = 2;  // in D / V
   examples::Interface method = examples::Interface::Sim;
   sim::PressureGhost pressure_ghost = sim::PressureGhost::WallMomentum;
+  double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // 0: the thesis's blend
 };
 
 struct Result {
@@ -56,6 +57,7 @@ inline std::vector<double> drag_history(const Case& c, bool moving, double& seco
   settings.reynolds = c.reynolds;
   settings.cfl = c.cells_per_step;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
+  settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
     const double dt = c.cells_per_step * h / V;
     const long steps = long(c.end_time / dt + 0.5);

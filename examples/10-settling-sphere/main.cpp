@@ -72,7 +72,8 @@ int main(int argc, char** argv) try {
   const double end_time = argc > 6 ? std::atof(argv[6]) : 40, cfl = argc > 7 ? std::atof(argv[7]) : 0.2;
   if (!(cfl > 0 && cfl <= 1)) fail("settling_sphere: the CFL number is in (0, 1], not {}", cfl);
   const auto out = io::results_dir() / "settling_sphere";
-  const std::string tag = cfl == 0.2 ? "" : fmt::format("_cfl{:g}", cfl);
+  const std::string tag = std::string(method == coupling::Method::Aitken ? "_aitken" : "") +
+                          (cfl == 0.2 ? "" : fmt::format("_cfl{:g}", cfl));
   io::CsvWriter csv(out / fmt::format("settling_sphere_{}_{}{}.csv", cells, examples::name(interface), tag),
                     {"t", "z", "fall_speed"});
   const auto history = fall(cells, interface, method, width, height, end_time, cfl, csv);
@@ -81,9 +82,9 @@ int main(int argc, char** argv) try {
   std::size_t i = history.size() - 1;
   while (i > 0 && history[i].t > last.t - 2) --i;
   const double change = (last.w - history[i].w) / (last.t - history[i].t);
-  fmt::print("settling sphere, d/dx = {}, {}, CFL {:g}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, still changing "
+  fmt::print("settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, still changing "
              "by {:.2e} per unit time); CSV in {}\n",
-             cells, examples::label(interface), cfl, last.w, last.t, 100 * (last.w - 1), change, out.string());
+             cells, examples::label(interface), method == coupling::Method::Aitken ? "Aitken" : "explicit", cfl, last.w, last.t, 100 * (last.w - 1), change, out.string());
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());

@@ -100,8 +100,45 @@ TEST_CASE("SIM moving body: the Galilean check, and what keeps it stable", "[val
              wall_momentum.mean_difference, wall_momentum.spurious_rms, extrapolated.ran() ? "runs" : "blows up",
              hybridised.spurious_rms, fresh_only.spurious_rms);
   REQUIRE(wall_momentum.ran());
-  CHECK(std::abs(wall_momentum.mean_difference) < 0.1);  // measured −0.011 (C_D about 1.5)
-  CHECK(wall_momentum.spurious_rms < 0.35);              // measured 0.209
+  CHECK(std::abs(wall_momentum.mean_difference) < 0.1);  // measured −0.039 (C_D about 1.5)
+  CHECK(wall_momentum.spurious_rms < 0.35);              // measured 0.210
   CHECK_FALSE(extrapolated.ran());
   CHECK(fresh_only.spurious_rms > 3 * hybridised.spurious_rms);
+}
+
+// A fixed body's drag must not depend on the step. With the thesis's hybrid blend it does: each
+// step relaxes the hybrid band a fraction α_H towards its extrapolation, so a smaller step
+// extrapolates it more (GhostFluid::Options::hybrid_cells_a_step, 0 for the thesis's blend).
+TEST_CASE("SIM hybrid nodes: a fixed cylinder's drag does not depend on the step", "[validation][sim]") {
+  moving_frame::Case c;
+  c.cells_per_diameter = 8;
+  auto final_cd = [&](double cells_per_step, double hybrid_cells_a_step) {
+    c.cells_per_step = cells_per_step;
+    c.hybrid_cells_a_step = hybrid_cells_a_step;
+    double seconds = 0;
+    return moving_frame::drag_history(c, false, seconds).back();
+  };
+  const double bounded_large = final_cd(0.1, 0.25);
+  const double bounded_small = final_cd(0.025, 0.25);
+  const double per_step_large = final_cd(0.1, 0);
+  const double per_step_small = final_cd(0.025, 0);
+  fmt::print("fixed cylinder, Re 100, D/dx 8, C_D at t = 2 for 0.1 and 0.025 cells a step: the library's blend {:.4f}, {:.4f}; "
+             "the thesis's {:.4f}, {:.4f}\n",
+             bounded_large, bounded_small, per_step_large, per_step_small);
+  CHECK(std::abs(bounded_small / bounded_large - 1) < 0.02);    // measured 1.404, 1.401 (spatial alone)
+  CHECK(std::abs(per_step_small / per_step_large - 1) > 0.15);  // measured 1.571, 2.039
+}
+
+// ... nor a moving one's: at D/Δx 16 the moving cylinder's mean drag stays with the fixed one's
+// at a twentieth of a cell a step, where the thesis's blend drifts above it.
+TEST_CASE("SIM hybrid nodes: a moving cylinder's mean drag does not drift as the step shrinks", "[validation][sim]") {
+  moving_frame::Case c;
+  c.cells_per_step = 0.05;
+  const auto bounded = moving_frame::run(c);
+  c.hybrid_cells_a_step = 0;
+  const auto thesis = moving_frame::run(c);
+  fmt::print("moving frame D/dx 16, 0.05 cells a step: mean difference {:+.4f} (the thesis's blend {:+.4f})\n",
+             bounded.mean_difference, thesis.mean_difference);
+  CHECK(std::abs(bounded.mean_difference) < 0.05);  // measured +0.014 (C_D about 1.46)
+  CHECK(thesis.mean_difference > 0.1);              // measured +0.130
 }

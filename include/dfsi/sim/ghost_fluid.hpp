@@ -4,10 +4,10 @@
 // a least-squares extrapolation from the fluid nodes around its closest interface point, for
 // the velocity (Dirichlet: the body's velocity there) and for the pressure (Neumann, (3-11)). In the
 // momentum and pressure-increment solves the row of such a node is
-//   (1 − α_H) · (the grid's row) + α_H · D (u − Σ w_j u_j − w_b g)            (3-26)
-// with D the grid row's diagonal, so ghost and fresh nodes (α_H = 1) carry the extrapolation
-// alone and hybrid nodes blend the two. Solid nodes keep the grid's rows (no fluid row reaches
-// them; identity rows there doubled the solver's iterations), and after each projection they
+//   (1 − α_H) · (the grid's row) + α_H · S (u − Σ w_j u_j − w_b g)            (3-26)
+// with S a diagonal scale (Options::hybrid_cells_a_step), so ghost and fresh nodes (α_H = 1) carry the
+// extrapolation alone and hybrid nodes blend the two. Solid nodes keep the grid's rows (no fluid
+// row reaches them; identity rows there doubled the solver's iterations), and after each projection they
 // are given the body's rigid velocity: left to itself, the field inside a moving body, driven
 // by the ghost values and its own convection, grew without bound (measured: the settling disk
 // at d/Δx = 16, |u| 7e18 inside after 54 steps, which then swamped the solver's tolerance). A
@@ -76,6 +76,21 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   struct Options {
     bool hybridised = true;              // false: fresh nodes alone get the ghost treatment
+    // The strength S of a hybrid row's blend (3-26),
+    //   (1 − α_H) (grid row) + α_H S (u − Σ w_j u_j − w_b g).
+    // The thesis and Luo et al. take S = D, the grid row's whole diagonal, so that each step moves
+    // the node's value a fraction α_H of the way to its extrapolation. D holds the time
+    // derivative's a = 3/(2Δt), so that is a relaxation whose rate grows as 1/Δt: as the step
+    // shrinks the hybrid band becomes extrapolated and the answer moves with the step (measured
+    // in the Galilean check's box, examples/04-cylinder/moving_frame.hpp, at D/Δx 8, Re 100: the
+    // fixed cylinder's C_D at t = 2 is 1.571 at 0.1 cells a step and 2.039 at 0.025; the settling
+    // sphere, examples/10-settling-sphere, falls at 1.226, 1.001, 0.825 at CFL 0.2, 0.1, 0.05).
+    // Here S = the spatial operator's diagonal + min(a, r), with r = 3/(2Δt_H) the a of the step
+    // Δt_H = C_H Δx / V in which the body (fastest wall speed V) crosses C_H cells: the thesis's
+    // blend where the step is longer, a blend of fixed strength where it is shorter, so that the
+    // answer converges as Δt → 0. This is C_H: 0 is the thesis's blend, infinity the spatial
+    // diagonal alone (also a fixed body's, whatever C_H > 0).
+    Real hybrid_cells_a_step = Real(0.25);
     PressureGhost pressure_ghost = PressureGhost::ByMotion;
     ExtrapolationOptions extrapolation;  // basis degree and cloud radius
     Real tolerance = Real(1e-8);         // of the BiCGSTAB solves, relative to the right-hand side
@@ -152,7 +167,18 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     const Real h = grid_.min_spacing();
     const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;  // the rows' clouds and the loads' band
     moving_ = false;
-    for (const Particle& p : bodies) moving_ = moving_ || p.motion() != particles::Motion::Fixed;
+    crossing_rate_.clear();
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const Particle& p = bodies[b];
+      moving_ = moving_ || p.motion() != particles::Motion::Fixed;
+      // held with the placement: the rows, and the kept solvers built for them, must not change
+      // between sub-iterations
+      const auto& s = placement_[b];
+      const Real wall_speed = s.velocity.norm() + s.angular_velocity.norm() * p.world_half_extent().norm();
+      const Real C = options_.hybrid_cells_a_step;
+      crossing_rate_.push_back(C == 0 ? std::numeric_limits<Real>::infinity()
+                                      : p.motion() == particles::Motion::Fixed ? Real(0) : Real(1.5) * wall_speed / (C * h));
+    }
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const Particle& p = bodies[b];
       const auto& s = placement_[b];
@@ -448,6 +474,22 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     return boundary + weighted(cloud_.data() + r.begin, w.data() + r.begin, r.end - r.begin, f);
   }
 
+  // The weight α_H S of a row's extrapolation (Options::hybrid_cells_a_step). Ghost and fresh
+  // rows (α_H = 1) are the extrapolation alone, scaled by the grid row's diagonal D like the rows
+  // around them.
+  struct RowScale {
+    Real diagonal = 0, spatial = 0;
+    const std::vector<Real>* crossing_rate = nullptr;  // r per body
+    RowScale(const linalg::GridOperator<dim, Real>& op, const std::vector<Real>& rates) : crossing_rate(&rates) {
+      for (int d = 0; d < dim; ++d) spatial += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
+      diagonal = op.diagonal + spatial;
+    }
+    Real extrapolation(const Row& r) const {
+      if (r.alpha == 1) return diagonal;
+      return r.alpha * (spatial + std::min(diagonal - spatial, (*crossing_rate)[std::size_t(r.body)]));
+    }
+  };
+
   // The grid's operator with the replaced rows, by BiCGSTAB preconditioned with its solver.
   //
   // A singular operator (every face Neumann or periodic: the pressure increment in a closed box
@@ -463,9 +505,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   template <class Boundary>
   int solve(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x, const Precondition& precondition,
             Boundary&& boundary_term, const std::vector<Real>& w, const char* what) {
-    Real D = op.diagonal;
-    for (int d = 0; d < dim; ++d) D += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
-    for (const Row& r : rows_) rhs[r.index] = (1 - r.alpha) * rhs[r.index] + r.alpha * D * boundary_term(r);
+    const RowScale scale(op, crossing_rate_);
+    const Real D = scale.diagonal;
+    for (const Row& r : rows_) rhs[r.index] = (1 - r.alpha) * rhs[r.index] + scale.extrapolation(r) * boundary_term(r);
     const std::ptrdiff_t n = op.size();
     std::ptrdiff_t pinned = -1;
     if (op.singular()) {  // a fluid node next to a body: pinned in a far corner, fresh-only rows do not converge
@@ -479,7 +521,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       for (const Row& r : rows_) {
         Real extrapolation = in[r.index];
         for (std::size_t q = r.begin; q < r.end; ++q) extrapolation -= w[q] * in[cloud_[q]];
-        out[r.index] = (1 - r.alpha) * out[r.index] + r.alpha * D * extrapolation;
+        out[r.index] = (1 - r.alpha) * out[r.index] + scale.extrapolation(r) * extrapolation;
       }
     };
     auto apply = [&](const Real* in, Real* out) {
@@ -503,7 +545,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       return b_p - work_[std::size_t(pinned)];
     };
     Direct* entry = nullptr;
-    linalg::Capacitance<Real>* direct = capacitance(op, w, D, pinned, invertible, entry);
+    linalg::Capacitance<Real>* direct = capacitance(op, w, scale, pinned, invertible, entry);
     auto solve_system = [&](const Real* b, Real* solution) {
       if (!direct) {
         const int iterations = krylov_.solve(n, apply, invertible, b, solution, options_.tolerance, options_.max_iterations);
@@ -549,9 +591,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   // cheaper of the two: the first-order step of a body iterates, and its second-order operator
   // is factored after a few steps. Once a moving body's columns are kept, each step builds
   // (only the rows new to it cost a solve). The rows' differences from the grid's rows are
-  // v_jᵀ x = α (D (x_r − Σ w x_cloud) − (A x)_r), and the pinned row's D x_p − (A x)_p.
+  // v_jᵀ x = α S (x_r − Σ w x_cloud) − α (A x)_r, and the pinned row's D x_p − (A x)_p.
   template <class SolveB>
-  linalg::Capacitance<Real>* capacitance(const linalg::GridOperator<dim, Real>& op, const std::vector<Real>& w, Real D,
+  linalg::Capacitance<Real>* capacitance(const linalg::GridOperator<dim, Real>& op, const std::vector<Real>& w, const RowScale& scale,
                                          std::ptrdiff_t pinned, SolveB&& solve_b, Direct*& entry) {
     if (rows_.size() > options_.direct_max_rows) return nullptr;
     Direct*& d = entry;
@@ -573,10 +615,12 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     linalg::SparseRows<Real>& v = differences_;
     replaced.clear();
     v.clear();
+    const Real D = scale.diagonal;
     for (const Row& r : rows_) {
       replaced.push_back(r.index);
-      v.add(r.index, r.alpha * D);
-      for (std::size_t q = r.begin; q < r.end; ++q) v.add(cloud_[q], -r.alpha * D * w[q]);
+      const Real e = scale.extrapolation(r);
+      v.add(r.index, e);
+      for (std::size_t q = r.begin; q < r.end; ++q) v.add(cloud_[q], -e * w[q]);
       linalg::for_each_row_entry(op, stencil, r.index, [&](std::ptrdiff_t c, Real a) { v.add(c, -r.alpha * a); });
       v.end_row();
     }
@@ -614,6 +658,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   std::vector<Box<dim>> boxes_;
   std::vector<rigid::State<dim, Real>> placement_;
   std::vector<Row> rows_;
+  std::vector<Real> crossing_rate_;  // r of Options::hybrid_cells_a_step per body, at the placement
   struct Solid {
     std::array<int, 3> cell;
     int body;
