@@ -88,8 +88,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     // Here S = the spatial operator's diagonal + min(a, r), with r = 3/(2Δt_H) the a of the step
     // Δt_H = C_H Δx / V in which the body (fastest wall speed V) crosses C_H cells: the thesis's
     // blend where the step is longer, a blend of fixed strength where it is shorter, so that the
-    // answer converges as Δt → 0. This is C_H: 0 is the thesis's blend, infinity the spatial
-    // diagonal alone (also a fixed body's, whatever C_H > 0).
+    // answer converges as Δt → 0, at first order (the settling sphere: 1.2578, 1.1606, 1.1194 at
+    // CFL 0.2, 0.1, 0.05). This is C_H: 0 is the thesis's blend, infinity the spatial diagonal
+    // alone (also a fixed body's, whatever C_H > 0). ¼ is where the thesis's blend had its
+    // smallest spurious force in that check (D/Δx 16: RMS 0.083, against 0.12–0.21 at 0.05, 0.1
+    // and 0.5 cells a step).
     Real hybrid_cells_a_step = Real(0.25);
     PressureGhost pressure_ghost = PressureGhost::ByMotion;
     ExtrapolationOptions extrapolation;  // basis degree and cloud radius
@@ -132,6 +135,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   GhostFluid(const grid::Grid<dim, Real>& g, const Options& options = {})
       : grid_(g), options_(options), least_squares_(options.extrapolation, g.min_spacing()) {
+    if (!(options.hybrid_cells_a_step >= 0))
+      fail("sim: the hybrid blend's cells a step C_H is 0 (the thesis's blend), positive or infinite, not {}",
+           options.hybrid_cells_a_step);
     const std::ptrdiff_t n = g.box().count();
     level_.assign(std::size_t(n), far());
     previous_.assign(std::size_t(n), far());

@@ -315,7 +315,7 @@ TEST_CASE("SIM: a body moving with a uniform stream feels no force and leaves th
   CHECK(worst_force < 1e-6);
 }
 
-TEST_CASE("SIM stops with a clear error for touching or overlapping bodies", "[sim]") {
+TEST_CASE("SIM stops with a clear error for touching or overlapping bodies, and for a bad blend", "[sim]") {
   grid::Grid<2> g({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2));
   sim::GhostFluid<2> sharp(g);
   auto pair = [](double gap) {
@@ -330,6 +330,9 @@ TEST_CASE("SIM stops with a clear error for touching or overlapping bodies", "[s
   CHECK_NOTHROW(sharp.update(pair(0.3)));  // almost five cells of fluid between them
   CHECK_THROWS_WITH(sharp.update(pair(0.0)), Catch::Contains("touching") && Catch::Contains("use SPM"));
   CHECK_THROWS_WITH(sharp.update(pair(-0.2)), Catch::Contains("overlapping"));
+  sim::GhostFluid<2>::Options bad;
+  bad.hybrid_cells_a_step = -1;
+  CHECK_THROWS_WITH(sim::GhostFluid<2>(g, bad), Catch::Contains("cells a step"));
 }
 
 // The replaced rows are solved by the capacitance matrix instead of BiCGSTAB: the same solution,
