@@ -480,9 +480,12 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     return boundary + weighted(cloud_.data() + r.begin, w.data() + r.begin, r.end - r.begin, f);
   }
 
-  // The weight α_H S of a row's extrapolation (Options::hybrid_cells_a_step). Ghost and fresh
-  // rows (α_H = 1) are the extrapolation alone, scaled by the grid row's diagonal D like the rows
-  // around them.
+  // A replaced row's weights: c (1 − α_H) on the grid's row and c α_H S on the extrapolation
+  // (Options::hybrid_cells_a_step). Ghost and fresh rows (α_H = 1) are the extrapolation alone
+  // with S the grid row's diagonal D. The factor c = D / ((1 − α_H) D + α_H S), which leaves
+  // the solution alone, gives every row the grid's diagonal, so that the grid's solver stays a
+  // good preconditioner where the bounded S is far below D (measured: the heavy disk of
+  // examples/09 at d/Δx 16 took 85.7 s without it and 24.0 s with it, the same answer).
   struct RowScale {
     Real diagonal = 0, spatial = 0;
     const std::vector<Real>* crossing_rate = nullptr;  // r per body
@@ -490,10 +493,13 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       for (int d = 0; d < dim; ++d) spatial += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
       diagonal = op.diagonal + spatial;
     }
-    Real extrapolation(const Row& r) const {
+    Real strength(const Row& r) const {  // S
       if (r.alpha == 1) return diagonal;
-      return r.alpha * (spatial + std::min(diagonal - spatial, (*crossing_rate)[std::size_t(r.body)]));
+      return spatial + std::min(diagonal - spatial, (*crossing_rate)[std::size_t(r.body)]);
     }
+    Real normalisation(const Row& r) const { return diagonal / ((1 - r.alpha) * diagonal + r.alpha * strength(r)); }
+    Real grid(const Row& r) const { return normalisation(r) * (1 - r.alpha); }
+    Real extrapolation(const Row& r) const { return normalisation(r) * r.alpha * strength(r); }
   };
 
   // The grid's operator with the replaced rows, by BiCGSTAB preconditioned with its solver.
@@ -513,7 +519,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
             Boundary&& boundary_term, const std::vector<Real>& w, const char* what) {
     const RowScale scale(op, crossing_rate_);
     const Real D = scale.diagonal;
-    for (const Row& r : rows_) rhs[r.index] = (1 - r.alpha) * rhs[r.index] + scale.extrapolation(r) * boundary_term(r);
+    for (const Row& r : rows_) rhs[r.index] = scale.grid(r) * rhs[r.index] + scale.extrapolation(r) * boundary_term(r);
     const std::ptrdiff_t n = op.size();
     std::ptrdiff_t pinned = -1;
     if (op.singular()) {  // a fluid node next to a body: pinned in a far corner, fresh-only rows do not converge
@@ -527,7 +533,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       for (const Row& r : rows_) {
         Real extrapolation = in[r.index];
         for (std::size_t q = r.begin; q < r.end; ++q) extrapolation -= w[q] * in[cloud_[q]];
-        out[r.index] = (1 - r.alpha) * out[r.index] + scale.extrapolation(r) * extrapolation;
+        out[r.index] = scale.grid(r) * out[r.index] + scale.extrapolation(r) * extrapolation;
       }
     };
     auto apply = [&](const Real* in, Real* out) {
@@ -597,7 +603,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   // cheaper of the two: the first-order step of a body iterates, and its second-order operator
   // is factored after a few steps. Once a moving body's columns are kept, each step builds
   // (only the rows new to it cost a solve). The rows' differences from the grid's rows are
-  // v_jᵀ x = α S (x_r − Σ w x_cloud) − α (A x)_r, and the pinned row's D x_p − (A x)_p.
+  // v_jᵀ x = c α S (x_r − Σ w x_cloud) + (c (1 − α) − 1) (A x)_r (RowScale), and the pinned row's
+  // D x_p − (A x)_p.
   template <class SolveB>
   linalg::Capacitance<Real>* capacitance(const linalg::GridOperator<dim, Real>& op, const std::vector<Real>& w, const RowScale& scale,
                                          std::ptrdiff_t pinned, SolveB&& solve_b, Direct*& entry) {
@@ -624,10 +631,10 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     const Real D = scale.diagonal;
     for (const Row& r : rows_) {
       replaced.push_back(r.index);
-      const Real e = scale.extrapolation(r);
+      const Real e = scale.extrapolation(r), g = scale.grid(r);
       v.add(r.index, e);
       for (std::size_t q = r.begin; q < r.end; ++q) v.add(cloud_[q], -e * w[q]);
-      linalg::for_each_row_entry(op, stencil, r.index, [&](std::ptrdiff_t c, Real a) { v.add(c, -r.alpha * a); });
+      linalg::for_each_row_entry(op, stencil, r.index, [&](std::ptrdiff_t c, Real a) { v.add(c, (g - 1) * a); });
       v.end_row();
     }
     if (pinned >= 0) {
