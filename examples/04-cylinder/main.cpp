@@ -89,7 +89,7 @@ void print(const moving_frame::Case& c, const moving_frame::Result& r) {
   fmt::print("moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
              "largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
              c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::name(c.method), variant, r.mean_difference,
-             r.spurious_rms, r.largest_difference, r.fixed.empty() ? NAN : r.fixed.back(), r.wall_seconds);
+             r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
 }
 
 int moving(int argc, char** argv) {
@@ -124,7 +124,7 @@ int moving(int argc, char** argv) {
           const auto r = moving_frame::run(c);
           print(c, r);
           csv.row({double(cells), per_step, double(int(v.method)), double(int(v.ghost)), v.hybrid_cells_a_step, r.mean_difference,
-                   r.spurious_rms, r.largest_difference, r.fixed.empty() ? NAN : r.fixed.back(), r.wall_seconds});
+                   r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds});
         }
     fmt::print("CSV in {} (method: 0 2P, 1 1P, 2 SIM, 3 SIM fresh only; pressure ghost: 1 extrapolated, 3 wall momentum)\n",
                csv.path().string());

@@ -31,6 +31,7 @@ struct Result {
   double wall_seconds = 0;
   // false when the moving run blew up (the difference exceeds any drag of an impulsive start)
   bool ran() const { return largest_difference < 1e4; }
+  double fixed_at_end() const { return fixed.empty() ? NAN : fixed.back(); }
 };
 
 // One run: the body moving (true) or fixed in the moving stream; C_D after every step.

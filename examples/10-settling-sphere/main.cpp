@@ -82,9 +82,10 @@ int main(int argc, char** argv) try {
   std::size_t i = history.size() - 1;
   while (i > 0 && history[i].t > last.t - 2) --i;
   const double change = (last.w - history[i].w) / (last.t - history[i].t);
-  fmt::print("settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, still changing "
-             "by {:.2e} per unit time); CSV in {}\n",
-             cells, examples::label(interface), method == coupling::Method::Aitken ? "Aitken" : "explicit", cfl, last.w, last.t, 100 * (last.w - 1), change, out.string());
+  fmt::print("settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
+             "still changing by {:.2e} per unit time); CSV in {}\n",
+             cells, examples::label(interface), method == coupling::Method::Aitken ? "Aitken" : "explicit", cfl, last.w,
+             last.t, 100 * (last.w - 1), change, out.string());
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());

@@ -5,10 +5,10 @@
 // the velocity (Dirichlet: the body's velocity there) and for the pressure (Neumann, (3-11)). In the
 // momentum and pressure-increment solves the row of such a node is
 //   (1 − α_H) · (the grid's row) + α_H · S (u − Σ w_j u_j − w_b g)            (3-26)
-// with S a diagonal scale (Options::hybrid_cells_a_step), so ghost and fresh nodes (α_H = 1) carry the
-// extrapolation alone and hybrid nodes blend the two. Solid nodes keep the grid's rows (no fluid
-// row reaches them; identity rows there doubled the solver's iterations), and after each projection they
-// are given the body's rigid velocity: left to itself, the field inside a moving body, driven
+// with S a diagonal scale (Options::hybrid_cells_a_step), so ghost and fresh nodes (α_H = 1)
+// carry the extrapolation alone and hybrid nodes blend the two. Solid nodes keep the grid's rows
+// (no fluid row reaches them; identity rows there doubled the solver's iterations), and after
+// each projection they are given the body's rigid velocity: left to itself, the field inside a moving body, driven
 // by the ghost values and its own convection, grew without bound (measured: the settling disk
 // at d/Δx = 16, |u| 7e18 inside after 54 steps, which then swamped the solver's tolerance). A
 // node that leaves the body then starts from the rigid motion. The systems are solved exactly
@@ -176,18 +176,14 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     crossing_rate_.clear();
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const Particle& p = bodies[b];
+      const auto& s = placement_[b];
       moving_ = moving_ || p.motion() != particles::Motion::Fixed;
       // held with the placement: the rows, and the kept solvers built for them, must not change
       // between sub-iterations
-      const auto& s = placement_[b];
       const Real wall_speed = s.velocity.norm() + s.angular_velocity.norm() * p.world_half_extent().norm();
       const Real C = options_.hybrid_cells_a_step;
       crossing_rate_.push_back(C == 0 ? std::numeric_limits<Real>::infinity()
                                       : p.motion() == particles::Motion::Fixed ? Real(0) : Real(1.5) * wall_speed / (C * h));
-    }
-    for (std::size_t b = 0; b < bodies.size(); ++b) {
-      const Particle& p = bodies[b];
-      const auto& s = placement_[b];
       boxes_.push_back(grid::cells_near(grid_, s.position, p.world_half_extent(), band));
       int contact = -1;  // a body this one touches
       std::array<int, 3> contact_cell{};
