@@ -24,6 +24,7 @@ struct Case {
   double xi_over_dx = 0;  // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
   Interface method = Interface::Spm2P;
   sim::PressureGhost pressure_ghost = sim::PressureGhost::ByMotion;  // SIM
+  double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // SIM; 0: the thesis's blend
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
 };
@@ -80,6 +81,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   settings.cfl = c.cfl;
   settings.xi_over_dx = c.xi_over_dx;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
+  settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
     const double dt = c.cfl * h;  // U = 1
     const long steps = long(c.end_time / dt + 0.5);

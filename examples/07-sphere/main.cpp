@@ -2,6 +2,7 @@
 // free stream on every boundary but the convective outflow): drag against (3-28) and Johnson &
 // Patel (1999). The same template as the cylinder, instantiated in 3D.
 //   usage: sphere [Re = 50] [cells per diameter = 8] [CFL = 0.4] [2p|1p|sim|sim-fresh] [end time = 30]
+//                 [SIM's hybrid blend C_H = 0.25; 0 the thesis's]
 //          sphere study [end time = 30]     Re 10, 50, 100 × D/dx 5, 6, 8 × SPM 2P, 1P, as CSV
 //          sphere wake [Re list = 50,100,200] [cells per diameter = 8] [methods = 2p,1p,sim] [end time = 25]
 //                 the steady wake (wake.hpp) and C_D against Johnson & Patel (Table 3-2), as CSV
@@ -19,12 +20,15 @@ namespace {
 
 using namespace dfsi;
 
-bluff_body::Result drag(double re, int cells, double cfl, examples::Interface method, double end_time) {
-  const auto c = bluff_body::sphere_case(re, cells, cfl, method, end_time);
+bluff_body::Result drag(double re, int cells, double cfl, examples::Interface method, double end_time,
+                        double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step) {
+  auto c = bluff_body::sphere_case(re, cells, cfl, method, end_time);
+  c.hybrid_cells_a_step = hybrid_cells_a_step;
   const auto r = bluff_body::run<3>(c);
   const double correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
-  fmt::print("sphere Re {:g}, D/dx = {}, {}: C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", re, cells, examples::label(method), r.cd,
-             correlation, 100 * (r.cd / correlation - 1));
+  fmt::print("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, cells, cfl, examples::label(method));
+  if (method == examples::Interface::Sim) fmt::print(" (hybrid blend C_H {:g})", hybrid_cells_a_step);
+  fmt::print(": C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", r.cd, correlation, 100 * (r.cd / correlation - 1));
   if (!std::isnan(r.cd_pressure)) fmt::print(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);
   if (jp > 0) fmt::print("; Johnson & Patel {:.4f} ({:+.1f}%)", jp, 100 * (r.cd / jp - 1));
   fmt::print("; {} steps in {:.0f} s\n", r.steps, r.wall_seconds);
@@ -125,7 +129,8 @@ int main(int argc, char** argv) try {
   const int cells = argc > 2 ? std::atoi(argv[2]) : 8;
   const double cfl = argc > 3 ? std::atof(argv[3]) : 0.4;
   const auto method = argc > 4 ? examples::parse_interface(argv[4]) : examples::Interface::Spm2P;
-  drag(re, cells, cfl, method, argc > 5 ? std::atof(argv[5]) : 30);
+  const double end_time = argc > 5 ? std::atof(argv[5]) : 30;
+  drag(re, cells, cfl, method, end_time, argc > 6 ? std::atof(argv[6]) : sim::GhostFluid<3>::Options{}.hybrid_cells_a_step);
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());
