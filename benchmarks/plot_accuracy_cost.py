@@ -26,7 +26,7 @@ labels = {"disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken, CFL 
           "heavy disk": ("|V - V(SPM 2P, d/dx 32)| at T = 3", "Heavy disk, rho_s/rho_f = 20 (Aitken)"),
           "oscillating": ("largest |C_D - C_D(Dütsch)|, last cycle", "Oscillating cylinder, CFL 0.2")}
 same_case = {"fixed sphere": "sphere", "settling disk": "disk"}  # the efficiency study's cases are the studies'
-methods = ["SPM 2P", "SPM 1P", "SIM", "SIM fresh only"]
+methods = ["SPM 2P", "SPM 1P", "SIM", "SIM fresh only", "SIM thesis's blend"]  # the last: C_H = 0, before 2026-12-15
 
 
 def median(rs, key):
@@ -60,7 +60,8 @@ if panels:
             n = methods.index(form) if form in methods else 4
             points = sorted((k[3], median(rs, "wall_seconds"), median(rs, "error"))
                             for k, rs in groups.items() if k[1] == form and k[4] == "ok")
-            ax.plot([p[1] for p in points], [p[2] for p in points], "o-", color=f"C{n}", label=form)
+            style = "o--" if "thesis" in form else "o-"
+            ax.plot([p[1] for p in points], [p[2] for p in points], style, color=f"C{n}", label=form)
             for cells, t, e in points:
                 ax.annotate(f"{cells}", (t, e), textcoords="offset points", xytext=(4, 4), fontsize=8, color=f"C{n}")
         ax.set(xscale="log", yscale="log", xlabel="wall time [s] (one core, median)", ylabel=labels[study][0],

@@ -21,8 +21,8 @@ TEST_CASE("Stability map: 1P runs to 1e-6, 1P lagged stops above 1e-3, 2P explic
   CHECK(damped.unstable == 0);
   CHECK(lagged.stable > 0);  // runs at ρs/ρf = 10
   CHECK(explicit_2p.stable > 0);
-  CHECK(lagged.unstable > 1e-3);  // measured 0.024: without the damping the limit is the added mass
-  CHECK(lagged.stable < 0.1);  // measured 0.025; the thesis's SPM: 0.009
+  CHECK(lagged.unstable > 1e-3);  // measured 0.0061: without the damping the limit is the added mass
+  CHECK(lagged.stable < 0.1);  // measured 0.0067; the thesis's SPM: 0.009
   CHECK(explicit_2p.unstable > 0.2);  // measured 0.33
 }
 
@@ -37,7 +37,7 @@ TEST_CASE("SIM sub-iterations converge with Aitken and constant relaxation; Aitk
     CHECK(r.stable);
     CHECK(r.mean_subiterations < 8);  // measured 3.9 (Aitken) and 6.0 (constant)
   }
-  // the map's SIM Aitken limit at d/dx 8 (examples/09): runs at 0.022, fails at 0.021
+  // the map's SIM Aitken limit at d/dx 8 (examples/09): runs at 0.035, fails at 0.032 (the thesis's blend: 0.022, 0.021)
   const auto light = disk_in_channel::run(0.04, dfsi::coupling::Method::Aitken, Form::SharpInterface, 8, 3);
   const auto lighter = disk_in_channel::run(0.014, dfsi::coupling::Method::Aitken, Form::SharpInterface, 8, 3);
   CHECK(light.stable);
