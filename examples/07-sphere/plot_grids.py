@@ -18,7 +18,7 @@ parser.add_argument("csv")
 parser.add_argument("-o", "--output", default="sphere_grids.png")
 args = parser.parse_args()
 
-labels = {0: "SPM 2P", 1: "SPM 1P", 2: "SIM", 3: "SIM fresh only"}
+labels = {0: "SPM 2P", 1: "SPM 1P", 2: "SIM", 3: "SIM fresh only", 4: "SIM, thesis's blend"}  # 4: C_H = 0, before 2026-12-15
 runs = {}  # (Re, method) -> {cells: row}; a later row of the same run replaces an earlier one
 for row in csv.DictReader(open(args.csv)):
     runs.setdefault((float(row["reynolds"]), int(float(row["method"]))), {})[int(float(row["cells_per_diameter"]))] = row
@@ -39,8 +39,9 @@ for column, re in enumerate(reynolds):
         first = rows[0]
         reference = float(first["cd_johnson_patel"]) if first["cd_johnson_patel"] != "nan" else float(first["cd_correlation"])
         cd = [float(r["cd"]) for r in rows]
-        line, = drag.plot(dx, cd, "o-", label=labels.get(method, method))
-        error.loglog(dx, [abs(c / reference - 1) for c in cd], "o-", color=line.get_color(), label=labels.get(method, method))
+        style = "o--" if method == 4 else "o-"
+        line, = drag.plot(dx, cd, style, label=labels.get(method, method))
+        error.loglog(dx, [abs(c / reference - 1) for c in cd], style, color=line.get_color(), label=labels.get(method, method))
         if method in (2, 3):
             drag.plot(dx, [float(r["cd_pressure"]) for r in rows], "s--", color=line.get_color(), ms=4,
                       label=f"{labels[method]}: pressure part")

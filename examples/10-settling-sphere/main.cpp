@@ -3,7 +3,7 @@
 // Re = 30 (g = ¾ C_D(30) U² / ((ρs/ρf − 1) d), Froude number U²/(g d) = 5.63 as in the thesis),
 // so the terminal velocity should come out as 1. Writes the fall history as CSV.
 //   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh] [explicit|aitken] [width = 15] [height = 40]
-//                          [end time = 40] [CFL = 0.2]
+//                          [end time = 40] [CFL = 0.2] [SIM's hybrid blend C_H = 0.25; 0 the thesis's, inf the spatial]
 #include <cstdlib>
 #include <string>
 
@@ -24,7 +24,7 @@ struct Sample {
 };
 
 std::vector<Sample> fall(int cells, examples::Interface interface, coupling::Method method, double width, double height,
-                         double end_time, double cfl, io::CsvWriter& csv) {
+                         double end_time, double cfl, double hybrid_cells_a_step, io::CsvWriter& csv) {
   const double h = 1.0 / cells, gravity = 0.75 * drag_law(reynolds) / (density_ratio - 1);
   grid::Grid<3> g({int(width * cells), int(width * cells), int(height * cells)}, Vec<3>(0, 0, 0),
                   Vec<3>(width, width, height));
@@ -37,6 +37,7 @@ std::vector<Sample> fall(int cells, examples::Interface interface, coupling::Met
   examples::InterfaceSettings<3> settings;
   settings.reynolds = reynolds;
   settings.cfl = cfl;
+  settings.sim.ghost.hybrid_cells_a_step = hybrid_cells_a_step;
   settings.spm.gravity = settings.sim.gravity = Vec<3>(0, 0, -gravity);
   return examples::with_interface(interface, g, settings, [&](auto& coupling) {
     coupling::Options options;
@@ -71,20 +72,24 @@ int main(int argc, char** argv) try {
   const double width = argc > 4 ? std::atof(argv[4]) : 15, height = argc > 5 ? std::atof(argv[5]) : 40;
   const double end_time = argc > 6 ? std::atof(argv[6]) : 40, cfl = argc > 7 ? std::atof(argv[7]) : 0.2;
   if (!(cfl > 0 && cfl <= 1)) fail("settling_sphere: the CFL number is in (0, 1], not {}", cfl);
+  const double default_blend = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step;
+  const double hybrid_cells_a_step = argc > 8 ? std::atof(argv[8]) : default_blend;
   const auto out = io::results_dir() / "settling_sphere";
   const std::string tag = std::string(method == coupling::Method::Aitken ? "_aitken" : "") +
-                          (cfl == 0.2 ? "" : fmt::format("_cfl{:g}", cfl));
+                          (cfl == 0.2 ? "" : fmt::format("_cfl{:g}", cfl)) +
+                          (hybrid_cells_a_step == default_blend ? "" : fmt::format("_ch{:g}", hybrid_cells_a_step));
   io::CsvWriter csv(out / fmt::format("settling_sphere_{}_{}{}.csv", cells, examples::name(interface), tag),
                     {"t", "z", "fall_speed"});
-  const auto history = fall(cells, interface, method, width, height, end_time, cfl, csv);
+  const auto history = fall(cells, interface, method, width, height, end_time, cfl, hybrid_cells_a_step, csv);
   // terminal velocity: the speed at the end, with its change over the last 2 time units
   const Sample& last = history.back();
   std::size_t i = history.size() - 1;
   while (i > 0 && history[i].t > last.t - 2) --i;
   const double change = (last.w - history[i].w) / (last.t - history[i].t);
-  fmt::print("settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
+  const std::string blend = interface == examples::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", hybrid_cells_a_step) : "";
+  fmt::print("settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}{}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
              "still changing by {:.2e} per unit time); CSV in {}\n",
-             cells, examples::label(interface), method == coupling::Method::Aitken ? "Aitken" : "explicit", cfl, last.w,
+             cells, examples::label(interface), method == coupling::Method::Aitken ? "Aitken" : "explicit", cfl, blend, last.w,
              last.t, 100 * (last.w - 1), change, out.string());
   return 0;
 } catch (const dfsi::Error& e) {
