@@ -8,10 +8,10 @@
 // with S a diagonal scale (Options::hybrid_cells_a_step), so ghost and fresh nodes (α_H = 1)
 // carry the extrapolation alone and hybrid nodes blend the two. Solid nodes keep the grid's rows
 // (no fluid row reaches them; identity rows there doubled the solver's iterations), and after
-// each projection they are given the body's rigid velocity: left to itself, the field inside a moving body, driven
-// by the ghost values and its own convection, grew without bound (measured: the settling disk
-// at d/Δx = 16, |u| 7e18 inside after 54 steps, which then swamped the solver's tolerance). A
-// node that leaves the body then starts from the rigid motion. The systems are solved exactly
+// each projection they are given the body's rigid velocity: left to itself, the field inside a
+// moving body, driven by the ghost values and its own convection, grew without bound
+// (measured: the settling disk at d/Δx = 16, |u| 7e18 inside after 54 steps, which then swamped
+// the solver's tolerance). A node that leaves the body then starts from the rigid motion. The systems are solved exactly
 // by the capacitance matrix of the replaced rows on the grid's own solver (FFT by default), its
 // columns kept for moving bodies (linalg/capacitance.hpp); BiCGSTAB preconditioned with the
 // grid's solver takes over where they would not fit.
@@ -493,9 +493,13 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       if (r.alpha == 1) return diagonal;
       return spatial + std::min(diagonal - spatial, (*crossing_rate)[std::size_t(r.body)]);
     }
-    Real normalisation(const Row& r) const { return diagonal / ((1 - r.alpha) * diagonal + r.alpha * strength(r)); }
-    Real grid(const Row& r) const { return normalisation(r) * (1 - r.alpha); }
-    Real extrapolation(const Row& r) const { return normalisation(r) * r.alpha * strength(r); }
+    struct Weights {
+      Real grid, extrapolation;
+    };
+    Weights weights(const Row& r) const {
+      const Real S = strength(r), c = diagonal / ((1 - r.alpha) * diagonal + r.alpha * S);
+      return {c * (1 - r.alpha), c * r.alpha * S};
+    }
   };
 
   // The grid's operator with the replaced rows, by BiCGSTAB preconditioned with its solver.
@@ -515,7 +519,10 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
             Boundary&& boundary_term, const std::vector<Real>& w, const char* what) {
     const RowScale scale(op, crossing_rate_);
     const Real D = scale.diagonal;
-    for (const Row& r : rows_) rhs[r.index] = scale.grid(r) * rhs[r.index] + scale.extrapolation(r) * boundary_term(r);
+    for (const Row& r : rows_) {
+      const auto [grid_weight, extrapolation_weight] = scale.weights(r);
+      rhs[r.index] = grid_weight * rhs[r.index] + extrapolation_weight * boundary_term(r);
+    }
     const std::ptrdiff_t n = op.size();
     std::ptrdiff_t pinned = -1;
     if (op.singular()) {  // a fluid node next to a body: pinned in a far corner, fresh-only rows do not converge
@@ -529,7 +536,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       for (const Row& r : rows_) {
         Real extrapolation = in[r.index];
         for (std::size_t q = r.begin; q < r.end; ++q) extrapolation -= w[q] * in[cloud_[q]];
-        out[r.index] = scale.grid(r) * out[r.index] + scale.extrapolation(r) * extrapolation;
+        const auto [grid_weight, extrapolation_weight] = scale.weights(r);
+        out[r.index] = grid_weight * out[r.index] + extrapolation_weight * extrapolation;
       }
     };
     auto apply = [&](const Real* in, Real* out) {
@@ -627,7 +635,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     const Real D = scale.diagonal;
     for (const Row& r : rows_) {
       replaced.push_back(r.index);
-      const Real e = scale.extrapolation(r), g = scale.grid(r);
+      const auto [g, e] = scale.weights(r);
       v.add(r.index, e);
       for (std::size_t q = r.begin; q < r.end; ++q) v.add(cloud_[q], -e * w[q]);
       linalg::for_each_row_entry(op, stencil, r.index, [&](std::ptrdiff_t c, Real a) { v.add(c, (g - 1) * a); });
