@@ -12,9 +12,12 @@
 //               the channel of examples/09 at d/Δx 16, Aitken; error: |V − V_ref| at T = 3
 //               against SPM 2P at d/Δx 32, run once first) and the settling disk (d/Δx 16,
 //               Aitken, the disk's CFL 0.5 of examples/05).
+//   columns     a moving SIM body's capacitance columns (sim/ghost_fluid.hpp) from the FFT's
+//               Green's function against solved for and kept: the oscillating cylinder, one
+//               cycle at CFL 0.4, D/Δx 16 and 32; wall time, and the deviation, which must agree.
 // Every configuration runs `reps` times, interleaved, so that the machine's noise falls on all
 // alike; the plot script takes medians.
-//   usage: accuracy_cost <disk|sphere|oscillating|couplings|efficiency> [reps = 3] [csv file]
+//   usage: accuracy_cost <disk|sphere|oscillating|couplings|efficiency|columns> [reps = 3] [csv file]
 #include <cstdlib>
 #include <string>
 
@@ -68,6 +71,18 @@ Row oscillating_row(int cells, Interface form, int rep) {
   return {"oscillating", examples::label(form), "prescribed", cells, rep, r.max_deviation, r.wall_seconds, 1};
 }
 
+Row columns_row(int cells, bool green, int rep) {
+  oscillating_cylinder::Case c;
+  c.cells_per_diameter = cells;
+  c.cfl = 0.4;
+  c.cycles = 1;
+  c.method = Interface::Sim;
+  c.green_columns = green;
+  const auto r = oscillating_cylinder::run(c);
+  return {"columns", green ? "SIM, Green's columns" : "SIM, solved columns", "prescribed", cells, rep, r.max_deviation,
+          r.wall_seconds, 1};
+}
+
 disk_in_channel::Form channel_form(Interface form) {
   switch (form) {
     case Interface::Spm2P: return disk_in_channel::Form::TwoProjection;
@@ -105,6 +120,13 @@ int main(int argc, char** argv) try {
     heavy_reference = ref.final_velocity;
     fmt::print("heavy disk reference (SPM 2P, d/dx 32): V = {:.5f} at T = 3\n", heavy_reference);
   }
+  if (study == "columns") {
+    for (int rep = 0; rep < reps; ++rep)
+      for (int cells : {16, 32})
+        for (bool green : {false, true}) record(columns_row(cells, green, rep));
+    fmt::print("CSV in {}\n", path.string());
+    return 0;
+  }
   for (int rep = 0; rep < reps; ++rep)
     for (Interface form : {Interface::Spm2P, Interface::Spm1P, Interface::Sim}) {
       if (study == "disk")
@@ -122,7 +144,7 @@ int main(int argc, char** argv) try {
         record(heavy_disk_row(form, heavy_reference, rep));
         record(settling_disk_row("settling disk", 16, form, coupling::Method::Aitken, rep));
       } else
-        fail("accuracy_cost: the study is disk, sphere, oscillating, couplings or efficiency, not '{}'", study);
+        fail("accuracy_cost: the study is disk, sphere, oscillating, couplings, efficiency or columns, not '{}'", study);
     }
   fmt::print("CSV in {}\n", path.string());
   return 0;

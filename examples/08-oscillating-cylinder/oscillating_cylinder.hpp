@@ -21,6 +21,7 @@ struct Case {
   int cycles = 4;
   examples::Interface method = examples::Interface::Spm2P;
   double xi_over_dx = 0;  // SPM: 0 is (3-29) (× 1.3 for one projection)
+  bool green_columns = true;  // SIM: the capacitance columns from the FFT's Green's function, or solved for
 };
 
 struct Result {
@@ -77,6 +78,7 @@ inline Result run(const Case& c) {
   settings.reynolds = 100;
   settings.cfl = c.cfl;
   settings.xi_over_dx = c.xi_over_dx;
+  settings.sim.ghost.green_columns = c.green_columns;
   return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
     const double dt = c.cfl * h / U;
     const long steps = long((c.cycles + 0.25) * period / dt + 0.5);  // ends with a full cycle in Dütsch's phase

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "dfsi/bdf/bdf.hpp"
@@ -56,6 +57,9 @@ class EmbeddedBoundary {
                              const Precondition& precondition) = 0;
   virtual int solve_increment(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
                               const Precondition& precondition) = 0;
+  // Whether the preconditioner of the solves is the FFT backend's exact inverse of op
+  // (linalg/fft.hpp), whose columns are then images of one Green's function (linalg/green.hpp).
+  virtual void set_fft_preconditioner(bool fft) = 0;
   virtual void extend_velocity(grid::VectorField<dim, Real>& u) const = 0;
   // p's ghost values; u is the latest velocity iterate and ν the viscosity, for a wall condition
   // on the pressure that carries the viscous term of the momentum balance.
@@ -133,7 +137,10 @@ class FractionalStep {
 
   // Bodies with a sharp interface: every later solve of the momentum and pressure increment
   // goes through `boundary` (nullptr: none). It must outlive its use.
-  void embed(EmbeddedBoundary<dim, Real>* boundary) { embedded_ = boundary; }
+  void embed(EmbeddedBoundary<dim, Real>* boundary) {
+    embedded_ = boundary;
+    if (boundary) boundary->set_fft_preconditioner(std::is_same<Backend, linalg::Fft>::value);
+  }
 
   // One time step: begin_step(), one iterate(), accept().
   void step(Real dt) {

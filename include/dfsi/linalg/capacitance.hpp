@@ -54,7 +54,8 @@ class Capacitance {
 
   // rows: the r_j; v: the v_j; constant: the coefficient c of the term c 1 1ᵀ (0 for none);
   // column(i, support, out) writes B⁻¹ u_i at the indices `support` into out and returns the
-  // sum of all its n values (u_i = e_{r_i} for i < k, the constant vector for i = k).
+  // sum of all its n values, read only when constant ≠ 0 (u_i = e_{r_i} for i < k, the
+  // constant vector for i = k).
   template <class Column>
   void build(std::ptrdiff_t n, const std::vector<std::ptrdiff_t>& rows, const SparseRows<Real>& v, Real constant,
              Column&& column) {

@@ -12,9 +12,10 @@
 // moving body, driven by the ghost values and its own convection, grew without bound
 // (measured: the settling disk at d/Δx = 16, |u| 7e18 inside after 54 steps, which then swamped
 // the solver's tolerance). A node that leaves the body then starts from the rigid motion. The systems are solved exactly
-// by the capacitance matrix of the replaced rows on the grid's own solver (FFT by default), its
-// columns kept for moving bodies (linalg/capacitance.hpp); BiCGSTAB preconditioned with the
-// grid's solver takes over where they would not fit.
+// by the capacitance matrix of the replaced rows on the grid's own solver (FFT by default). Its
+// columns come from the FFT's Green's function (linalg/green.hpp), without a solve; on another
+// backend they are solved for and kept for moving bodies (linalg/capacitance.hpp), and BiCGSTAB
+// preconditioned with the grid's solver takes over where they would not fit.
 //
 // Only the cells of each body's box, widened by the hybrid band and the cloud radius, are
 // visited (DESIGN decision 5).
@@ -27,6 +28,7 @@
 #include "dfsi/flow/fractional_step.hpp"
 #include "dfsi/linalg/bicgstab.hpp"
 #include "dfsi/linalg/capacitance.hpp"
+#include "dfsi/linalg/green.hpp"
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/sim/least_squares.hpp"
 #include "dfsi/sim/level_set.hpp"
@@ -105,6 +107,10 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     // fit iterate.
     std::size_t direct_max_rows = 4000;
     std::size_t direct_max_bytes = std::size_t(512) << 20;
+    // With the FFT backend, the columns are images of its Green's function, tabulated once per
+    // operator (linalg/green.hpp): a row new to a moving body costs no solve, and no columns are
+    // kept. false solves for them as other backends do (kept for the comparison).
+    bool green_columns = true;
   };
 
   // A node whose row is replaced: ghost, hybrid or fresh.
@@ -302,6 +308,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   // The defect of the last singular solve spread over the fluid nodes (see solve()), as a
   // uniform source in units of the right-hand side: 0 when the system was consistent.
   Real last_defect() const { return defect_; }
+
+  void set_fft_preconditioner(bool fft) override { fft_preconditioner_ = fft; }
 
   int solve_momentum(int comp, const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
                      const Precondition& precondition) override {
@@ -647,6 +655,25 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       linalg::for_each_row_entry(op, stencil, pinned, [&](std::ptrdiff_t c, Real a) { v.add(c, -a); });
       v.end_row();
     }
+    if (fft_preconditioner_ && options_.green_columns && linalg::GreenColumns<dim, Real>::available(op)) {
+      const linalg::GreenColumns<dim, Real>& green = green_columns(op);
+      // solve_b's columns: the FFT's, of zero mean when op is singular, plus the mean that
+      // solve()'s `invertible` adds back then, 1/(nD) for e_r and 1/D for the constant vector.
+      // The columns' sums are read for the singular operator only.
+      const Real n = Real(op.size()), shift = pinned >= 0 ? 1 / (n * D) : Real(0);
+      d->solver.build(op.size(), replaced, v, pinned >= 0 ? -D / n : Real(0),
+                      [&](int i, const std::vector<std::ptrdiff_t>& support, Real* out) {
+                        if (std::size_t(i) == replaced.size()) {
+                          std::fill(out, out + support.size(), 1 / D);
+                          return n / D;
+                        }
+                        green.gather(replaced[std::size_t(i)], support, out);
+                        for (std::size_t s = 0; s < support.size(); ++s) out[s] += shift;
+                        return n * shift;
+                      });
+      d->placement = placement_version_;
+      return &d->solver;
+    }
     const bool keep = moving_;
     if (keep && !d->columns.prepare(v.column, replaced.size() + 1)) return nullptr;
     const std::size_t cost = keep ? d->columns.missing(replaced, pinned >= 0) : replaced.size() + (pinned >= 0 ? 1 : 0);
@@ -659,6 +686,18 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
                     });
     d->placement = placement_version_;
     return &d->solver;
+  }
+  // The Green's function of op, tabulated on first use; the four used last are kept (momentum
+  // at two step sizes and BDF orders, the increment).
+  const linalg::GreenColumns<dim, Real>& green_columns(const linalg::GridOperator<dim, Real>& op) {
+    for (std::size_t e = 0; e < green_.size(); ++e)
+      if (same_operator(green_[e].op(), op)) {
+        std::rotate(green_.begin() + std::ptrdiff_t(e), green_.begin() + std::ptrdiff_t(e) + 1, green_.end());
+        return green_.back();
+      }
+    if (green_.size() >= 4) green_.erase(green_.begin());
+    green_.emplace_back(op);
+    return green_.back();
   }
   static bool same_operator(const linalg::GridOperator<dim, Real>& a, const linalg::GridOperator<dim, Real>& b) {
     return a.diagonal == b.diagonal && a.laplacian == b.laplacian && a.side == b.side && a.cells == b.cells && a.spacing == b.spacing;
@@ -708,6 +747,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     long used;           // the solve it last served
   };
   std::vector<Direct> direct_;
+  std::vector<linalg::GreenColumns<dim, Real>> green_;  // least recently used first
+  bool fft_preconditioner_ = false;
   std::vector<std::ptrdiff_t> replaced_rows_;
   linalg::SparseRows<Real> differences_;
   long placement_version_ = 0, solves_ = 0;

@@ -338,7 +338,8 @@ TEST_CASE("SIM stops with a clear error for touching or overlapping bodies, and 
 // The replaced rows are solved by the capacitance matrix instead of BiCGSTAB: the same solution,
 // for the momentum (Helmholtz, Dirichlet faces) and the singular pressure increment (every face
 // Neumann, the defect spread over the fluid), for a fixed body and for a moving one, whose
-// columns are kept and reused after it has moved.
+// columns are kept and reused after it has moved; and with the columns from the FFT's Green's
+// function, which is direct from the first solve.
 TEST_CASE("SIM: the capacitance solve matches BiCGSTAB, for fixed and moving rows", "[sim]") {
   grid::Grid<2> g({48, 40}, Vec<2>(0, 0), Vec<2>(3, 2.5));
   using linalg::Side;
@@ -353,7 +354,10 @@ TEST_CASE("SIM: the capacitance solve matches BiCGSTAB, for fixed and moving row
       auto precondition = [&](const double* in, double* out) { fft.solve(in, out); };
       sim::GhostFluid<2>::Options iterate;
       iterate.direct_max_rows = 0;
-      sim::GhostFluid<2> iterative(g, iterate), direct(g);
+      sim::GhostFluid<2>::Options solved;
+      solved.green_columns = false;
+      sim::GhostFluid<2> iterative(g, iterate), direct(g, solved), green(g);
+      for (auto* sharp : {&iterative, &direct, &green}) sharp->set_fft_preconditioner(true);
       std::mt19937 rng(5);
       std::uniform_real_distribution<double> value(-1, 1);
       std::vector<double> b(std::size_t(op.size()));
@@ -372,8 +376,7 @@ TEST_CASE("SIM: the capacitance solve matches BiCGSTAB, for fixed and moving row
         s.position = Vec<2>(1.51 + (motion == particles::Motion::Fixed ? 0 : shift), 1.27);
         std::vector<particles::Particle<2>> body;
         body.emplace_back(0, geometry::Sphere<2>{0.4}, 1.0, s, motion);
-        iterative.update(body);
-        direct.update(body);
+        for (auto* sharp : {&iterative, &direct, &green}) sharp->update(body);
         const auto reference = solve(iterative);
         const int iterations = iterative.last_iterations();
         // the matrix is built once iterating has cost what building it does: soon on the first
@@ -384,16 +387,20 @@ TEST_CASE("SIM: the capacitance solve matches BiCGSTAB, for fixed and moving row
         INFO("solves until direct " << solves);
         CHECK(solves <= (shift == 0 || motion == particles::Motion::Fixed ? 40 : 2));
         const auto exact = solve(direct), again = solve(direct);
-        double largest = 0, difference = 0;
+        const auto from_green = solve(green);
+        double largest = 0, difference = 0, green_difference = 0;
         for (std::size_t m = 0; m < b.size(); ++m) {
           largest = std::max(largest, std::abs(reference[m]));
           difference = std::max(difference, std::abs(exact[m] - reference[m]));
+          green_difference = std::max(green_difference, std::abs(from_green[m] - exact[m]));
         }
         INFO("BiCGSTAB iterations " << iterations << ", direct " << direct.last_iterations() << ", difference "
-                                    << difference / largest);
+                                    << difference / largest << ", Green's columns' difference " << green_difference / largest);
         CHECK(iterations > 3);
         CHECK(direct.last_iterations() == 1);
+        CHECK(green.last_iterations() == 1);
         CHECK(difference < 1e-6 * largest);
+        CHECK(green_difference < 1e-9 * largest);
         CHECK(again == exact);
       }
     }
