@@ -79,7 +79,7 @@ Row columns_row(int cells, bool green, int rep) {
   c.method = Interface::Sim;
   c.green_columns = green;
   const auto r = oscillating_cylinder::run(c);
-  return {"columns", green ? "SIM, Green's columns" : "SIM, solved columns", "prescribed", cells, rep, r.max_deviation,
+  return {"columns", green ? "SIM Green's columns" : "SIM solved columns", "prescribed", cells, rep, r.max_deviation,
           r.wall_seconds, 1};
 }
 

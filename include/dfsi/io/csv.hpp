@@ -46,6 +46,9 @@ class CsvWriter {
   void row(const std::vector<std::string>& cells) {
     if (cells.size() != columns_.size())
       fail("csv: {} expects {} columns, got {}", path_.string(), columns_.size(), cells.size());
+    for (const std::string& cell : cells)  // unquoted: such a cell would shift the columns after it
+      if (cell.find_first_of(",\"\n") != std::string::npos)
+        fail("csv: the cell '{}' for {} holds a comma, quote or line break", cell, path_.string());
     out_ << fmt::format("{}", fmt::join(cells, ",")) << '\n' << std::flush;
   }
   const std::filesystem::path& path() const { return path_; }

@@ -64,6 +64,7 @@ TEST_CASE("CSV writer writes a header and one row per call, and appends to its o
     io::CsvWriter csv(path, {"h", "error"});
     csv.row({0.5, 1e-3});
     CHECK_THROWS_WITH(csv.row({1.0}), Catch::Contains("expects 2 columns"));
+    CHECK_THROWS_WITH(csv.row(std::vector<std::string>{"SIM, solved", "1"}), Catch::Contains("holds a comma"));
   }
   { io::CsvWriter(path, {"h", "error"}, true).row({0.25, 2.5e-4}); }
   std::ifstream in(path);
