@@ -17,6 +17,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "dfsi/core/box.hpp"
 #include "dfsi/linalg/grid_operator.hpp"
 
 namespace dfsi::linalg {
@@ -36,6 +37,7 @@ class GreenColumns {
 
   explicit GreenColumns(const GridOperator<dim, Real>& op) : op_(op) {
     op.validate();
+    for (int d = 0; d < dim; ++d) cells_.hi[std::size_t(d)] = op.cells[std::size_t(d)];
     if (!available(op)) fail("green: a periodic axis of odd length has no even period to tabulate");
     std::ptrdiff_t count = 1;
     Real norm = 1;
@@ -84,12 +86,12 @@ class GreenColumns {
   // A⁻¹ e_r at the cells `support` (solver order, x fastest) into out.
   void gather(std::ptrdiff_t r, const std::vector<std::ptrdiff_t>& support, Real* out) const {
     Images images[3];
-    const auto source = cell(r);
+    const auto source = cells_.cell(r);
     for (int d = 0; d < dim; ++d) images[d] = mirror(d, source[d]);
     if (dim == 2) images[2] = Images{};
     const std::ptrdiff_t row = extent_[0], layer = std::ptrdiff_t(extent_[0]) * extent_[1];
     for (std::size_t s = 0; s < support.size(); ++s) {
-      const auto q = cell(support[s]);
+      const auto q = cells_.cell(support[s]);
       // the table's offsets of the distances to each image, per axis
       std::ptrdiff_t at[3][4];
       for (int d = 0; d < dim; ++d)
@@ -113,10 +115,6 @@ class GreenColumns {
     Real sign[4] = {1, 1, 1, 1};
   };
 
-  std::array<int, 3> cell(std::ptrdiff_t m) const {
-    const std::ptrdiff_t nx = op_.cells[0], ny = op_.cells[1];
-    return {int(m % nx), int((m / nx) % ny), dim == 3 ? int(m / (nx * ny)) : 0};
-  }
   // The sources standing for a unit source at cell i along axis d: itself, its mirror in the low
   // face (cell −1 − i), and for a mixed pair its mirror in the high face (2n − 1 − i) and the
   // shift by 2n that the two reflections make.
@@ -147,6 +145,7 @@ class GreenColumns {
   }
 
   GridOperator<dim, Real> op_;
+  Box<dim> cells_;  // the operator's, from 0: a cell index's (i, j, k)
   std::array<int, dim> period_{}, extent_{};
   std::vector<Real> table_;  // G on [0, P/2] per axis, x fastest
 };
