@@ -5,6 +5,7 @@
 // the free stream, the outflow is convective (the set-up of thesis section 3.2.1). One
 // template for both dimensions and all methods.
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -27,11 +28,16 @@ struct Case {
   double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // SIM; 0: the thesis's blend
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
+  // Checkpoints (dfsi/io/checkpoint.hpp): written to this path every checkpoint_seconds of wall
+  // time; a run that finds one there goes on from it, and removes it when it ends. Empty: none.
+  std::filesystem::path checkpoint;
+  double checkpoint_seconds = 600;
 };
 
 struct Result {
   double cd = 0, cl = 0, xi_over_dx = 0, wall_seconds = 0;
   double cd_pressure = NAN, cd_viscous = NAN;  // SIM's parts of C_D; SPM's volume integral has none
+  double drift = NAN;  // the change of C_D over the last unit of time: how far from steady the run ended
   long steps = 0;
 };
 
@@ -54,8 +60,16 @@ struct NoObserver {
   void operator()(const Args&...) const {}
 };
 
+// What a checkpoint must match: everything of the case but its end, which a restarted run may move.
+inline std::string checkpoint_key(int dim, const Case& c) {
+  return fmt::format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, xi/dx {:g}, {}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}",
+                     dim, c.reynolds, c.cells_per_diameter, c.cfl, c.xi_over_dx, examples::name(c.method), int(c.pressure_ghost),
+                     c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
+}
+
 // The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time;
-// on_step(t, loads) sees the loads after every step, on_end(flow) the flow at the end.
+// on_step(t, loads) sees the loads after every step (of this process: a run resumed from a
+// checkpoint shows it only the steps after), on_end(flow) the flow at the end.
 template <int dim = 2, class OnStep = NoObserver, class OnEnd = NoObserver>
 Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   const double h = 1.0 / c.cells_per_diameter;
@@ -84,18 +98,54 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
     const double dt = c.cfl * h;  // U = 1
-    const long steps = long(c.end_time / dt + 0.5);
+    const long steps = long(c.end_time / dt + 0.5), steps_a_unit = long(1 / dt + 0.5);
+    std::vector<double> cd_history;  // after each step, for the drift
+    double earlier_seconds = 0;      // the wall time of the runs before a checkpoint
+    // The fixed body's coupling keeps nothing from step to step; the flow and this loop's
+    // record are the state.
+    const auto visit = [&](auto& archive) {
+      archive.same("run.case", checkpoint_key(dim, c));
+      flow.checkpoint(archive);
+      auto count = cd_history.size();
+      archive.value("run.cd_count", count);
+      cd_history.resize(count);
+      archive.array("run.cd", cd_history.data(), count);
+    };
+    if (!c.checkpoint.empty() && std::filesystem::exists(c.checkpoint)) {
+      io::CheckpointReader in(c.checkpoint);
+      visit(in);
+      in.value("run.wall_seconds", earlier_seconds);
+      if (flow.steps() >= steps)
+        fail("bluff body: the checkpoint {} is at t = {:g}, not before this run's end {:g}", c.checkpoint.string(), flow.time(),
+             c.end_time);
+      fmt::print(stderr, "resumed from {} at t = {:g}, step {}\n", c.checkpoint.string(), flow.time(), flow.steps());
+    }
     Progress progress(c.end_time, 5.0);
-    for (long n = 0; n < steps; ++n) {
+    progress.set_start_time(flow.time());
+    double last_checkpoint = 0;
+    for (long n = flow.steps(); n < steps; ++n) {
       coupling.step(flow, body, dt);
-      on_step(flow.time(), loads_now<dim>(coupling));
+      const Result now = loads_now<dim>(coupling);
+      cd_history.push_back(now.cd);
+      on_step(flow.time(), now);
       progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
+      if (!c.checkpoint.empty() && n + 1 < steps && progress.elapsed() - last_checkpoint >= c.checkpoint_seconds) {
+        io::write_atomically(c.checkpoint, [&](std::ostream& out) {
+          io::CheckpointWriter w(out);
+          visit(w);
+          w.value("run.wall_seconds", earlier_seconds + progress.elapsed());
+          w.finish();
+        }, true);
+        last_checkpoint = progress.elapsed();
+      }
     }
     on_end(flow);
     Result r = loads_now<dim>(coupling);
     if constexpr (!examples::is_sharp<decltype(coupling)>) r.xi_over_dx = coupling.parameters().interface_thickness / h;
-    r.wall_seconds = progress.elapsed();
+    if (long(cd_history.size()) > steps_a_unit) r.drift = r.cd - cd_history[cd_history.size() - 1 - steps_a_unit];
+    r.wall_seconds = earlier_seconds + progress.elapsed();
     r.steps = steps;
+    if (!c.checkpoint.empty()) std::filesystem::remove(c.checkpoint);
     return r;
   });
 }

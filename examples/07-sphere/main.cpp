@@ -7,7 +7,9 @@
 //          sphere wake [Re list = 50,100,200] [cells per diameter = 8] [methods = 2p,1p,sim] [end time = 25]
 //                 the steady wake (wake.hpp) and C_D against Johnson & Patel (Table 3-2), as CSV
 //          sphere grids <Re: 3|150> [cells per diameter list = 4,6,8] [methods = 2p,1p,sim] [end time = 20]
-//                 C_D over grids in the thesis's boxes of Figures 3-8 and 3-9, SIM's parts apart, as CSV
+//                 [checkpoint minutes = 0: none]
+//                 C_D over grids in the thesis's boxes of Figures 3-8 and 3-9, SIM's parts apart, as CSV;
+//                 with checkpoints (results/checkpoints/) a run that was stopped goes on where it was
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -73,12 +75,13 @@ int wake(int argc, char** argv) {
 // grids of 0.33 and 0.24; these grids are uniform. The drift is the change of C_D over the last
 // unit of time: how far from steady the run ended.
 int grids(int argc, char** argv) {
-  if (argc < 3) dfsi::fail("usage: sphere grids <Re: 3|150> [cells per diameter list] [methods] [end time]");
+  if (argc < 3) dfsi::fail("usage: sphere grids <Re: 3|150> [cells per diameter list] [methods] [end time] [checkpoint minutes]");
   const double re = std::atof(argv[2]);
   if (re != 3 && re != 150) dfsi::fail("sphere grids: the thesis's boxes are for Re 3 and 150, not {}", argv[2]);
   const auto cells_list = examples::split(argc > 3 ? argv[3] : "4,6,8");
   const auto methods = examples::split(argc > 4 ? argv[4] : "2p,1p,sim");
   const double end_time = argc > 5 ? std::atof(argv[5]) : 20;
+  const double checkpoint_minutes = argc > 6 ? std::atof(argv[6]) : 0;
   io::CsvWriter csv(io::results_dir() / "sphere_grids.csv",
                     {"reynolds", "cells_per_diameter", "method", "cd", "cd_pressure", "cd_viscous", "drift", "cd_correlation",
                      "cd_johnson_patel", "wall_seconds"},
@@ -89,16 +92,18 @@ int grids(int argc, char** argv) {
       c.upstream = re == 3 ? 10 : 6;
       c.downstream = re == 3 ? 20 : 34;
       c.half_height = re == 3 ? 10 : 6;
-      double cd_before = NAN;
-      const auto r = bluff_body::run<3>(c, [&](double t, const bluff_body::Result& now) {
-        if (std::isnan(cd_before) && t >= end_time - 1) cd_before = now.cd;
-      });
+      if (checkpoint_minutes > 0) {
+        c.checkpoint = io::results_dir() / "checkpoints" /
+                       fmt::format("sphere_grids_re{:g}_dx{}_{}.checkpoint", re, c.cells_per_diameter, examples::name(c.method));
+        c.checkpoint_seconds = 60 * checkpoint_minutes;
+      }
+      const auto r = bluff_body::run<3>(c);
       const double correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
       fmt::print("sphere grids Re {:g}, D/dx = {}, {}: C_D = {:.4f} (pressure {:.4f}, viscous {:.4f}), drift {:+.1e}; "
                  "(3-28) {:.4f} ({:+.1f}%); {:.0f} s\n",
-                 re, c.cells_per_diameter, examples::label(c.method), r.cd, r.cd_pressure, r.cd_viscous, r.cd - cd_before,
+                 re, c.cells_per_diameter, examples::label(c.method), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
                  correlation, 100 * (r.cd / correlation - 1), r.wall_seconds);
-      csv.row({re, double(c.cells_per_diameter), double(int(c.method)), r.cd, r.cd_pressure, r.cd_viscous, r.cd - cd_before,
+      csv.row({re, double(c.cells_per_diameter), double(int(c.method)), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
                correlation, jp > 0 ? jp : NAN, r.wall_seconds});
     }
   fmt::print("CSV in {} (appended; method 0 2P, 1 1P, 2 SIM, 3 SIM fresh only)\n", csv.path().string());

@@ -12,6 +12,7 @@
 #include "dfsi/grid/boundary.hpp"
 #include "dfsi/grid/field.hpp"
 #include "dfsi/grid/grid.hpp"
+#include "dfsi/io/checkpoint.hpp"
 #include "dfsi/io/csv.hpp"
 #include "dfsi/io/files.hpp"
 #include "dfsi/io/vti.hpp"

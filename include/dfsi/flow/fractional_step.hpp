@@ -19,6 +19,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -271,6 +272,41 @@ class FractionalStep {
     t_ += dt_;
     ++steps_;
     in_step_ = false;
+  }
+
+  // The state between steps, visited with an archive (io/checkpoint.hpp: CheckpointWriter
+  // saves it, CheckpointReader restores it): all that the next step reads, so that a solver
+  // built the same way and restored takes the steps this one would have, to the last bit. The
+  // grid, boundary conditions and backend are the constructor's; the viscosity is checked.
+  template <class Archive>
+  void checkpoint(Archive& archive, const std::string& prefix = "flow.") {
+    if (in_step_) fail("flow: a checkpoint is taken between steps, not in an open one");
+    archive.same(prefix + "viscosity", nu_);
+    archive.value(prefix + "time", t_);
+    archive.value(prefix + "steps", steps_);
+    archive.value(prefix + "have_old", have_old_);
+    archive.value(prefix + "dt", dt_);
+    archive.value(prefix + "dt_old", dt_old_);
+    archive.value(prefix + "implicit_coefficient", a_);
+    archive.value(prefix + "order", order_);
+    archive.value(prefix + "bdf", c_);
+    archive.value(prefix + "extrapolation", e_);
+    archive.value(prefix + "iterations", iterations_);
+    archive.value(prefix + "solve_times", times_);
+    const auto field = [&](const std::string& name, Field& f) { archive.array(prefix + name, f.data(), f.size()); };
+    for (int c = 0; c < dim; ++c) {
+      const std::string n = std::to_string(c);
+      field("u" + n, u_[c]);                 // uⁿ
+      field("u_old" + n, u_old_[c]);         // uⁿ⁻¹ of BDF2
+      field("convection_old" + n, conv_old_[c]);  // N(uⁿ⁻¹) of the extrapolation
+      field("faces" + n, face_u_[c]);        // the fluxes the next convection reads
+    }
+    field("p", p_);
+    field("increment", phi_);  // the guess of an embedded boundary's next increment solve
+    for (int f = 0; f < 2 * dim; ++f)  // the boundary values: a convective outflow's carry its history
+      for (int c = 0; c < dim; ++c)
+        archive.array(prefix + "boundary" + std::to_string(f) + "." + std::to_string(c), values_[f][c].data(),
+                      values_[f][c].size());
   }
 
   const Field& trial_velocity(int comp) const { return w_[comp]; }

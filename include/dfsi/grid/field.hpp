@@ -38,6 +38,7 @@ class Field {
   int ghost() const { return ghost_; }
   Real* data() { return data_.data(); }
   const Real* data() const { return data_.data(); }
+  std::size_t size() const { return data_.size(); }  // of the storage, ghosts included
   void fill(Real v) { std::fill(data_.begin(), data_.end(), v); }
 
   // Interior values to and from a contiguous array in box order (the linear solvers' layout).

@@ -5,16 +5,13 @@
 
 #include "dfsi/io/csv.hpp"
 #include "dfsi/io/vti.hpp"
+#include "support/scratch.hpp"
 
 using namespace dfsi;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "dfsi_io_test";
-  fs::create_directories(dir);
-  return dir / name;
-}
+fs::path scratch(const std::string& name) { return test_support::scratch("dfsi_io_test", name); }
 }  // namespace
 
 TEMPLATE_TEST_CASE_SIG("VTI writer: a written file reads back with its values", "[io][vti]",

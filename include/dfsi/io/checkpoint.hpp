@@ -1,0 +1,159 @@
+#pragma once
+// Checkpoints (DESIGN decision 6): a run's state as named blocks in one binary file, written
+// through write_atomically (files.hpp) so that a run that dies keeps its last whole checkpoint,
+// and a run restored from it takes the same steps as one that never stopped.
+//
+// A state is described once, by a function that visits it with an archive (the pattern of
+// FractionalStep::checkpoint): CheckpointWriter saves what it is shown, CheckpointReader
+// restores into it and checks that each block has the size it is read into, so a checkpoint of
+// another grid or build stops with a message instead of a scrambled run.
+//
+// The file: the line "dfsi-checkpoint 1", then blocks (name length u32, name, element size u8,
+// count u64, the elements as they lie in memory), then a block named "end" with no elements.
+// A file without it was cut short and is refused. Native byte order: a checkpoint is for the
+// machine that wrote it.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <set>
+#include <string>
+#include <type_traits>
+
+#include "dfsi/core/error.hpp"
+
+namespace dfsi::io {
+
+namespace checkpoint_format {
+inline const std::string magic = "dfsi-checkpoint 1\n";
+inline const std::string end_block = "end";
+}  // namespace checkpoint_format
+
+class CheckpointWriter {
+ public:
+  explicit CheckpointWriter(std::ostream& out) : out_(out) {
+    out_.write(checkpoint_format::magic.data(), std::streamsize(checkpoint_format::magic.size()));
+  }
+
+  template <class T>
+  void array(const std::string& name, const T* data, std::size_t count) {
+    static_assert(std::is_trivially_copyable<T>::value, "checkpoint: blocks hold plain values");
+    if (name == checkpoint_format::end_block) fail("checkpoint: '{}' is the name of the closing block", name);
+    if (!names_.insert(name).second) fail("checkpoint: block '{}' written twice", name);
+    header(name, sizeof(T), count);
+    out_.write(reinterpret_cast<const char*>(data), std::streamsize(sizeof(T) * count));
+  }
+  template <class T>
+  void value(const std::string& name, const T& v) { array(name, &v, 1); }
+  // A value the restoring run must already have (the viscosity, the case): kept to be compared.
+  template <class T>
+  void same(const std::string& name, const T& v) {
+    static_assert(!std::is_array<T>::value, "checkpoint: pass text as std::string");
+    value(name, v);
+  }
+  void same(const std::string& name, const std::string& text) { array(name, text.data(), text.size()); }
+
+  // Closes the checkpoint; a file without this is refused on reading.
+  void finish() { header(checkpoint_format::end_block, 1, 0); }
+
+ private:
+  void header(const std::string& name, std::size_t element, std::uint64_t count) {
+    const auto length = std::uint32_t(name.size());
+    const auto size = std::uint8_t(element);
+    out_.write(reinterpret_cast<const char*>(&length), sizeof length);
+    out_.write(name.data(), length);
+    out_.write(reinterpret_cast<const char*>(&size), sizeof size);
+    out_.write(reinterpret_cast<const char*>(&count), sizeof count);
+  }
+
+  std::ostream& out_;
+  std::set<std::string> names_;
+};
+
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::filesystem::path& path) : path_(path), in_(path, std::ios::binary) {
+    if (!in_) fail("checkpoint: cannot open {}", path.string());
+    std::string magic(checkpoint_format::magic.size(), '\0');
+    in_.read(magic.data(), std::streamsize(magic.size()));
+    if (!in_ || magic != checkpoint_format::magic) fail("checkpoint: {} is not a dfsi checkpoint", path.string());
+    index();
+  }
+
+  const std::filesystem::path& path() const { return path_; }
+  bool has(const std::string& name) const { return blocks_.count(name) > 0; }
+
+  template <class T>
+  void array(const std::string& name, T* data, std::size_t count) {
+    static_assert(std::is_trivially_copyable<T>::value, "checkpoint: blocks hold plain values");
+    const Block& b = block(name, sizeof(T));
+    if (b.count != count)
+      fail("checkpoint {}: block '{}' has {} values, the run has {} (another grid or set-up?)", path_.string(), name, b.count,
+           count);
+    in_.seekg(b.offset);
+    in_.read(reinterpret_cast<char*>(data), std::streamsize(sizeof(T) * count));
+    if (!in_) fail("checkpoint {}: reading block '{}' failed", path_.string(), name);
+  }
+  template <class T>
+  void value(const std::string& name, T& v) { array(name, &v, 1); }
+  template <class T>
+  void same(const std::string& name, const T& v) {
+    static_assert(!std::is_array<T>::value, "checkpoint: pass text as std::string");
+    T saved;
+    value(name, saved);
+    if (!(saved == v)) fail("checkpoint {}: '{}' differs from this run's; it is of another run", path_.string(), name);
+  }
+  void same(const std::string& name, const std::string& text) {
+    std::string saved(block(name, 1).count, '\0');
+    array(name, saved.data(), saved.size());
+    if (saved != text)
+      fail("checkpoint {}: it is of '{}', this run is '{}'", path_.string(), saved, text);
+  }
+
+ private:
+  struct Block {
+    std::streamoff offset;
+    std::size_t element;
+    std::uint64_t count;
+  };
+
+  const Block& block(const std::string& name, std::size_t element) const {
+    const auto it = blocks_.find(name);
+    if (it == blocks_.end()) fail("checkpoint {}: no block '{}'", path_.string(), name);
+    if (it->second.element != element)
+      fail("checkpoint {}: block '{}' holds {}-byte values, not {}-byte", path_.string(), name, it->second.element, element);
+    return it->second;
+  }
+
+  // Reads the headers, skipping the data, up to the closing block.
+  void index() {
+    const auto file_size = std::filesystem::file_size(path_);
+    const auto cut_short = [&] { fail("checkpoint {}: cut short (no closing block); it was not finished", path_.string()); };
+    for (;;) {
+      std::uint32_t length = 0;
+      std::uint8_t element = 0;
+      std::uint64_t count = 0;
+      in_.read(reinterpret_cast<char*>(&length), sizeof length);
+      if (!in_ || length > max_name_length) cut_short();
+      std::string name(length, '\0');
+      in_.read(name.data(), length);
+      in_.read(reinterpret_cast<char*>(&element), sizeof element);
+      in_.read(reinterpret_cast<char*>(&count), sizeof count);
+      if (!in_) cut_short();
+      if (name == checkpoint_format::end_block) return;
+      const std::streamoff offset = in_.tellg();
+      if (std::uintmax_t(offset) + std::uintmax_t(element) * count > file_size) cut_short();
+      blocks_[name] = Block{offset, element, count};
+      in_.seekg(offset + std::streamoff(element * count));
+    }
+  }
+
+  static constexpr std::uint32_t max_name_length = 4096;  // longer: not a header, the file is damaged
+
+  std::filesystem::path path_;
+  std::ifstream in_;
+  std::map<std::string, Block> blocks_;
+};
+
+}  // namespace dfsi::io
