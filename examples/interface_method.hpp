@@ -61,6 +61,17 @@ struct InterfaceSettings {
   dfsi::sim::Parameters<dim> sim;  // density, gravity, ghost options; hybridisation is set by the method
 };
 
+// The CFL number of the step just taken, and a clear stop if the flow blew up: the examples'
+// fixed-step loops would otherwise run on in NaN (a direct capacitance solve does not notice),
+// and a study report the deviations of the steps before it.
+template <class Flow>
+double cfl_or_stop(const Flow& flow, double dt, double limit = 5) {
+  const double cfl = flow.cfl(dt);
+  if (!(cfl <= limit))
+    dfsi::fail("the run blew up: CFL {:.3g} at t = {:.6g} (step {}), the limit is {:g}", cfl, flow.time(), flow.steps(), limit);
+  return cfl;
+}
+
 // Calls f(form) with the interface policy of method m built on grid g, and returns its result.
 template <int dim, class F>
 decltype(auto) with_interface(Interface m, const dfsi::grid::Grid<dim>& g, const InterfaceSettings<dim>& s, F&& f) {

@@ -128,7 +128,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
       const Result now = loads_now<dim>(coupling);
       cd_history.push_back(now.cd);
       on_step(flow.time(), now);
-      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
+      progress.update(flow.steps(), flow.time(), dt, examples::cfl_or_stop(flow, dt), flow.last_iterations());
       if (!c.checkpoint.empty() && n + 1 < steps && progress.elapsed() - last_checkpoint >= c.checkpoint_seconds) {
         io::write_atomically(c.checkpoint, [&](std::ostream& out) {
           io::CheckpointWriter w(out);

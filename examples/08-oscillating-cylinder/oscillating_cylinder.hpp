@@ -89,7 +89,7 @@ inline Result run(const Case& c) {
     for (long n = 0; n < steps; ++n) {
       coupling.step(flow, body, dt);
       r.history.push_back({flow.time(), (flow.time() - t_last) / period, 2 * coupling.loads()[0].force[0]});
-      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), flow.last_iterations());
+      progress.update(flow.steps(), flow.time(), dt, examples::cfl_or_stop(flow, dt), flow.last_iterations());
     }
     r.wall_seconds = progress.elapsed();
     measure(r);
