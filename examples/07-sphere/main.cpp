@@ -7,12 +7,14 @@
 //          sphere wake [Re list = 50,100,200] [cells per diameter = 8] [methods = 2p,1p,sim] [end time = 25]
 //                 the steady wake (wake.hpp) and C_D against Johnson & Patel (Table 3-2), as CSV
 //          sphere grids <Re: 3|150> [cells per diameter list = 4,6,8] [methods = 2p,1p,sim] [end time = 20]
-//                 [checkpoint minutes = 0: none]
-//                 C_D over grids in the thesis's boxes of Figures 3-8 and 3-9, SIM's parts apart, as CSV;
-//                 with checkpoints (results/checkpoints/) a run that was stopped goes on where it was
+//                 [checkpoint minutes = 0: none] [box = upstream,downstream,half width in D; the thesis's]
+//                 C_D over grids in the thesis's boxes of Figures 3-8 and 3-9 (or another box, to see
+//                 its effect), SIM's parts apart, as CSV; with checkpoints (results/checkpoints/) a run
+//                 that was stopped goes on where it was
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "../04-cylinder/bluff_body.hpp"
 #include "command_line.hpp"
@@ -70,41 +72,55 @@ int wake(int argc, char** argv) {
   return 0;
 }
 
+// "6,14,4" → the box's length before and after the sphere's centre and its half width, in D.
+std::vector<double> box_from(const std::string& text) {
+  std::vector<double> box;
+  for (const auto& item : examples::split(text)) box.push_back(std::atof(item.c_str()));
+  if (box.size() != 3 || box[0] <= 0.5 || box[1] <= 0.5 || box[2] <= 0.5)
+    dfsi::fail("sphere grids: the box is 'upstream,downstream,half width' in diameters, each over 0.5, not '{}'", text);
+  return box;
+}
+
 // Figures 3-8 and 3-9: the drag over grids at Re 3 in a 30 × 20 × 20 box (centre (10, 10, 10))
 // and at Re 150 in a 40 × 12 × 12 box (centre (6, 6, 6)). The thesis refines locally from base
 // grids of 0.33 and 0.24; these grids are uniform. The drift is the change of C_D over the last
 // unit of time: how far from steady the run ended.
 int grids(int argc, char** argv) {
-  if (argc < 3) dfsi::fail("usage: sphere grids <Re: 3|150> [cells per diameter list] [methods] [end time] [checkpoint minutes]");
+  if (argc < 3)
+    dfsi::fail("usage: sphere grids <Re: 3|150> [cells per diameter list] [methods] [end time] [checkpoint minutes] "
+               "[box = upstream,downstream,half width]");
   const double re = std::atof(argv[2]);
   if (re != 3 && re != 150) dfsi::fail("sphere grids: the thesis's boxes are for Re 3 and 150, not {}", argv[2]);
   const auto cells_list = examples::split(argc > 3 ? argv[3] : "4,6,8");
   const auto methods = examples::split(argc > 4 ? argv[4] : "2p,1p,sim");
   const double end_time = argc > 5 ? std::atof(argv[5]) : 20;
   const double checkpoint_minutes = argc > 6 ? std::atof(argv[6]) : 0;
+  const std::vector<double> box = argc > 7 ? box_from(argv[7]) : re == 3 ? std::vector<double>{10, 20, 10}
+                                                                         : std::vector<double>{6, 34, 6};
   io::CsvWriter csv(io::results_dir() / "sphere_grids.csv",
                     {"reynolds", "cells_per_diameter", "method", "cd", "cd_pressure", "cd_viscous", "drift", "cd_correlation",
-                     "cd_johnson_patel", "wall_seconds"},
+                     "cd_johnson_patel", "wall_seconds", "upstream", "downstream", "half_width"},
                     true);
   for (const auto& cells_text : cells_list)
     for (const auto& method_text : methods) {
       auto c = bluff_body::sphere_case(re, std::stoi(cells_text), 0.4, examples::parse_interface(method_text), end_time);
-      c.upstream = re == 3 ? 10 : 6;
-      c.downstream = re == 3 ? 20 : 34;
-      c.half_height = re == 3 ? 10 : 6;
+      c.upstream = box[0];
+      c.downstream = box[1];
+      c.half_height = box[2];
       if (checkpoint_minutes > 0) {
         c.checkpoint = io::results_dir() / "checkpoints" /
-                       fmt::format("sphere_grids_re{:g}_dx{}_{}.checkpoint", re, c.cells_per_diameter, examples::name(c.method));
+                       fmt::format("sphere_grids_re{:g}_dx{}_{}_box{:g}_{:g}_{:g}.checkpoint", re, c.cells_per_diameter,
+                                   examples::name(c.method), box[0], box[1], box[2]);
         c.checkpoint_seconds = 60 * checkpoint_minutes;
       }
       const auto r = bluff_body::run<3>(c);
       const double correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
-      fmt::print("sphere grids Re {:g}, D/dx = {}, {}: C_D = {:.4f} (pressure {:.4f}, viscous {:.4f}), drift {:+.1e}; "
+      fmt::print("sphere grids Re {:g}, D/dx = {}, box {:g} + {:g} × {:g}, {}: C_D = {:.4f} (pressure {:.4f}, viscous {:.4f}), drift {:+.1e}; "
                  "(3-28) {:.4f} ({:+.1f}%); {:.0f} s\n",
-                 re, c.cells_per_diameter, examples::label(c.method), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
+                 re, c.cells_per_diameter, box[0], box[1], 2 * box[2], examples::label(c.method), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
                  correlation, 100 * (r.cd / correlation - 1), r.wall_seconds);
       csv.row({re, double(c.cells_per_diameter), double(int(c.method)), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
-               correlation, jp > 0 ? jp : NAN, r.wall_seconds});
+               correlation, jp > 0 ? jp : NAN, r.wall_seconds, box[0], box[1], box[2]});
     }
   fmt::print("CSV in {} (appended; method 0 2P, 1 1P, 2 SIM, 3 SIM fresh only)\n", csv.path().string());
   return 0;

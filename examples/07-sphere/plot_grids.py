@@ -2,6 +2,7 @@
 """The fixed sphere's drag over grids (build/examples/sphere grids 3|150 ..., sphere_grids.csv), the
 analogue of the thesis's Figures 3-8 and 3-9: C_D against dx per method with SIM's pressure and
 viscous parts, and the error against the reference ((3-28) at Re 3, Johnson & Patel at Re 150).
+Runs in a box other than the thesis's are dotted lines of their own.
 usage: plot_grids.py <sphere_grids.csv> [-o out.png]"""
 import argparse
 import csv
@@ -19,30 +20,37 @@ parser.add_argument("-o", "--output", default="sphere_grids.png")
 args = parser.parse_args()
 
 labels = {0: "SPM 2P", 1: "SPM 1P", 2: "SIM", 3: "SIM fresh only", 4: "SIM, thesis's blend"}  # 4: C_H = 0, before 2026-12-15
-runs = {}  # (Re, method) -> {cells: row}; a later row of the same run replaces an earlier one
+thesis_box = {3: (10, 20, 10), 150: (6, 34, 6)}  # upstream, downstream, half width in D
+runs = {}  # (Re, method, box) -> {cells: row}; a later row of the same run replaces an earlier one
 for row in csv.DictReader(open(args.csv)):
-    runs.setdefault((float(row["reynolds"]), int(float(row["method"]))), {})[int(float(row["cells_per_diameter"]))] = row
+    box = tuple(float(row[k]) for k in ("upstream", "downstream", "half_width"))
+    key = (float(row["reynolds"]), int(float(row["method"])), box)
+    runs.setdefault(key, {})[int(float(row["cells_per_diameter"]))] = row
 if not runs:
     raise SystemExit(f"no rows in {args.csv}")
 
-reynolds = sorted({re for re, _ in runs})
+reynolds = sorted({re for re, _, _ in runs})
 fig, axes = plt.subplots(2, len(reynolds), figsize=(6 * len(reynolds), 8), squeeze=False)
 for column, re in enumerate(reynolds):
     drag, error = axes[0][column], axes[1][column]
     reference = None
-    for (run_re, method), by_cells in sorted(runs.items()):
+    for (run_re, method, box), by_cells in sorted(runs.items()):
         if run_re != re:
             continue
+        other_box = box != thesis_box.get(re)
+        label = labels.get(method, method)
+        if other_box:
+            label = f"{label}, box {box[0]:g} + {box[1]:g} × {2 * box[2]:g}"
         cells = sorted(by_cells)
         dx = [1 / c for c in cells]
         rows = [by_cells[c] for c in cells]
         first = rows[0]
         reference = float(first["cd_johnson_patel"]) if first["cd_johnson_patel"] != "nan" else float(first["cd_correlation"])
         cd = [float(r["cd"]) for r in rows]
-        style = "o--" if method == 4 else "o-"
-        line, = drag.plot(dx, cd, style, label=labels.get(method, method))
-        error.loglog(dx, [abs(c / reference - 1) for c in cd], style, color=line.get_color(), label=labels.get(method, method))
-        if method in (2, 3):
+        style = "o--" if method == 4 else "x:" if other_box else "o-"
+        line, = drag.plot(dx, cd, style, label=label)
+        error.loglog(dx, [abs(c / reference - 1) for c in cd], style, color=line.get_color(), label=label)
+        if method in (2, 3) and not other_box:
             drag.plot(dx, [float(r["cd_pressure"]) for r in rows], "s--", color=line.get_color(), ms=4,
                       label=f"{labels[method]}: pressure part")
             drag.plot(dx, [float(r["cd_viscous"]) for r in rows], "^:", color=line.get_color(), ms=4,
@@ -55,7 +63,7 @@ for column, re in enumerate(reynolds):
     error.set_xlabel("dx / D")
     error.set_ylabel(f"|C_D / C_D,ref - 1|, ref {name}")
     error.set_title(f"Re {re:g}: error against {name}")
-    grids = sorted({c for (run_re, _), by_cells in runs.items() if run_re == re for c in by_cells})
+    grids = sorted({c for (run_re, _, _), by_cells in runs.items() if run_re == re for c in by_cells})
     error.xaxis.set_minor_formatter(NullFormatter())
     for ax in (drag, error):
         ax.set_xticks([1 / c for c in grids])
