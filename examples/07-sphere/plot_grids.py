@@ -20,6 +20,7 @@ parser.add_argument("-o", "--output", default="sphere_grids.png")
 args = parser.parse_args()
 
 labels = {0: "SPM 2P", 1: "SPM 1P", 2: "SIM", 3: "SIM fresh only", 4: "SIM, thesis's blend"}  # 4: C_H = 0, before 2026-12-15
+colours = {method: f"C{method}" for method in labels}  # one colour per method, whatever the box
 thesis_box = {3: (10, 20, 10), 150: (6, 34, 6)}  # upstream, downstream, half width in D
 runs = {}  # (Re, method, box) -> {cells: row}; a later row of the same run replaces an earlier one
 for row in csv.DictReader(open(args.csv)):
@@ -48,13 +49,14 @@ for column, re in enumerate(reynolds):
         reference = float(first["cd_johnson_patel"]) if first["cd_johnson_patel"] != "nan" else float(first["cd_correlation"])
         cd = [float(r["cd"]) for r in rows]
         style = "o--" if method == 4 else "x:" if other_box else "o-"
-        line, = drag.plot(dx, cd, style, label=label)
-        error.loglog(dx, [abs(c / reference - 1) for c in cd], style, color=line.get_color(), label=label)
-        if method in (2, 3) and not other_box:
-            drag.plot(dx, [float(r["cd_pressure"]) for r in rows], "s--", color=line.get_color(), ms=4,
-                      label=f"{labels[method]}: pressure part")
-            drag.plot(dx, [float(r["cd_viscous"]) for r in rows], "^:", color=line.get_color(), ms=4,
-                      label=f"{labels[method]}: viscous part")
+        colour = colours.get(method)
+        drag.plot(dx, cd, style, color=colour, label=label)
+        error.loglog(dx, [abs(c / reference - 1) for c in cd], style, color=colour, label=label)
+        if method in (2, 3):
+            drag.plot(dx, [float(r["cd_pressure"]) for r in rows], "x--" if other_box else "s--", color=colour, ms=4,
+                      label=f"{label}: pressure part")
+            drag.plot(dx, [float(r["cd_viscous"]) for r in rows], "x:" if other_box else "^:", color=colour, ms=4,
+                      label=f"{label}: viscous part")
     name = "Johnson & Patel" if re == 150 else "(3-28)"
     drag.axhline(reference, color="k", lw=1.5, label=f"{name}: {reference:.3f}")
     drag.set_xlabel("dx / D")
