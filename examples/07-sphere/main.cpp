@@ -72,13 +72,18 @@ int wake(int argc, char** argv) {
   return 0;
 }
 
-// "6,14,4" → the box's length before and after the sphere's centre and its half width, in D.
-std::vector<double> box_from(const std::string& text) {
-  std::vector<double> box;
-  for (const auto& item : examples::split(text)) box.push_back(std::atof(item.c_str()));
-  if (box.size() != 3 || box[0] <= 0.5 || box[1] <= 0.5 || box[2] <= 0.5)
+// The box around the sphere's centre, in diameters.
+struct Box {
+  double upstream, downstream, half_width;
+};
+
+// "6,14,4" → {6, 14, 4}.
+Box box_from(const std::string& text) {
+  std::vector<double> lengths;
+  for (const auto& item : examples::split(text)) lengths.push_back(std::atof(item.c_str()));
+  if (lengths.size() != 3 || lengths[0] <= 0.5 || lengths[1] <= 0.5 || lengths[2] <= 0.5)
     dfsi::fail("sphere grids: the box is 'upstream,downstream,half width' in diameters, each over 0.5, not '{}'", text);
-  return box;
+  return {lengths[0], lengths[1], lengths[2]};
 }
 
 // Figures 3-8 and 3-9: the drag over grids at Re 3 in a 30 × 20 × 20 box (centre (10, 10, 10))
@@ -95,8 +100,7 @@ int grids(int argc, char** argv) {
   const auto methods = examples::split(argc > 4 ? argv[4] : "2p,1p,sim");
   const double end_time = argc > 5 ? std::atof(argv[5]) : 20;
   const double checkpoint_minutes = argc > 6 ? std::atof(argv[6]) : 0;
-  const std::vector<double> box = argc > 7 ? box_from(argv[7]) : re == 3 ? std::vector<double>{10, 20, 10}
-                                                                         : std::vector<double>{6, 34, 6};
+  const Box box = argc > 7 ? box_from(argv[7]) : re == 3 ? Box{10, 20, 10} : Box{6, 34, 6};
   io::CsvWriter csv(io::results_dir() / "sphere_grids.csv",
                     {"reynolds", "cells_per_diameter", "method", "cd", "cd_pressure", "cd_viscous", "drift", "cd_correlation",
                      "cd_johnson_patel", "wall_seconds", "upstream", "downstream", "half_width"},
@@ -104,23 +108,23 @@ int grids(int argc, char** argv) {
   for (const auto& cells_text : cells_list)
     for (const auto& method_text : methods) {
       auto c = bluff_body::sphere_case(re, std::stoi(cells_text), 0.4, examples::parse_interface(method_text), end_time);
-      c.upstream = box[0];
-      c.downstream = box[1];
-      c.half_height = box[2];
+      c.upstream = box.upstream;
+      c.downstream = box.downstream;
+      c.half_height = box.half_width;
       if (checkpoint_minutes > 0) {
         c.checkpoint = io::results_dir() / "checkpoints" /
                        fmt::format("sphere_grids_re{:g}_dx{}_{}_box{:g}_{:g}_{:g}.checkpoint", re, c.cells_per_diameter,
-                                   examples::name(c.method), box[0], box[1], box[2]);
+                                   examples::name(c.method), box.upstream, box.downstream, box.half_width);
         c.checkpoint_seconds = 60 * checkpoint_minutes;
       }
       const auto r = bluff_body::run<3>(c);
       const double correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
       fmt::print("sphere grids Re {:g}, D/dx = {}, box {:g} + {:g} × {:g}, {}: C_D = {:.4f} (pressure {:.4f}, viscous {:.4f}), drift {:+.1e}; "
                  "(3-28) {:.4f} ({:+.1f}%); {:.0f} s\n",
-                 re, c.cells_per_diameter, box[0], box[1], 2 * box[2], examples::label(c.method), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
+                 re, c.cells_per_diameter, box.upstream, box.downstream, 2 * box.half_width, examples::label(c.method), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
                  correlation, 100 * (r.cd / correlation - 1), r.wall_seconds);
       csv.row({re, double(c.cells_per_diameter), double(int(c.method)), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
-               correlation, jp > 0 ? jp : NAN, r.wall_seconds, box[0], box[1], box[2]});
+               correlation, jp > 0 ? jp : NAN, r.wall_seconds, box.upstream, box.downstream, box.half_width});
     }
   fmt::print("CSV in {} (appended; method 0 2P, 1 1P, 2 SIM, 3 SIM fresh only)\n", csv.path().string());
   return 0;
