@@ -100,7 +100,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
     const double dt = c.cfl * h;  // U = 1
     const long steps = long(c.end_time / dt + 0.5), steps_a_unit = long(1 / dt + 0.5);
     std::vector<double> cd_history;  // after each step, for the drift
-    double earlier_seconds = 0;      // the wall time of the runs before a checkpoint
+    io::CheckpointFile file(c.checkpoint, c.checkpoint_seconds);
     // The fixed body's coupling keeps nothing from step to step; the flow and this loop's
     // record are the state.
     const auto visit = [&](auto& archive) {
@@ -111,10 +111,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
       cd_history.resize(count);
       archive.array("run.cd", cd_history.data(), count);
     };
-    if (!c.checkpoint.empty() && std::filesystem::exists(c.checkpoint)) {
-      io::CheckpointReader in(c.checkpoint);
-      visit(in);
-      in.value("run.wall_seconds", earlier_seconds);
+    if (file.restore(visit)) {
       if (flow.steps() >= steps)
         fail("bluff body: the checkpoint {} is at t = {:g}, not before this run's end {:g}", c.checkpoint.string(), flow.time(),
              c.end_time);
@@ -122,30 +119,21 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
     }
     Progress progress(c.end_time, 5.0);
     progress.set_start_time(flow.time());
-    double last_checkpoint = 0;
     for (long n = flow.steps(); n < steps; ++n) {
       coupling.step(flow, body, dt);
       const Result now = loads_now<dim>(coupling);
       cd_history.push_back(now.cd);
       on_step(flow.time(), now);
       progress.update(flow.steps(), flow.time(), dt, examples::cfl_or_stop(flow, dt), flow.last_iterations());
-      if (!c.checkpoint.empty() && n + 1 < steps && progress.elapsed() - last_checkpoint >= c.checkpoint_seconds) {
-        io::write_atomically(c.checkpoint, [&](std::ostream& out) {
-          io::CheckpointWriter w(out);
-          visit(w);
-          w.value("run.wall_seconds", earlier_seconds + progress.elapsed());
-          w.finish();
-        }, true);
-        last_checkpoint = progress.elapsed();
-      }
+      if (n + 1 < steps) file.save_if_due(visit, progress.elapsed());
     }
     on_end(flow);
     Result r = loads_now<dim>(coupling);
     if constexpr (!examples::is_sharp<decltype(coupling)>) r.xi_over_dx = coupling.parameters().interface_thickness / h;
     if (long(cd_history.size()) > steps_a_unit) r.drift = r.cd - cd_history[cd_history.size() - 1 - steps_a_unit];
-    r.wall_seconds = earlier_seconds + progress.elapsed();
+    r.wall_seconds = file.earlier_seconds() + progress.elapsed();
     r.steps = steps;
-    if (!c.checkpoint.empty()) std::filesystem::remove(c.checkpoint);
+    file.remove();
     return r;
   });
 }

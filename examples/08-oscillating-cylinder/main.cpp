@@ -2,7 +2,9 @@
 // the last cycle's largest deviation from Dütsch et al. (1998) and the spurious oscillation.
 //   usage: oscillating_cylinder [cells per diameter = 16] [CFL = 0.1] [cycles = 4] [2p|1p|sim|sim-fresh] [xi/dx, 0 = (3-29)]
 //          oscillating_cylinder study <cells, e.g. 16,24,32> <CFLs, e.g. 0.1,0.2,0.4,0.8> <methods, e.g. 2p,sim-fresh,sim>
-//                               [cycles = 4]: every combination (Figures 3-18/3-19), one CSV row each
+//                               [cycles = 4] [checkpoint minutes = 0: none]: every combination (Figures
+//                               3-18/3-19), one CSV row each; with checkpoints (results/checkpoints/)
+//                               a run that dies goes on from its last one when the study is run again
 #include <cstdlib>
 #include <string>
 
@@ -31,9 +33,12 @@ void print(const Case& c, const Result& r) {
 }
 
 int study(int argc, char** argv) {
-  if (argc < 5) fail("oscillating_cylinder study <cells,...> <CFL,...> <method,...> [cycles]");
+  if (argc < 5) fail("oscillating_cylinder study <cells,...> <CFL,...> <method,...> [cycles] [checkpoint minutes]");
   Case c;
   if (argc > 5) c.cycles = std::atoi(argv[5]);
+  const double checkpoint_minutes = argc > 6 ? std::atof(argv[6]) : 0;
+  if (!(checkpoint_minutes >= 0)) fail("oscillating_cylinder study: the checkpoint interval is minutes >= 0, not '{}'", argv[6]);
+  c.checkpoint_seconds = 60 * checkpoint_minutes;
   io::CsvWriter csv(io::results_dir() / "oscillating_cylinder" / "oscillating_study.csv",
                     {"cells_per_diameter", "cfl", "method", "cycles", "max_deviation", "spurious_rms", "wall_seconds"}, true);
   for (const auto& cells : examples::split(argv[2]))
@@ -42,6 +47,10 @@ int study(int argc, char** argv) {
         c.cells_per_diameter = std::stoi(cells);
         c.cfl = std::stod(cfl);
         c.method = examples::parse_interface(method);
+        if (checkpoint_minutes > 0)
+          c.checkpoint = io::results_dir() / "checkpoints" /
+                         fmt::format("oscillating_cylinder_{}_dx{}_cfl{:g}_cycles{}.checkpoint", examples::name(c.method),
+                                     c.cells_per_diameter, c.cfl, c.cycles);
         try {
           const Result r = run(c);
           write_history(c, r);

@@ -6,6 +6,8 @@
 // as the RMS of C_D minus its running mean over T/20.
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "interface_method.hpp"
@@ -22,6 +24,10 @@ struct Case {
   examples::Interface method = examples::Interface::Spm2P;
   double xi_over_dx = 0;  // SPM: 0 is (3-29) (× 1.3 for one projection)
   bool green_columns = true;  // SIM: the capacitance columns from the FFT's Green's function, or solved for
+  // Checkpoints (dfsi/io/checkpoint.hpp): written to this path every checkpoint_seconds of wall
+  // time; a run that finds one there goes on from it, and removes it when it ends. Empty: none.
+  std::filesystem::path checkpoint;
+  double checkpoint_seconds = 600;
 };
 
 struct Result {
@@ -65,7 +71,20 @@ inline void measure(Result& r) {
   }
 }
 
-inline Result run(const Case& c) {
+// What a checkpoint must match: everything of the case but the checkpoint's own settings.
+inline std::string checkpoint_key(const Case& c) {
+  return fmt::format("oscillating cylinder, D/dx {}, CFL {:g}, {} cycles, {}, xi/dx {:g}, Green's columns {}", c.cells_per_diameter,
+                     c.cfl, c.cycles, examples::name(c.method), c.xi_over_dx, c.green_columns);
+}
+
+struct NoObserver {
+  void operator()(double) const {}
+};
+
+// The run from rest; on_step(t) is called after every step of this process (a run resumed from
+// a checkpoint calls it for the steps after it only).
+template <class OnStep = NoObserver>
+Result run(const Case& c, OnStep&& on_step = {}) {
   const double h = 1.0 / c.cells_per_diameter;
   grid::Grid<2> g({20 * c.cells_per_diameter, 20 * c.cells_per_diameter}, Vec<2>(0, 0), Vec<2>(20, 20));
   flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, U * 1.0 / 100);
@@ -85,13 +104,29 @@ inline Result run(const Case& c) {
     // Dütsch's phase: t/T = 0 when the cylinder passes x0 moving at −U, i.e. f t − 1/4 here.
     const double t_last = (c.cycles - 0.75) * period;  // start of the last full cycle in Dütsch's phase
     Result r;
+    io::CheckpointFile file(c.checkpoint, c.checkpoint_seconds);
+    const auto visit = [&](auto& archive) {
+      archive.same("run.case", checkpoint_key(c));
+      flow.checkpoint(archive);
+      coupling.checkpoint(archive, body);
+      auto count = r.history.size();
+      archive.value("run.history_count", count);
+      r.history.resize(count);
+      archive.array("run.history", r.history.data(), count);
+    };
+    if (file.restore(visit))
+      fmt::print(stderr, "resumed from {} at t = {:g}, step {}\n", c.checkpoint.string(), flow.time(), flow.steps());
     Progress progress((c.cycles + 0.25) * period, 10.0);
-    for (long n = 0; n < steps; ++n) {
+    progress.set_start_time(flow.time());
+    for (long n = flow.steps(); n < steps; ++n) {
       coupling.step(flow, body, dt);
       r.history.push_back({flow.time(), (flow.time() - t_last) / period, 2 * coupling.loads()[0].force[0]});
+      on_step(flow.time());
       progress.update(flow.steps(), flow.time(), dt, examples::cfl_or_stop(flow, dt), flow.last_iterations());
+      if (n + 1 < steps) file.save_if_due(visit, progress.elapsed());
     }
-    r.wall_seconds = progress.elapsed();
+    r.wall_seconds = file.earlier_seconds() + progress.elapsed();
+    file.remove();
     measure(r);
     return r;
   });

@@ -7,6 +7,9 @@
 //   Real sub_iteration(Flow&, std::vector<Particle>&, Real dt)       one pass; returns the
 //                                                                    largest body-velocity change
 //   void end_coupled_step()                                           after the step is accepted
+//   void checkpoint_method(Archive&, const std::string& prefix)       what it keeps from one step
+//                                                                    to the next
+#include <string>
 #include <vector>
 
 #include "dfsi/coupling/relaxation.hpp"
@@ -62,6 +65,16 @@ class CoupledStep {
   }
 
   const std::vector<Loads<dim, Real>>& loads() const { return loads_; }
+
+  // The bodies' and the method's state between steps, visited with an archive
+  // (io/checkpoint.hpp); with the flow's (FractionalStep::checkpoint) it is all a restored run
+  // needs to take the steps this one would. The bodies are the run's own, set up as before.
+  template <class Archive>
+  void checkpoint(Archive& archive, std::vector<Particle>& particles, const std::string& prefix = "bodies.") {
+    archive.same(prefix + "count", particles.size());
+    for (Particle& p : particles) p.checkpoint(archive, prefix + std::to_string(p.id()) + ".");
+    derived().checkpoint_method(archive, prefix);
+  }
 
  protected:
   Derived& derived() { return static_cast<Derived&>(*this); }

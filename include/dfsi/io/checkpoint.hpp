@@ -20,8 +20,10 @@
 #include <set>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "dfsi/core/error.hpp"
+#include "dfsi/io/files.hpp"
 
 namespace dfsi::io {
 
@@ -154,6 +156,53 @@ class CheckpointReader {
   std::filesystem::path path_;
   std::ifstream in_;
   std::map<std::string, Block> blocks_;
+};
+
+// A time loop's checkpoint in one file: restored where the loop starts if the file is there,
+// written every `seconds` of wall time, removed when the loop has ended. A run that dies goes on
+// from its last checkpoint when started again; one that ended leaves nothing behind. visit(archive)
+// visits the loop's state as above. The wall time of the runs before is kept with it, so that a
+// resumed run can report the whole run's.
+class CheckpointFile {
+ public:
+  CheckpointFile() = default;  // none: restore, save and remove do nothing
+  CheckpointFile(std::filesystem::path path, double seconds) : path_(std::move(path)), seconds_(seconds) {}
+
+  bool enabled() const { return !path_.empty(); }
+  const std::filesystem::path& path() const { return path_; }
+  // The wall time of the runs that wrote the restored checkpoint (0 without one).
+  double earlier_seconds() const { return earlier_seconds_; }
+
+  // Restores through visit if the file is there; returns whether it was.
+  template <class Visit>
+  bool restore(Visit&& visit) {
+    if (!enabled() || !std::filesystem::exists(path_)) return false;
+    CheckpointReader in(path_);
+    visit(in);
+    in.value("run.wall_seconds", earlier_seconds_);
+    return true;
+  }
+  // Writes through visit once `seconds` have passed since the last write; elapsed is this
+  // process's wall time in the loop.
+  template <class Visit>
+  void save_if_due(Visit&& visit, double elapsed) {
+    if (!enabled() || elapsed - last_save_ < seconds_) return;
+    write_atomically(path_, [&](std::ostream& out) {
+      CheckpointWriter w(out);
+      visit(w);
+      w.value("run.wall_seconds", earlier_seconds_ + elapsed);
+      w.finish();
+    }, true);
+    last_save_ = elapsed;
+  }
+  void remove() const {
+    if (enabled()) std::filesystem::remove(path_);
+  }
+
+ private:
+  std::filesystem::path path_;
+  double seconds_ = 0;
+  double earlier_seconds_ = 0, last_save_ = 0;
 };
 
 }  // namespace dfsi::io

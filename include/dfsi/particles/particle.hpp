@@ -4,6 +4,7 @@
 // particle's position and orientation.
 #include <functional>
 #include <limits>
+#include <string>
 #include <variant>
 
 #include "dfsi/geometry/shape.hpp"
@@ -49,6 +50,14 @@ class Particle {
     if (!trajectory_) fail("particle {}: no prescribed trajectory", id_);
     return trajectory_(t);
   }
+  // The state between steps (rigid::Integrator::checkpoint), under a prefix that names the
+  // particle; its motion is the constructor's and is checked.
+  template <class Archive>
+  void checkpoint(Archive& archive, const std::string& prefix) {
+    archive.same(prefix + "motion", int(motion_));
+    body_.checkpoint(archive, prefix);
+  }
+
   const Shape& shape() const { return shape_; }
   Real density() const { return density_; }
   Motion motion() const { return motion_; }

@@ -6,6 +6,8 @@
 // strongly coupled step can call it once per sub-iteration; accept() commits.
 #include <array>
 #include <deque>
+#include <string>
+#include <vector>
 
 #include "dfsi/bdf/bdf.hpp"
 #include "dfsi/rigid/body.hpp"
@@ -111,6 +113,32 @@ class Integrator {
     if (steps_.size() > std::size_t(bdf::max_order)) steps_.pop_back();
   }
 
+  // The state between steps, visited with an archive (io/checkpoint.hpp): the trial and the
+  // accepted levels with their steps, so that a restored body takes the steps this one would.
+  // The scheme and mass are the constructor's and are checked.
+  template <class Archive>
+  void checkpoint(Archive& archive, const std::string& prefix) {
+    archive.same(prefix + "scheme", int(scheme_));
+    archive.same(prefix + "mass", mass_.mass);
+    std::size_t levels = history_.size(), step_count = steps_.size();
+    archive.value(prefix + "levels", levels);
+    archive.value(prefix + "step_count", step_count);
+    if (levels < 1 || levels > std::size_t(bdf::max_order) || step_count > std::size_t(bdf::max_order))
+      fail("rigid: a checkpoint's body has {} levels and {} steps; 1 to {} are kept", levels, step_count, bdf::max_order);
+    history_.resize(levels);
+    steps_.resize(step_count);
+    std::vector<Real> packed;  // the trial, then the levels newest first
+    pack(trial_, packed);
+    for (const StateType& s : history_) pack(s, packed);
+    archive.array(prefix + "states", packed.data(), packed.size());
+    std::vector<Real> steps(steps_.begin(), steps_.end());
+    archive.array(prefix + "steps", steps.data(), steps.size());
+    const Real* at = packed.data();
+    unpack(at, trial_);
+    for (StateType& s : history_) unpack(at, s);
+    steps_.assign(steps.begin(), steps.end());
+  }
+
   const StateType& current() const { return history_.front(); }
   // Accepted level j (0 = current); the oldest stored one where fewer are kept.
   const StateType& past(int j) const { return history_[std::min<std::size_t>(std::size_t(j), history_.size() - 1)]; }
@@ -133,6 +161,27 @@ class Integrator {
     for (int j = 0; j < geometry::rotational_dofs<dim>; ++j)
       body.col(j) = o.to_body(Angular(world * o.to_world(Angular(Angular::Unit(j)))));
     return body;
+  }
+  // A state's numbers in the checkpoint's order: position, velocity, orientation, angular velocity.
+  static void pack(const StateType& s, std::vector<Real>& out) {
+    const auto append = [&](const auto& v) {
+      for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
+    };
+    append(s.position);
+    append(s.velocity);
+    append(s.orientation.coefficients());
+    append(s.angular_velocity);
+  }
+  static void unpack(const Real*& in, StateType& s) {
+    const auto take = [&](auto& v) {
+      for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = *in++;
+    };
+    typename Orientation<dim, Real>::Coefficients q;
+    take(s.position);
+    take(s.velocity);
+    take(q);
+    take(s.angular_velocity);
+    s.orientation = Orientation<dim, Real>::from_coefficients(q);
   }
   // Σ_{j≥1} c_j y^{n+1−j} over the stored levels
   template <class Get>

@@ -243,6 +243,14 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     have_previous_ = true;
   }
 
+  // The state between steps, visited with an archive (io/checkpoint.hpp): the accepted levels,
+  // against which the next update tells fresh nodes. Rows and solvers are rebuilt by update().
+  template <class Archive>
+  void checkpoint(Archive& archive, const std::string& prefix) {
+    archive.value(prefix + "have_previous", have_previous_);
+    archive.array(prefix + "previous_level", previous_.data(), previous_.size());
+  }
+
   // The tractions −p n + μ (∇u + ∇uᵀ) n integrated over each body's surface (bodies as in the
   // last update; u and p with their ghost values). The surface integral is a sum over the
   // cells of the band |ψ| < 2h, each weighted by the cosine delta δ(ψ) h^d and the ratio of

@@ -12,6 +12,7 @@
 // velocity is not.
 // Each pass also starts from the accepted pressure (FractionalStep::restart_pressure()), so that
 // the sub-iterations solve for the bodies' velocities alone.
+#include <string>
 #include <vector>
 
 #include "dfsi/coupling/coupled_step.hpp"
@@ -88,6 +89,13 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
   }
 
   void end_coupled_step() { ghost_.accept(); }
+
+  // The accepted levels (for the next step's fresh nodes); the rows are rebuilt at the next step.
+  template <class Archive>
+  void checkpoint_method(Archive& archive, const std::string& prefix) {
+    ghost_.checkpoint(archive, prefix + "sim.");
+    built_for_ = {-1};
+  }
 
   static std::vector<int> ids(const std::vector<Particle>& particles) {
     std::vector<int> v;

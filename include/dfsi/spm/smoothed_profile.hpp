@@ -3,6 +3,7 @@
 // own cell box (DESIGN decision 5) and the volume integrals of the loads (3-22)/(3-23); the
 // coupled time step is coupling::CoupledStep's. The forms (TwoProjection, OneProjection)
 // supply one sub-iteration each.
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -107,6 +108,9 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
       profiles_[n].evaluate(grid_, particles[n], parameters_.interface_thickness);
   }
   void end_coupled_step() {}
+  // φ is evaluated afresh from the bodies each step: nothing of the method's to keep.
+  template <class Archive>
+  void checkpoint_method(Archive&, const std::string&) {}
 
   // Advances body n for its loads loads_[n], with gravity and, if asked, their damping.
   Real advance(Particle& p, std::size_t n, Real dt, Real t_new) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "04-cylinder/bluff_body.hpp"
+#include "08-oscillating-cylinder/oscillating_cylinder.hpp"
 #include "dfsi/dfsi.hpp"
 #include "support/scratch.hpp"
 
@@ -50,7 +51,120 @@ double largest_difference(const grid::Field<2>& a, const grid::Field<2>& b) {
   return worst;
 }
 
+// A disk (ρ 1.5, D/Δx 8) falling off the middle of a closed box, under Aitken sub-iterations
+// and variable steps: it turns as well as falls, so that the flow, the body's BDF3 levels and,
+// for SIM, the previous step's levels all change from step to step. Steps from a restored
+// checkpoint if `restore` is given (the flow's part alone if not `bodies_too`), writes one after
+// step `save_after` to `save`; returns the body's state and the flow's velocity at the end.
+std::pair<rigid::State<2>, grid::VectorField<2>> falling_disk(examples::Interface method, long steps, const fs::path& save = {},
+                                                              long save_after = 0, const fs::path& restore = {},
+                                                              bool bodies_too = true) {
+  grid::Grid<2> g({24, 40}, Vec<2>(0, 0), Vec<2>(1.5, 2.5));
+  flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, 0.02);
+  flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
+  rigid::State<2> start;
+  start.position = Vec<2>(0.6, 1.7);
+  std::vector<particles::Particle<2>> body;
+  body.emplace_back(0, geometry::Sphere<2>{0.25}, 1.5, start);
+  examples::InterfaceSettings<2> settings;
+  settings.length = 0.5;
+  settings.reynolds = 10;
+  settings.cfl = 0.2;
+  settings.spm.gravity = settings.sim.gravity = Vec<2>(0, -2);
+  return examples::with_interface(method, g, settings, [&](auto& coupling) {
+    const auto visit = [&](auto& archive) {
+      flow.checkpoint(archive);
+      coupling.checkpoint(archive, body);
+    };
+    if (!restore.empty()) {
+      io::CheckpointReader in(restore);
+      if (bodies_too) visit(in);
+      else flow.checkpoint(in);
+    }
+    for (long n = flow.steps(); n < steps; ++n) {
+      coupling.step(flow, body, 0.5 * step_size(int(n)), coupling::Options{coupling::Method::Aitken});
+      if (n + 1 == save_after)
+        io::write_atomically(save, [&](std::ostream& out) {
+          io::CheckpointWriter w(out);
+          visit(w);
+          w.finish();
+        }, true);
+    }
+    return std::make_pair(body[0].state(), flow.velocity());
+  });
+}
+
 }  // namespace
+
+TEST_CASE("A free body's run restored from a checkpoint takes the steps of the run that never stopped", "[flow][checkpoint]") {
+  for (const auto method : {examples::Interface::Spm1P, examples::Interface::Sim}) {
+    INFO(examples::label(method));
+    const fs::path path = scratch(fmt::format("falling_disk_{}.checkpoint", examples::name(method)));
+    const auto [straight, u_straight] = falling_disk(method, 16, path, 8);
+    const auto [resumed, u_resumed] = falling_disk(method, 16, {}, 0, path);
+    CHECK(straight.velocity.norm() > 0.01);               // it fell
+    CHECK(std::abs(straight.angular_velocity[0]) > 1e-6);  // and turned
+    CHECK((resumed.position - straight.position).norm() == Approx(0).margin(1e-13));
+    CHECK((resumed.velocity - straight.velocity).norm() == Approx(0).margin(1e-13));
+    CHECK(resumed.orientation.angle() == Approx(straight.orientation.angle()).margin(1e-13));
+    CHECK(resumed.angular_velocity[0] == Approx(straight.angular_velocity[0]).margin(1e-13));
+    for (int c = 0; c < 2; ++c) CHECK(largest_difference(u_resumed[c], u_straight[c]) < 1e-12);
+    // and the body's part matters: the checkpoint's flow with the body back at rest where it started
+    const auto [restarted, u_restarted] = falling_disk(method, 16, {}, 0, path, false);
+    CHECK((restarted.velocity - straight.velocity).norm() > 1e-3);
+    fs::remove(path);
+  }
+}
+
+TEST_CASE("A moving body's checkpoint is refused by a run whose bodies differ", "[flow][checkpoint]") {
+  const fs::path path = scratch("falling_disk_refused.checkpoint");
+  falling_disk(examples::Interface::Spm2P, 2, path, 1);
+  grid::Grid<2> g({24, 40}, Vec<2>(0, 0), Vec<2>(1.5, 2.5));
+  flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, 0.02);
+  spm::TwoProjection<2> coupling(g, spm::Parameters<2>{0.1});
+  io::CheckpointReader in(path);
+  flow.checkpoint(in);
+  std::vector<particles::Particle<2>> heavier;
+  heavier.emplace_back(0, geometry::Sphere<2>{0.25}, 3.0, rigid::State<2>{});
+  CHECK_THROWS_WITH(coupling.checkpoint(in, heavier), Catch::Contains("mass") && Catch::Contains("another run"));
+  std::vector<particles::Particle<2>> fixed;
+  fixed.emplace_back(0, geometry::Sphere<2>{0.25}, 1.5, rigid::State<2>{}, particles::Motion::Fixed);
+  CHECK_THROWS_WITH(coupling.checkpoint(in, fixed), Catch::Contains("motion"));
+  std::vector<particles::Particle<2>> two = fixed;
+  two.emplace_back(1, geometry::Sphere<2>{0.25}, 1.5, rigid::State<2>{});
+  CHECK_THROWS_WITH(coupling.checkpoint(in, two), Catch::Contains("count"));
+  fs::remove(path);
+}
+
+TEST_CASE("An oscillating-cylinder run that dies goes on from its checkpoint to the answer of one that did not",
+          "[flow][checkpoint]") {
+  for (const auto method : {examples::Interface::Spm2P, examples::Interface::Sim}) {
+    INFO(examples::label(method));
+    oscillating_cylinder::Case c;
+    c.cells_per_diameter = 4;
+    c.cfl = 0.4;
+    c.cycles = 1;
+    c.method = method;
+    const auto straight = oscillating_cylinder::run(c);
+    c.checkpoint = scratch(fmt::format("oscillating_{}.checkpoint", examples::name(method)));
+    fs::remove(c.checkpoint);
+    c.checkpoint_seconds = 0;  // after every step
+    struct Died {};
+    CHECK_THROWS_AS(oscillating_cylinder::run(c, [](double t) {
+                      if (t > 3.05) throw Died{};
+                    }),
+                    Died);
+    REQUIRE(fs::exists(c.checkpoint));
+    int resumed_steps = 0;
+    const auto resumed = oscillating_cylinder::run(c, [&](double) { ++resumed_steps; });
+    CHECK(resumed_steps == int(straight.history.size()) - 30);  // after the last checkpoint, at step 30 (t = 3)
+    REQUIRE(resumed.history.size() == straight.history.size());
+    CHECK(resumed.history.back()[2] == Approx(straight.history.back()[2]).epsilon(1e-12));
+    CHECK(resumed.spurious_rms == Approx(straight.spurious_rms).epsilon(1e-10));
+    CHECK(resumed.max_deviation == Approx(straight.max_deviation).epsilon(1e-10));
+    CHECK_FALSE(fs::exists(c.checkpoint));
+  }
+}
 
 TEST_CASE("A flow restored from a checkpoint takes the steps of the run that never stopped", "[flow][checkpoint]") {
   auto straight = channel(16, 0.01);

@@ -2,7 +2,9 @@
 
 #include <random>
 
+#include "dfsi/io/checkpoint.hpp"
 #include "dfsi/rigid/integrator.hpp"
+#include "support/scratch.hpp"
 
 using namespace dfsi;
 using rigid::Scheme;
@@ -141,6 +143,43 @@ TEST_CASE("Torque-free rotation conserves kinetic energy and angular momentum", 
   INFO("relative drift: energy " << worst_e << ", angular momentum " << worst_l);
   CHECK(worst_e < 1e-5);
   CHECK(worst_l < 1e-5);
+}
+
+TEST_CASE("A tumbling body restored from a checkpoint takes the steps of one that never stopped", "[rigid][checkpoint]") {
+  const rigid::MassProperties<3> body{2.0, Vec<3>(1.0, 2.0, 3.0)};
+  rigid::State<3> s;
+  s.angular_velocity = Vec<3>(0.4, 1.0, -0.3);
+  s.orientation = rigid::Orientation<3>::from_euler(0.2, 0.5, 0.1);
+  const auto step = [](rigid::Integrator<3>& b, int n) {  // variable steps: the BDF3 coefficients change
+    const double dt = 0.01 * (1 + 0.3 * (n % 3)), t = 0.01 * n;
+    b.solve(dt, Vec<3>(std::sin(t), 1, 0), Vec<3>(0, std::cos(t), 0.5));
+    b.accept(dt);
+  };
+  rigid::Integrator<3> straight(Scheme::Bdf3, body, s), first(Scheme::Bdf3, body, s);
+  for (int n = 0; n < 12; ++n) step(straight, n);
+  for (int n = 0; n < 5; ++n) step(first, n);
+  const auto path = test_support::scratch("dfsi_rigid_test", "tumbling.checkpoint");
+  io::write_atomically(path, [&](std::ostream& out) {
+    io::CheckpointWriter w(out);
+    first.checkpoint(w, "body.");
+    w.finish();
+  }, true);
+  rigid::Integrator<3> resumed(Scheme::Bdf3, body, rigid::State<3>{});  // at rest, unturned, until restored
+  io::CheckpointReader in(path);
+  resumed.checkpoint(in, "body.");
+  for (int n = 5; n < 12; ++n) step(resumed, n);
+  const auto& a = resumed.current();
+  const auto& b = straight.current();
+  CHECK((a.position - b.position).norm() < 1e-14);
+  CHECK((a.velocity - b.velocity).norm() < 1e-14);
+  CHECK((a.angular_velocity - b.angular_velocity).norm() < 1e-14);
+  CHECK((a.orientation.coefficients() - b.orientation.coefficients()).norm() < 1e-14);
+  CHECK(b.angular_velocity.norm() > 0.5);  // and it turned
+  // another body's checkpoint is refused
+  rigid::Integrator<3> lighter(Scheme::Bdf3, rigid::MassProperties<3>{1.0, Vec<3>(1.0, 2.0, 3.0)}, s);
+  io::CheckpointReader again(path);
+  CHECK_THROWS_WITH(lighter.checkpoint(again, "body."), Catch::Contains("mass"));
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("Rotation about the middle principal axis is unstable, about the others stable", "[rigid]") {
