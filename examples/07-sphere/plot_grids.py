@@ -2,7 +2,8 @@
 """The fixed sphere's drag over grids (build/examples/sphere grids 3|150 ..., sphere_grids.csv), the
 analogue of the thesis's Figures 3-8 and 3-9: C_D against dx per method with SIM's pressure and
 viscous parts, and the error against the reference ((3-28) at Re 3, Johnson & Patel at Re 150).
-Runs in a box other than the thesis's are dotted lines of their own.
+Runs in a box smaller than the largest of their Re (the thesis's, in the committed CSV) are dotted
+lines of their own.
 usage: plot_grids.py <sphere_grids.csv> [-o out.png]"""
 import argparse
 import csv
@@ -21,7 +22,6 @@ args = parser.parse_args()
 
 labels = {0: "SPM 2P", 1: "SPM 1P", 2: "SIM", 3: "SIM fresh only", 4: "SIM, thesis's blend"}  # 4: C_H = 0, before 2026-12-15
 colours = {method: f"C{method}" for method in labels}  # one colour per method, whatever the box
-thesis_box = {3: (10, 20, 10), 150: (6, 34, 6)}  # upstream, downstream, half width in D
 runs = {}  # (Re, method, box) -> {cells: row}; a later row of the same run replaces an earlier one
 for row in csv.DictReader(open(args.csv)):
     box = tuple(float(row[k]) for k in ("upstream", "downstream", "half_width"))
@@ -31,6 +31,9 @@ if not runs:
     raise SystemExit(f"no rows in {args.csv}")
 
 reynolds = sorted({re for re, _, _ in runs})
+def box_volume(box):  # upstream, downstream, half width in D
+    return (box[0] + box[1]) * (2 * box[2]) ** 2
+largest_box = {re: max((box for run_re, _, box in runs if run_re == re), key=box_volume) for re in reynolds}
 fig, axes = plt.subplots(2, len(reynolds), figsize=(6 * len(reynolds), 8), squeeze=False)
 for column, re in enumerate(reynolds):
     drag, error = axes[0][column], axes[1][column]
@@ -38,7 +41,7 @@ for column, re in enumerate(reynolds):
     for (run_re, method, box), by_cells in sorted(runs.items()):
         if run_re != re:
             continue
-        other_box = box != thesis_box.get(re)
+        other_box = box != largest_box[re]
         label = labels.get(method, method)
         if other_box:
             label = f"{label}, box {box[0]:g} + {box[1]:g} × {2 * box[2]:g}"
