@@ -74,7 +74,7 @@ for column, re in enumerate(reynolds):
         ax.set_xticks([1 / c for c in grids])
         ax.set_xticklabels([f"1/{c}" for c in grids])
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6, ncol=2)
 fig.tight_layout()
 fig.savefig(args.output, dpi=110)
 print(f"wrote {args.output}")
