@@ -115,6 +115,16 @@ class Solver {
     return flow::held_step(last_step_, cfl * h / speed);
   }
 
+  // The run's state between steps, visited with an archive (io/checkpoint.hpp): the flow's, the
+  // particles' and the interface's, into a solver built alike with the same particles added.
+  template <class Archive>
+  void checkpoint(Archive& archive) {
+    flow_.checkpoint(archive);
+    interface_.checkpoint(archive, particles_);
+    archive.value("solver.subiterations", subiterations_);
+    archive.value("solver.last_step", last_step_);
+  }
+
   double time() const { return flow_.time(); }
   double mean_subiterations() const { return flow_.steps() ? double(subiterations_) / double(flow_.steps()) : 0; }
   Flow& flow() { return flow_; }

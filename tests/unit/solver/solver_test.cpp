@@ -2,8 +2,10 @@
 // between steps.
 #include <catch2/catch.hpp>
 
+#include "dfsi/io/checkpoint.hpp"
 #include "dfsi/solver.hpp"
 #include "dfsi/spm/two_projection.hpp"
+#include "support/scratch.hpp"
 
 using namespace dfsi;
 
@@ -59,6 +61,33 @@ TEST_CASE("Solver: particles are added and removed while it runs", "[solver]") {
   for (int n = 0; n < 5; ++n) solver.step(solver.time_step(0.5));
   CHECK(solver.particles()[0].state().position[1] < before);
   CHECK(solver.mean_subiterations() >= 2);
+}
+
+TEST_CASE("Solver: a run restored from a checkpoint takes the steps of the one that never stopped", "[solver][checkpoint]") {
+  auto straight = box<DefaultPolicies>();
+  straight.add(disk(3, 0.4, 1.5));
+  for (int n = 0; n < 4; ++n) straight.step(straight.time_step(0.5));
+  const auto path = test_support::scratch("dfsi_solver_test", "solver.checkpoint");
+  io::write_atomically(path, [&](std::ostream& out) {
+    io::CheckpointWriter w(out);
+    straight.checkpoint(w);
+    w.finish();
+  }, true);
+  for (int n = 0; n < 4; ++n) straight.step(straight.time_step(0.5));
+
+  auto resumed = box<DefaultPolicies>();
+  resumed.add(disk(3, 0.4, 1.5));
+  io::CheckpointReader in(path);
+  resumed.checkpoint(in);
+  for (int n = 0; n < 4; ++n) resumed.step(resumed.time_step(0.5));
+  CHECK(resumed.time() == Approx(straight.time()).epsilon(1e-14));
+  const auto& a = resumed.particles()[0].state();
+  const auto& b = straight.particles()[0].state();
+  CHECK(b.velocity[1] < -0.01);  // it sank
+  CHECK((a.position - b.position).norm() < 1e-13);
+  CHECK((a.velocity - b.velocity).norm() < 1e-13);
+  CHECK(resumed.mean_subiterations() == Approx(straight.mean_subiterations()));
+  std::filesystem::remove(path);
 }
 
 TEST_CASE("The time step is held while its CFL stays within [0.7, 1] of the target", "[solver]") {
