@@ -49,6 +49,12 @@ struct IsSharp<dfsi::sim::SharpInterface<dim, Real>> : std::true_type {};
 template <class Form>
 constexpr bool is_sharp = IsSharp<std::decay_t<Form>>::value;
 
+// An observer of a run's steps that looks at nothing: the default of the examples' on_step.
+struct NoObserver {
+  template <class... Args>
+  void operator()(const Args&...) const {}
+};
+
 // What an example sets for either family; the interface thickness is filled in per SPM form.
 template <int dim>
 struct InterfaceSettings {

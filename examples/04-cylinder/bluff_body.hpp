@@ -55,10 +55,7 @@ Result loads_now(const Coupling& coupling) {
   return r;
 }
 
-struct NoObserver {
-  template <class... Args>
-  void operator()(const Args&...) const {}
-};
+using examples::NoObserver;
 
 // What a checkpoint must match: everything of the case but its end, which a restarted run may move.
 inline std::string checkpoint_key(int dim, const Case& c) {

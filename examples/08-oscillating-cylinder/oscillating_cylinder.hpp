@@ -77,13 +77,9 @@ inline std::string checkpoint_key(const Case& c) {
                      c.cfl, c.cycles, examples::name(c.method), c.xi_over_dx, c.green_columns);
 }
 
-struct NoObserver {
-  void operator()(double) const {}
-};
-
 // The run from rest; on_step(t) is called after every step of this process (a run resumed from
 // a checkpoint calls it for the steps after it only).
-template <class OnStep = NoObserver>
+template <class OnStep = examples::NoObserver>
 Result run(const Case& c, OnStep&& on_step = {}) {
   const double h = 1.0 / c.cells_per_diameter;
   grid::Grid<2> g({20 * c.cells_per_diameter, 20 * c.cells_per_diameter}, Vec<2>(0, 0), Vec<2>(20, 20));

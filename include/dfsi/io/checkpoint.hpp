@@ -158,6 +158,16 @@ class CheckpointReader {
   std::map<std::string, Block> blocks_;
 };
 
+// Writes the state that visit(archive) visits to path: atomically, and closed.
+template <class Visit>
+void write_checkpoint(const std::filesystem::path& path, Visit&& visit) {
+  write_atomically(path, [&](std::ostream& out) {
+    CheckpointWriter w(out);
+    visit(w);
+    w.finish();
+  }, true);
+}
+
 // A time loop's checkpoint in one file: restored where the loop starts if the file is there,
 // written every `seconds` of wall time, removed when the loop has ended. A run that dies goes on
 // from its last checkpoint when started again; one that ended leaves nothing behind. visit(archive)
@@ -187,12 +197,10 @@ class CheckpointFile {
   template <class Visit>
   void save_if_due(Visit&& visit, double elapsed) {
     if (!enabled() || elapsed - last_save_ < seconds_) return;
-    write_atomically(path_, [&](std::ostream& out) {
-      CheckpointWriter w(out);
+    write_checkpoint(path_, [&](CheckpointWriter& w) {
       visit(w);
       w.value("run.wall_seconds", earlier_seconds_ + elapsed);
-      w.finish();
-    }, true);
+    });
     last_save_ = elapsed;
   }
   void remove() const {

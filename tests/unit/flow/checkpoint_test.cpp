@@ -38,11 +38,7 @@ flow::FractionalStep<2> channel(int n, double nu) {
 double step_size(int n) { return 0.01 * (1 + 0.3 * (n % 3)); }  // variable steps: BDF2's coefficients change
 
 void save(flow::FractionalStep<2>& s, const fs::path& path) {
-  io::write_atomically(path, [&](std::ostream& out) {
-    io::CheckpointWriter w(out);
-    s.checkpoint(w);
-    w.finish();
-  }, true);
+  io::write_checkpoint(path, [&](io::CheckpointWriter& w) { s.checkpoint(w); });
 }
 
 double largest_difference(const grid::Field<2>& a, const grid::Field<2>& b) {
@@ -83,12 +79,7 @@ std::pair<rigid::State<2>, grid::VectorField<2>> falling_disk(examples::Interfac
     }
     for (long n = flow.steps(); n < steps; ++n) {
       coupling.step(flow, body, 0.5 * step_size(int(n)), coupling::Options{coupling::Method::Aitken});
-      if (n + 1 == save_after)
-        io::write_atomically(save, [&](std::ostream& out) {
-          io::CheckpointWriter w(out);
-          visit(w);
-          w.finish();
-        }, true);
+      if (n + 1 == save_after) io::write_checkpoint(save, visit);
     }
     return std::make_pair(body[0].state(), flow.velocity());
   });

@@ -159,11 +159,7 @@ TEST_CASE("A tumbling body restored from a checkpoint takes the steps of one tha
   for (int n = 0; n < 12; ++n) step(straight, n);
   for (int n = 0; n < 5; ++n) step(first, n);
   const auto path = test_support::scratch("dfsi_rigid_test", "tumbling.checkpoint");
-  io::write_atomically(path, [&](std::ostream& out) {
-    io::CheckpointWriter w(out);
-    first.checkpoint(w, "body.");
-    w.finish();
-  }, true);
+  io::write_checkpoint(path, [&](io::CheckpointWriter& w) { first.checkpoint(w, "body."); });
   rigid::Integrator<3> resumed(Scheme::Bdf3, body, rigid::State<3>{});  // at rest, unturned, until restored
   io::CheckpointReader in(path);
   resumed.checkpoint(in, "body.");

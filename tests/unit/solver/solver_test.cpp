@@ -68,11 +68,7 @@ TEST_CASE("Solver: a run restored from a checkpoint takes the steps of the one t
   straight.add(disk(3, 0.4, 1.5));
   for (int n = 0; n < 4; ++n) straight.step(straight.time_step(0.5));
   const auto path = test_support::scratch("dfsi_solver_test", "solver.checkpoint");
-  io::write_atomically(path, [&](std::ostream& out) {
-    io::CheckpointWriter w(out);
-    straight.checkpoint(w);
-    w.finish();
-  }, true);
+  io::write_checkpoint(path, [&](io::CheckpointWriter& w) { straight.checkpoint(w); });
   for (int n = 0; n < 4; ++n) straight.step(straight.time_step(0.5));
 
   auto resumed = box<DefaultPolicies>();
