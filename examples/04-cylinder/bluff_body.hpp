@@ -103,10 +103,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
     const auto visit = [&](auto& archive) {
       archive.same("run.case", checkpoint_key(dim, c));
       flow.checkpoint(archive);
-      auto count = cd_history.size();
-      archive.value("run.cd_count", count);
-      cd_history.resize(count);
-      archive.array("run.cd", cd_history.data(), count);
+      io::checkpoint_vector(archive, "run.cd", cd_history);
     };
     if (file.restore(visit)) {
       if (flow.steps() >= steps)

@@ -105,10 +105,7 @@ Result run(const Case& c, OnStep&& on_step = {}) {
       archive.same("run.case", checkpoint_key(c));
       flow.checkpoint(archive);
       coupling.checkpoint(archive, body);
-      auto count = r.history.size();
-      archive.value("run.history_count", count);
-      r.history.resize(count);
-      archive.array("run.history", r.history.data(), count);
+      io::checkpoint_vector(archive, "run.history", r.history);
     };
     if (file.restore(visit))
       fmt::print(stderr, "resumed from {} at t = {:g}, step {}\n", c.checkpoint.string(), flow.time(), flow.steps());

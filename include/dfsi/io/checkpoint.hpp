@@ -21,6 +21,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "dfsi/core/error.hpp"
 #include "dfsi/io/files.hpp"
@@ -157,6 +158,16 @@ class CheckpointReader {
   std::ifstream in_;
   std::map<std::string, Block> blocks_;
 };
+
+// A vector whose length is part of the state (a history that grows each step): the length as
+// the block <name>_count, the values as <name>. Restoring resizes it.
+template <class Archive, class T>
+void checkpoint_vector(Archive& archive, const std::string& name, std::vector<T>& values) {
+  auto count = values.size();
+  archive.value(name + "_count", count);
+  values.resize(count);
+  archive.array(name, values.data(), count);
+}
 
 // Writes the state that visit(archive) visits to path: atomically, and closed.
 template <class Visit>

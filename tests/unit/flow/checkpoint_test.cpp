@@ -7,6 +7,7 @@
 
 #include "04-cylinder/bluff_body.hpp"
 #include "08-oscillating-cylinder/oscillating_cylinder.hpp"
+#include "10-settling-sphere/settling_sphere.hpp"
 #include "dfsi/dfsi.hpp"
 #include "support/scratch.hpp"
 
@@ -155,6 +156,42 @@ TEST_CASE("An oscillating-cylinder run that dies goes on from its checkpoint to 
     CHECK(resumed.max_deviation == Approx(straight.max_deviation).epsilon(1e-10));
     CHECK_FALSE(fs::exists(c.checkpoint));
   }
+}
+
+TEST_CASE("A settling-sphere run that dies goes on from its checkpoint to the fall of one that did not, CSV included",
+          "[flow][checkpoint]") {
+  settling_sphere::Case c;  // a small box: the sphere starts at z = 6 and falls for 0.6
+  c.cells_per_diameter = 3;
+  c.width = 4;
+  c.height = 14;
+  c.end_time = 0.6;
+  c.interface = examples::Interface::Sim;
+  c.coupling = coupling::Method::Aitken;  // the sub-iteration count is part of the loop's state
+  const auto straight = settling_sphere::run(c);
+  REQUIRE(straight.history.back().w > 0.05);  // it does fall
+  c.csv = scratch("settling_sphere.csv");
+  c.checkpoint = scratch("settling_sphere.checkpoint");
+  fs::remove(c.checkpoint);
+  c.checkpoint_seconds = 0;  // after every step
+  struct Died {};
+  CHECK_THROWS_AS(settling_sphere::run(c, [](double t) {
+                    if (t > 0.3) throw Died{};
+                  }),
+                  Died);
+  REQUIRE(fs::exists(c.checkpoint));
+  int resumed_steps = 0;
+  const auto resumed = settling_sphere::run(c, [&](double) { ++resumed_steps; });
+  CHECK(resumed_steps > 0);
+  CHECK(resumed_steps < straight.steps / 2 + 2);
+  REQUIRE(resumed.history.size() == straight.history.size());
+  CHECK(resumed.steps == straight.steps);
+  CHECK(resumed.history.back().t == Approx(straight.history.back().t).epsilon(1e-14));
+  CHECK(resumed.history.back().w == Approx(straight.history.back().w).epsilon(1e-12));
+  CHECK(resumed.subiterations_a_step == Approx(straight.subiterations_a_step).epsilon(1e-14));
+  CHECK_FALSE(fs::exists(c.checkpoint));
+  const auto rows = io::read_table(c.csv);  // the rows before the checkpoint are written again
+  REQUIRE(rows.size() == straight.history.size());
+  CHECK(rows.back()[2] == Approx(straight.history.back().w).epsilon(1e-9));
 }
 
 TEST_CASE("A flow restored from a checkpoint takes the steps of the run that never stopped", "[flow][checkpoint]") {
