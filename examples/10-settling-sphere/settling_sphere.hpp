@@ -102,8 +102,8 @@ Result run(const Case& c, OnStep&& on_step = {}) {
       dt = flow::held_step(dt, c.cfl / std::max(1.0 / h, flow.speed_over_spacing()));  // SIM's columns are per Δt
       subiterations += coupling.step(flow, sphere, dt, options);
       const auto& st = sphere[0].state();
-      r.history.push_back({flow.time(), st.position[2], -st.velocity[2]});
-      if (csv) csv->row({flow.time(), st.position[2], -st.velocity[2]});
+      const Sample& now = r.history.emplace_back(Sample{flow.time(), st.position[2], -st.velocity[2]});
+      if (csv) csv->row({now.t, now.z, now.w});
       on_step(flow.time());
       progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
       file.save_if_due(visit, progress.elapsed());
