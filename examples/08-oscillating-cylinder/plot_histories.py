@@ -35,7 +35,8 @@ for path in glob.glob(os.path.join(args.folder, "oscillating_cylinder_*_xi0.csv"
     rows = [(float(r["phase"]), float(r["cd"])) for r in csv.DictReader(open(path))]
     last = [(p, c) for p, c in rows if 0 <= p < 1]
     runs[(match[1], int(match[2]), float(match[3]))] = ([p for p, _ in last], [c for _, c in last])
-# The study's own numbers (its latest row for each run), so that they are not computed a second way here.
+# The study's own numbers (its latest row for each run), so that they are not computed a second way
+# here; a run that blew up has a row but no history, and still gets its panel.
 numbers = {}  # (method, D/dx, CFL) -> "max deviation / RMS", or "blew up"
 study_names = {0: "2p", 1: "1p", 2: "sim", 3: "sim-fresh"}
 study = os.path.join(args.folder, "oscillating_study.csv")
@@ -53,11 +54,11 @@ reference_phase = [float(p) for p, _ in reference]
 reference_cd = [2 * float(f) for _, f in reference]  # their column is F / (rho U^2 D)
 
 if args.layout == "grids":
-    rows = sorted({g for (_, g, c) in runs if c == args.fixed})
+    rows = sorted({g for (_, g, c) in list(runs) + list(numbers) if c == args.fixed})
     key = lambda method, g: (method, g, args.fixed)
     label = lambda g: f"D/dx {g}, CFL {args.fixed:g}"
 else:
-    rows = sorted({c for (_, g, c) in runs if g == int(args.fixed)})
+    rows = sorted({c for (_, g, c) in list(runs) + list(numbers) if g == int(args.fixed)})
     key = lambda method, c: (method, int(args.fixed), c)
     label = lambda c: f"D/dx {int(args.fixed)}, CFL {c:g}"
 if not rows:
@@ -73,7 +74,9 @@ for i, row in enumerate(rows):
             phase, cd = runs[run]
             ax.plot(phase, cd, "-", color="C%d" % j, lw=1, label=name)
         else:
-            ax.text(0.5, 0.85, numbers.get(run, "not run"), transform=ax.transAxes, ha="center", color="C3",
+            said = numbers.get(run, "not run")
+            said = said if said in ("blew up", "not run") else f"no history here (the study's row: {said})"
+            ax.text(0.5, 0.85, said, transform=ax.transAxes, ha="center", color="C3",
                     bbox=dict(facecolor="white", edgecolor="none"))
         shown = f": {numbers[run]}" if run in runs and run in numbers else ""
         ax.set_title(f"{name}, {label(row)}{shown}", fontsize=9)
