@@ -32,8 +32,8 @@ for path in glob.glob(os.path.join(args.folder, "oscillating_cylinder_*_xi0.csv"
     match = pattern.fullmatch(os.path.basename(path))
     if not match:
         continue
-    rows = [(float(r["phase"]), float(r["cd"])) for r in csv.DictReader(open(path))]
-    last = [(p, c) for p, c in rows if 0 <= p < 1]
+    samples = [(float(r["phase"]), float(r["cd"])) for r in csv.DictReader(open(path))]
+    last = [(p, c) for p, c in samples if 0 <= p < 1]
     runs[(match[1], int(match[2]), float(match[3]))] = ([p for p, _ in last], [c for _, c in last])
 # The study's own numbers (its latest row for each run), so that they are not computed a second way
 # here; a run that blew up has a row but no history, and still gets its panel.
