@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """A light disk settling in a closed box, by method and grid, through build/dfsi-run: a disk of
 d = 1, density ratio 1.15, from rest at (5, 26) in a 10 x 30 box under g = 1, with a viscosity per
-Reynolds number (the fall's Re is about 1, 15 and 100 for ν = 0.1, 0.02, 0.005). Methods: SPM 2P
-with ξ from (3-29) ('3-29', Re given to it), SPM 2P with the calibrated thickness ('calibrated')
-and SIM ('sim'). Writes each scene and its output under <out>/<case>/, prints the fall speed at
+Reynolds number (the fall's Re is about 1, 15 and 80 for ν = 0.1, 0.02, 0.005). Methods: SPM 2P
+with ξ from (3-29) ('3-29', Re given to it), SPM 2P with the calibrated thickness at that Re
+('calibrated') and at Re 0, its Stokes-flow value ('calibrated-stokes'), and SIM ('sim'). Writes each scene and its output under <out>/<case>/, prints the fall speed at
 time T (default 35), its deviation from SIM's Richardson limit over the two finest grids, the
 wall time and the steps, as a Markdown table.
   usage: light_disk_study.py [--nu 0.02] [--reynolds 20] [--cells 8,16,32]
@@ -54,7 +54,7 @@ def fall_speed(trajectory, at):
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--nu", type=float, default=0.02)
-    p.add_argument("--reynolds", type=float, default=20, help="the Re (3-29) is given")
+    p.add_argument("--reynolds", type=float, default=20, help="the Re (3-29) and the calibrated thickness are given")
     p.add_argument("--cells", default="8,16,32")
     p.add_argument("--methods", default="3-29,calibrated,sim")
     p.add_argument("--offset", type=float, default=0, help="start the disk this many cells to the side")
@@ -66,8 +66,10 @@ def main():
     methods = a.methods.split(",")
     results = {}
     for method in methods:
-        if method not in ("3-29", "calibrated", "sim"):
-            sys.exit(f"unknown method '{method}': 3-29, calibrated or sim")
+        thickness = {"3-29": f'thickness = "3-29"\nreynolds = {a.reynolds:g}\n', "calibrated": f"reynolds = {a.reynolds:g}\n",
+                     "calibrated-stokes": "", "sim": ""}
+        if method not in thickness:
+            sys.exit(f"unknown method '{method}': 3-29, calibrated, calibrated-stokes or sim")
         for n in cells:
             case = f"nu{a.nu:g}_{method}_{n}" + (f"_offset{a.offset:g}" if a.offset else "")
             folder = Path(a.out) / case
@@ -75,7 +77,7 @@ def main():
             scene = folder / "scene.toml"
             scene.write_text(SCENE.format(
                 nx=10 * n, ny=30 * n, nu=a.nu, interface="sim" if method == "sim" else "spm-2p",
-                thickness=f"reynolds = {a.reynolds:g}\n" if method == "3-29" else "", end=a.time + 1,
+                thickness=thickness[method], end=a.time + 1,
                 x=5 + a.offset / n))
             start = time.monotonic()
             log = subprocess.run([a.runner, str(scene)], capture_output=True, text=True)

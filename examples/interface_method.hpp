@@ -38,7 +38,23 @@ inline bool is_sim(Interface m) { return m == Interface::Sim || m == Interface::
 inline Interface parse_interface(const std::string& text) {
   for (Interface m : {Interface::Spm2P, Interface::Spm1P, Interface::Sim, Interface::SimFreshOnly})
     if (text == name(m)) return m;
-  dfsi::fail("the interface method is 2p, 1p, sim or sim-fresh, not '{}'", text);
+  dfsi::fail("the interface method is 2p, 1p, sim or sim-fresh (SPM with -cal: the calibrated thickness), not '{}'", text);
+}
+
+// A method as the examples' command lines name it: the interface method, and for SPM whether ξ
+// is the form's calibrated thickness (spm/indicator.hpp) instead of (3-29): "2p-cal", "1p-cal".
+struct Method {
+  Interface interface = Interface::Spm2P;
+  bool calibrated = false;
+};
+inline std::string name(const Method& m) { return std::string(name(m.interface)) + (m.calibrated ? "-cal" : ""); }
+inline std::string label(const Method& m) { return std::string(label(m.interface)) + (m.calibrated ? " calibrated" : ""); }
+inline Method parse_method(const std::string& text) {
+  const std::string suffix = "-cal";
+  const bool calibrated = text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+  const Method m{parse_interface(calibrated ? text.substr(0, text.size() - suffix.size()) : text), calibrated};
+  if (m.calibrated && is_sim(m.interface)) dfsi::fail("'{}': the calibrated thickness is SPM's (2p-cal, 1p-cal)", text);
+  return m;
 }
 
 template <class Form>
@@ -59,7 +75,7 @@ struct NoObserver {
 template <int dim>
 struct InterfaceSettings {
   double length = 1;      // the body's diameter: the length scale of (3-29)
-  double reynolds = 1;    // of (3-29)
+  double reynolds = 1;    // of (3-29) and of the calibrated thickness
   double cfl = 0.5;       // of (3-29)
   double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
   double xi_over_dx = 0;        // ξ in cells instead, if > 0
@@ -86,6 +102,7 @@ decltype(auto) with_interface(Interface m, const dfsi::grid::Grid<dim>& g, const
     using Form = typename decltype(tag)::type;
     const double h = g.min_spacing();
     auto parameters = s.spm;
+    if (s.calibrated) parameters.reynolds = s.reynolds;
     parameters.interface_thickness =
         s.calibrated     ? 0.0
         : s.xi_over_dx > 0 ? s.xi_over_dx * h

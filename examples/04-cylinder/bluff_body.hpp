@@ -23,6 +23,7 @@ struct Case {
   int cells_per_diameter = 16;
   double cfl = 0.5;
   double xi_over_dx = 0;  // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
+  bool calibrated = false;  // SPM: the form's calibrated thickness instead (spm/indicator.hpp)
   Interface method = Interface::Spm2P;
   sim::PressureGhost pressure_ghost = sim::PressureGhost::ByMotion;  // SIM
   double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // SIM; 0: the thesis's blend
@@ -59,8 +60,8 @@ using examples::NoObserver;
 
 // What a checkpoint must match: everything of the case but its end, which a restarted run may move.
 inline std::string checkpoint_key(int dim, const Case& c) {
-  return fmt::format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, xi/dx {:g}, {}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}",
-                     dim, c.reynolds, c.cells_per_diameter, c.cfl, c.xi_over_dx, examples::name(c.method), int(c.pressure_ghost),
+  return fmt::format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, xi/dx {:g}, {}{}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}",
+                     dim, c.reynolds, c.cells_per_diameter, c.cfl, c.xi_over_dx, examples::name(c.method), c.calibrated ? " calibrated" : "", int(c.pressure_ghost),
                      c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
 }
 
@@ -91,10 +92,11 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   settings.reynolds = c.reynolds;
   settings.cfl = c.cfl;
   settings.xi_over_dx = c.xi_over_dx;
+  settings.calibrated = c.calibrated;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
-    const double dt = c.cfl * h;  // U = 1
+    const double dt = std::min(c.cfl * h, double(coupling.max_time_step(flow)));  // U = 1
     const long steps = long(c.end_time / dt + 0.5), steps_a_unit = long(1 / dt + 0.5);
     std::vector<double> cd_history;  // after each step, for the drift
     io::CheckpointFile file(c.checkpoint, c.checkpoint_seconds);
@@ -123,7 +125,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
     }
     on_end(flow);
     Result r = loads_now<dim>(coupling);
-    if constexpr (!examples::is_sharp<decltype(coupling)>) r.xi_over_dx = coupling.parameters().interface_thickness / h;
+    if constexpr (!examples::is_sharp<decltype(coupling)>) r.xi_over_dx = coupling.interface_thickness() / h;
     if (long(cd_history.size()) > steps_a_unit) r.drift = r.cd - cd_history[cd_history.size() - 1 - steps_a_unit];
     r.wall_seconds = file.earlier_seconds() + progress.elapsed();
     r.steps = steps;
@@ -159,11 +161,11 @@ inline double sphere_cd_correlation(double re) {
   return 24 / re * std::pow(1 + 0.27 * re, 0.43) + 0.47 * (1 - std::exp(-0.04 * std::pow(re, 0.38)));
 }
 
-// C_D of Dennis & Chang (1970) at Re 20 or 40, from the table beside this file.
+// C_D of Dennis & Chang (1970) at Re 20 or 40, from the table beside this file; NaN at other Re.
 inline double reference_cd(double reynolds) {
   for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder/cylinder_drag_references.csv"))
     if (row[0] == reynolds) return row[1];
-  fail("cylinder: no reference drag for Re = {}", reynolds);
+  return NAN;
 }
 
 }  // namespace bluff_body

@@ -1,7 +1,7 @@
 // Steady flow past a fixed cylinder with SPM (two projections or one) or SIM (hybridised or with
 // fresh nodes alone): drag against Dennis & Chang (1970).
-//   usage: cylinder [Re = 20] [cells per diameter = 16] [CFL = 0.5] [xi/dx, 0 = (3-29)] [2p|1p|sim|sim-fresh]
-//                   [SIM's pressure ghost: extrapolated|neumann]
+//   usage: cylinder [Re = 20] [cells per diameter = 16] [CFL = 0.5] [xi/dx, 0 = (3-29)] [2p|1p|sim|sim-fresh|2p-cal|1p-cal]
+//                   [SIM's pressure ghost: extrapolated|neumann|wall-momentum] [end time = 40]
 //          cylinder impulsive [cells per diameter = 32] [2p|1p|sim|sim-fresh] [CFL = 0.2] [T = Ut/R to 4.9]
 //                   the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard
 //                   (1995), C_D history (with SIM's pressure and friction parts) as CSV
@@ -149,12 +149,17 @@ int main(int argc, char** argv) try {
   if (argc > 2) c.cells_per_diameter = std::atoi(argv[2]);
   if (argc > 3) c.cfl = std::atof(argv[3]);
   if (argc > 4) c.xi_over_dx = std::atof(argv[4]);
-  if (argc > 5) c.method = examples::parse_interface(argv[5]);
+  const examples::Method method = argc > 5 ? examples::parse_method(argv[5]) : examples::Method{};
+  c.method = method.interface;
+  c.calibrated = method.calibrated;
   if (argc > 6) c.pressure_ghost = dfsi::sim::parse_pressure_ghost(argv[6]);
+  if (argc > 7) c.end_time = std::atof(argv[7]);
   const auto r = bluff_body::run(c);
   const double ref = bluff_body::reference_cd(c.reynolds);
-  fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}, {}: C_D = {:.4f} (Dennis & Chang {:.3f}, {:+.1f}%), C_L = {:.1e}",
-             c.reynolds, c.cells_per_diameter, c.cfl, examples::name(c.method), r.cd, ref, 100 * (r.cd / ref - 1), r.cl);
+  fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}, {}: C_D = {:.4f}", c.reynolds, c.cells_per_diameter, c.cfl,
+             examples::name(method), r.cd);
+  if (!std::isnan(ref)) fmt::print(" (Dennis & Chang {:.3f}, {:+.1f}%)", ref, 100 * (r.cd / ref - 1));
+  fmt::print(", C_L = {:.1e}, drift {:+.1e}", r.cl, r.drift);
   if (std::isfinite(r.cd_pressure)) fmt::print(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);
   if (r.xi_over_dx > 0) fmt::print(", xi/dx = {:.3f}", r.xi_over_dx);
   fmt::print(", {} steps in {:.1f} s\n", r.steps, r.wall_seconds);

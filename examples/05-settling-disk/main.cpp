@@ -1,6 +1,6 @@
 // The settling disk of Glowinski et al. (2001): writes VTI frames, the trajectory as CSV, and
 // prints the largest deviation of its height from Bergmann et al. (2014).
-//   usage: settling_disk [cells per diameter = 16] [aitken|quasi-newton|constant|explicit] [output folder] [2p|1p|sim|sim-fresh] [1P penalty η = 1]
+//   usage: settling_disk [cells per diameter = 16] [aitken|quasi-newton|constant|explicit] [output folder] [2p|1p|sim|sim-fresh|2p-cal|1p-cal] [1P penalty η = 1]
 //                        [ξ as a multiple of (3-29); default 1 for 2P, 1.3 for 1P] [CFL of the disk = 0.5]
 #include <cstdlib>
 #include <cstring>
@@ -11,7 +11,9 @@ int main(int argc, char** argv) try {
   settling_disk::Case c;
   if (argc > 1) c.cells_per_diameter = std::atoi(argv[1]);
   if (argc > 2) c.method = dfsi::coupling::parse_method(argv[2]);
-  if (argc > 4) c.interface = examples::parse_interface(argv[4]);
+  const examples::Method method = argc > 4 ? examples::parse_method(argv[4]) : examples::Method{};
+  c.interface = method.interface;
+  c.calibrated = method.calibrated;
   if (argc > 5) c.penalty = std::atof(argv[5]);
   if (argc > 6) c.thickness_factor = std::atof(argv[6]);
   if (argc > 7) c.cfl = std::atof(argv[7]);
@@ -32,7 +34,7 @@ int main(int argc, char** argv) try {
   fmt::print("settling disk, {}, d/dx = {}: reached y = {:.3f} at t = {:.4f} s; peak fall speed {:.2f} cm/s "
              "(Re = {:.0f}); {:.1f} sub-iterations per step; largest |y - y_Bergmann| = {:.4f} cm at t = {:.3f} s "
              "over {} reference points; {:.0f} s; output in {}\n",
-             examples::label(c.interface), c.cells_per_diameter, r.trajectory.back().y, r.trajectory.back().t, r.peak_fall_speed,
+             examples::label(method), c.cells_per_diameter, r.trajectory.back().y, r.trajectory.back().t, r.peak_fall_speed,
              r.peak_fall_speed * settling_disk::diameter / settling_disk::nu, r.mean_subiterations, d.max_dy, d.at,
              d.points, r.wall_seconds, out.string());
   return 0;

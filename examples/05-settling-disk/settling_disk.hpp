@@ -22,6 +22,7 @@ struct Case {
   examples::Interface interface = examples::Interface::Spm2P;
   double penalty = 1;  // η of spm::Parameters (one projection)
   double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
+  bool calibrated = false;       // the form's calibrated thickness instead of (3-29)
 };
 
 struct Sample {
@@ -53,6 +54,7 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
   settings.reynolds = 300;
   settings.cfl = c.cfl;
   settings.thickness_factor = c.thickness_factor;
+  settings.calibrated = c.calibrated;
   settings.spm.gravity = settings.sim.gravity = Vec<2>(0, -gravity);
   settings.spm.penalty = c.penalty;
   return examples::with_interface(c.interface, g, settings, [&](auto& coupling) {
@@ -79,7 +81,7 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
     record();
     while (disk[0].state().position[1] > c.stop_height && flow.time() < c.end_time) {
       const double speed = std::max(1.0, disk[0].state().velocity.norm());
-      const double dt = std::min(c.cfl * h / speed, 1e-3);
+      const double dt = std::min({c.cfl * h / speed, 1e-3, double(coupling.max_time_step(flow))});
       subiterations += coupling.step(flow, disk, dt, options);
       const Vec<2> x = disk[0].state().position;
       if (!(x[0] > 0 && x[0] < 2 && x[1] > 0 && x[1] < 6))  // NaN fails this too

@@ -1,7 +1,7 @@
 // A fixed sphere in the 24 × 10 × 10 box of thesis section 3.2.1 (centre 6 D from the inflow,
 // free stream on every boundary but the convective outflow): drag against (3-28) and Johnson &
 // Patel (1999). The same template as the cylinder, instantiated in 3D.
-//   usage: sphere [Re = 50] [cells per diameter = 8] [CFL = 0.4] [2p|1p|sim|sim-fresh] [end time = 30]
+//   usage: sphere [Re = 50] [cells per diameter = 8] [CFL = 0.4] [2p|1p|sim|sim-fresh|2p-cal|1p-cal] [end time = 30]
 //                 [SIM's hybrid blend C_H = 0.25; 0 the thesis's]
 //          sphere study [end time = 30]     Re 10, 50, 100 × D/dx 5, 6, 8 × SPM 2P, 1P, as CSV
 //          sphere wake [Re list = 50,100,200] [cells per diameter = 8] [methods = 2p,1p,sim] [end time = 25]
@@ -11,6 +11,8 @@
 //                 C_D over grids in the thesis's boxes of Figures 3-8 and 3-9 (or another box, to see
 //                 its effect), SIM's parts apart, as CSV; with checkpoints (results/checkpoints/) a run
 //                 that was stopped goes on where it was
+//          sphere reynolds [Re list = 10,100,300] [cells per diameter list = 8] [methods = 2p,2p-cal,1p,1p-cal,sim]
+//                 [end time = 30] [box = 6,18,5]  C_D against Johnson & Patel or (3-28), as CSV
 #include <cstdlib>
 #include <map>
 #include <string>
@@ -24,19 +26,25 @@ namespace {
 
 using namespace dfsi;
 
-bluff_body::Result drag(double re, int cells, double cfl, examples::Interface method, double end_time,
-                        double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step) {
-  auto c = bluff_body::sphere_case(re, cells, cfl, method, end_time);
-  c.hybrid_cells_a_step = hybrid_cells_a_step;
+bluff_body::Result drag(bluff_body::Case c) {
   const auto r = bluff_body::run<3>(c);
-  const double correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
-  fmt::print("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, cells, cfl, examples::label(method));
-  if (method == examples::Interface::Sim) fmt::print(" (hybrid blend C_H {:g})", hybrid_cells_a_step);
+  const double re = c.reynolds, correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
+  fmt::print("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, c.cells_per_diameter, c.cfl,
+             examples::label(examples::Method{c.method, c.calibrated}));
+  if (c.method == examples::Interface::Sim) fmt::print(" (hybrid blend C_H {:g})", c.hybrid_cells_a_step);
+  if (r.xi_over_dx > 0) fmt::print(" (xi/dx {:.3f})", r.xi_over_dx);
   fmt::print(": C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", r.cd, correlation, 100 * (r.cd / correlation - 1));
   if (!std::isnan(r.cd_pressure)) fmt::print(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);
   if (jp > 0) fmt::print("; Johnson & Patel {:.4f} ({:+.1f}%)", jp, 100 * (r.cd / jp - 1));
-  fmt::print("; {} steps in {:.0f} s\n", r.steps, r.wall_seconds);
+  fmt::print("; drift {:+.1e}; {} steps in {:.0f} s\n", r.drift, r.steps, r.wall_seconds);
   return r;
+}
+bluff_body::Result drag(double re, int cells, double cfl, examples::Method method, double end_time,
+                        double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step) {
+  auto c = bluff_body::sphere_case(re, cells, cfl, method.interface, end_time);
+  c.calibrated = method.calibrated;
+  c.hybrid_cells_a_step = hybrid_cells_a_step;
+  return drag(c);
 }
 
 // Table 3-2: the wake at each Re for each method against Johnson & Patel, from the sphere's centre.
@@ -130,11 +138,47 @@ int grids(int argc, char** argv) {
   return 0;
 }
 
+// The drag over Reynolds numbers, grids and methods (SPM with (3-29) or the calibrated thickness,
+// SIM) in one box, against Johnson & Patel where they give C_D and (3-28) below: the study of
+// docs/choosing_a_method.md. Appends to sphere_reynolds.csv.
+int reynolds_study(int argc, char** argv) {
+  const auto reynolds = examples::split(argc > 2 ? argv[2] : "10,100,300");
+  const auto cells_list = examples::split(argc > 3 ? argv[3] : "8");
+  const auto methods = examples::split(argc > 4 ? argv[4] : "2p,2p-cal,1p,1p-cal,sim");
+  const double end_time = argc > 5 ? std::atof(argv[5]) : 30;
+  const Box box = argc > 6 ? box_from(argv[6]) : Box{6, 18, 5};
+  io::CsvWriter csv(io::results_dir() / "sphere_reynolds.csv",
+                    {"reynolds", "cells_per_diameter", "method", "xi_over_dx", "cd", "cd_pressure", "cd_viscous", "drift",
+                     "cd_reference", "error", "steps", "wall_seconds", "upstream", "downstream", "half_width"},
+                    true);
+  for (const auto& re_text : reynolds)
+    for (const auto& cells_text : cells_list)
+      for (const auto& method_text : methods) {
+        const double re = std::stod(re_text);
+        const auto method = examples::parse_method(method_text);
+        auto c = bluff_body::sphere_case(re, std::stoi(cells_text), 0.4, method.interface, end_time);
+        c.calibrated = method.calibrated;
+        c.upstream = box.upstream;
+        c.downstream = box.downstream;
+        c.half_height = box.half_width;
+        const auto r = drag(c);
+        const double jp = bluff_body::johnson_patel_cd(re), reference = jp > 0 ? jp : bluff_body::sphere_cd_correlation(re);
+        const auto number = [](double x) { return fmt::format("{:.6g}", x); };
+        csv.row(std::vector<std::string>{number(re), cells_text, examples::name(method), number(r.xi_over_dx), number(r.cd),
+                                         number(r.cd_pressure), number(r.cd_viscous), number(r.drift), number(reference),
+                                         number(r.cd / reference - 1), std::to_string(r.steps), number(r.wall_seconds),
+                                         number(box.upstream), number(box.downstream), number(box.half_width)});
+      }
+  fmt::print("CSV in {} (appended; the reference is Johnson & Patel where they give C_D, (3-28) elsewhere)\n", csv.path().string());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
   if (argc > 1 && std::string(argv[1]) == "wake") return wake(argc, argv);
   if (argc > 1 && std::string(argv[1]) == "grids") return grids(argc, argv);
+  if (argc > 1 && std::string(argv[1]) == "reynolds") return reynolds_study(argc, argv);
   if (argc > 1 && std::string(argv[1]) == "study") {
     const double end_time = argc > 2 ? std::atof(argv[2]) : 30;
     io::CsvWriter csv(io::results_dir() / "sphere_study.csv",
@@ -143,7 +187,7 @@ int main(int argc, char** argv) try {
     for (double re : {10.0, 50.0, 100.0})
       for (int cells : {5, 6, 8})
         for (bool one : {false, true}) {
-          const auto r = drag(re, cells, 0.4, one ? examples::Interface::Spm1P : examples::Interface::Spm2P, end_time);
+          const auto r = drag(re, cells, 0.4, {one ? examples::Interface::Spm1P : examples::Interface::Spm2P}, end_time);
           csv.row({re, double(cells), one ? 1.0 : 2.0, r.cd, bluff_body::sphere_cd_correlation(re), bluff_body::johnson_patel_cd(re),
                    r.xi_over_dx, r.wall_seconds});
         }
@@ -153,7 +197,7 @@ int main(int argc, char** argv) try {
   const double re = argc > 1 ? std::atof(argv[1]) : 50;
   const int cells = argc > 2 ? std::atoi(argv[2]) : 8;
   const double cfl = argc > 3 ? std::atof(argv[3]) : 0.4;
-  const auto method = argc > 4 ? examples::parse_interface(argv[4]) : examples::Interface::Spm2P;
+  const auto method = argc > 4 ? examples::parse_method(argv[4]) : examples::Method{};
   const double end_time = argc > 5 ? std::atof(argv[5]) : 30;
   drag(re, cells, cfl, method, end_time, argc > 6 ? std::atof(argv[6]) : sim::GhostFluid<3>::Options{}.hybrid_cells_a_step);
   return 0;

@@ -1,6 +1,6 @@
 // The settling sphere (settling_sphere.hpp): writes the fall history as CSV and prints the
 // terminal velocity.
-//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh] [explicit|aitken] [width = 15] [height = 40]
+//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh|2p-cal|1p-cal] [explicit|aitken] [width = 15] [height = 40]
 //                          [end time = 40] [CFL = 0.2] [SIM's hybrid blend C_H = 0.25; 0 the thesis's, inf the spatial]
 //                          [checkpoint minutes = 0: none; with them (results/checkpoints/) a run that dies goes
 //                          on from its last one when started again, and may be given a later end]
@@ -13,7 +13,9 @@ int main(int argc, char** argv) try {
   using namespace settling_sphere;
   Case c;
   if (argc > 1) c.cells_per_diameter = std::atoi(argv[1]);
-  if (argc > 2) c.interface = examples::parse_interface(argv[2]);
+  const examples::Method method = argc > 2 ? examples::parse_method(argv[2]) : examples::Method{};
+  c.interface = method.interface;
+  c.calibrated = method.calibrated;
   if (argc > 3 && std::string(argv[3]) == "aitken") c.coupling = coupling::Method::Aitken;
   if (argc > 4) c.width = std::atof(argv[4]);
   if (argc > 5) c.height = std::atof(argv[5]);
@@ -27,7 +29,7 @@ int main(int argc, char** argv) try {
   const std::string tag = std::string(c.coupling == coupling::Method::Aitken ? "_aitken" : "") +
                           (c.cfl == 0.2 ? "" : fmt::format("_cfl{:g}", c.cfl)) +
                           (c.hybrid_cells_a_step == default_blend ? "" : fmt::format("_ch{:g}", c.hybrid_cells_a_step));
-  const std::string name = fmt::format("settling_sphere_{}_{}{}", c.cells_per_diameter, examples::name(c.interface), tag);
+  const std::string name = fmt::format("settling_sphere_{}_{}{}", c.cells_per_diameter, examples::name(method), tag);
   const auto out = io::results_dir() / "settling_sphere";
   c.csv = out / (name + ".csv");
   if (checkpoint_minutes > 0) {
@@ -44,7 +46,7 @@ int main(int argc, char** argv) try {
   const std::string blend = c.interface == examples::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
   fmt::print("settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}{}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
              "still changing by {:.2e} per unit time); CSV in {}\n",
-             c.cells_per_diameter, examples::label(c.interface), c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit",
+             c.cells_per_diameter, examples::label(method), c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit",
              c.cfl, blend, last.w, last.t, 100 * (last.w - 1), change, out.string());
   return 0;
 } catch (const dfsi::Error& e) {

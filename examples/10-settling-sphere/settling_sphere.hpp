@@ -23,6 +23,7 @@ inline double drag_law(double re) {  // (3-28)
 struct Case {
   int cells_per_diameter = 6;
   examples::Interface interface = examples::Interface::Spm2P;
+  bool calibrated = false;  // SPM: the form's calibrated thickness instead of (3-29)
   coupling::Method coupling = coupling::Method::Explicit;
   double width = 15, height = 40;  // the sphere starts 8 d below the lid and stops 4 d above the floor
   double end_time = 40, cfl = 0.2;
@@ -49,8 +50,8 @@ struct Result {
 // What a checkpoint must match: everything of the case but its end, which a restarted run may
 // move, and where its files go.
 inline std::string checkpoint_key(const Case& c) {
-  return fmt::format("settling sphere, d/dx {}, {}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}", c.cells_per_diameter,
-                     examples::name(c.interface), int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step);
+  return fmt::format("settling sphere, d/dx {}, {}{}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}", c.cells_per_diameter,
+                     examples::name(c.interface), c.calibrated ? " calibrated" : "", int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step);
 }
 
 // The fall from rest; on_step(t) is called after every step of this process (a run resumed from
@@ -69,6 +70,7 @@ Result run(const Case& c, OnStep&& on_step = {}) {
   examples::InterfaceSettings<3> settings;
   settings.reynolds = reynolds;
   settings.cfl = c.cfl;
+  settings.calibrated = c.calibrated;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   settings.spm.gravity = settings.sim.gravity = Vec<3>(0, 0, -gravity);
   return examples::with_interface(c.interface, g, settings, [&](auto& coupling) {
@@ -99,7 +101,8 @@ Result run(const Case& c, OnStep&& on_step = {}) {
     Progress progress(c.end_time, 10.0);
     progress.set_start_time(flow.time());
     while (flow.time() < c.end_time - 1e-12 && sphere[0].state().position[2] > 4) {  // stop 4 d above the floor
-      dt = flow::held_step(dt, c.cfl / std::max(1.0 / h, flow.speed_over_spacing()));  // SIM's columns are per Δt
+      dt = flow::held_step(dt, std::min(c.cfl / std::max(1.0 / h, flow.speed_over_spacing()),  // SIM's columns are per Δt
+                                        double(coupling.max_time_step(flow))));
       subiterations += coupling.step(flow, sphere, dt, options);
       const auto& st = sphere[0].state();
       const Sample& now = r.history.emplace_back(Sample{flow.time(), st.position[2], -st.velocity[2]});

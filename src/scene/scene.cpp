@@ -251,6 +251,11 @@ Scene read(const std::filesystem::path& file) {
     sc.interface = s.text("interface", std::string("spm-2p"), {"spm-1p", "spm-2p", "sim", "sim-fresh"});
     sc.interface_thickness = s.number("interface_thickness", 0.0, 0);
     sc.reynolds = s.number("reynolds", 0.0, 0);
+    if (const toml::node* n = s.node("thickness")) {
+      if (sc.interface_thickness > 0) s.error(n, "thickness", "names a rule for ξ, and interface_thickness gives ξ: give one");
+      sc.thickness = s.text("thickness", {}, {"calibrated", "3-29"});
+      if (sc.thickness == "3-29" && !(sc.reynolds > 0)) s.error(n, "thickness", "\"3-29\" needs the particle Reynolds number `reynolds`");
+    }
     sc.coupling = s.text("coupling", std::string("aitken"), {"explicit", "constant", "aitken", "quasi-newton"});
     sc.integrator = s.text("integrator", std::string("bdf3"), {"bdf1", "bdf2", "bdf3", "symplectic_euler"});
     sc.relaxation = s.number("relaxation", 0.5, -2, 2);

@@ -36,8 +36,10 @@ struct Scene {
   std::array<double, 3> initial_velocity{};  // of the fluid, uniform
   std::array<Face, 6> faces;  // x_low, x_high, y_low, y_high, z_low, z_high
   std::string interface = "spm-2p";               // spm-1p, spm-2p, sim, sim-fresh
-  // SPM's ξ; 0: (3-29) from Δx, d, Re and CFL if `reynolds` is given, else the calibrated one
+  // SPM's ξ; 0: by the rule `thickness` names, "calibrated" (at the particle Reynolds number
+  // `reynolds`, 0: Stokes flow) or "3-29" (from Δx, d, Re and CFL; needs `reynolds`)
   double interface_thickness = 0, reynolds = 0;
+  std::string thickness = "calibrated";
   std::string coupling = "aitken", integrator = "bdf3";
   // the scales of the convergence test (4-27); 0: the smallest body's size, and the fastest of
   // the boundary, the initial flow and √(a d) for the acceleration a gravity gives a body

@@ -59,7 +59,7 @@ particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Sch
 }
 
 // The parameters of the scene's interface form: SPM's with its thickness (given, (3-29) for the
-// smallest body's size d, or calibrated), or SIM's.
+// smallest body's size d, or calibrated at the scene's Reynolds number), or SIM's.
 template <int dim, class Form>
 auto interface_parameters(const Scene& s, double h, double d) {
   if constexpr (std::is_same_v<Form, sim::SharpInterface<dim>>) {
@@ -72,9 +72,10 @@ auto interface_parameters(const Scene& s, double h, double d) {
     spm::Parameters<dim> parameters;
     parameters.fluid_density = s.fluid_density;
     parameters.gravity = vec<dim>(s.gravity);
+    parameters.reynolds = s.reynolds;
     parameters.interface_thickness =  // 0: the form's calibrated thickness, step by step
         s.interface_thickness > 0 ? s.interface_thickness
-        : s.reynolds > 0          ? Form::thickness_factor * spm::interface_thickness(h, d, s.reynolds, s.cfl)
+        : s.thickness == "3-29"   ? Form::thickness_factor * spm::interface_thickness(h, d, s.reynolds, s.cfl)
                                   : 0.0;
     return parameters;
   }

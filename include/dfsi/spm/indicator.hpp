@@ -47,16 +47,20 @@ Real interface_thickness(Real dx, Real diameter, Real reynolds, Real cfl) {
 constexpr double one_projection_thickness_factor = 1.3;
 
 // The calibrated thickness: the ξ at which a fixed body's hydrodynamic radius in Stokes flow is
-// its geometric radius, as a function of the viscous Courant number σ = ν Δt / Δx² alone, ξ/Δx =
+// its geometric radius, as a function of the viscous Courant number σ = ν Δt / Δx², ξ/Δx =
 // c0 + c1 σ^p. A forcing applied once per step lets the fluid diffuse into the body for a step,
 // which shrinks the body by about √(ν Δt) when the profile is sharp, and a wider profile grows
 // it back. Fitted on disks and spheres at 8–16 cells per diameter for σ = 0.01–1
 // (benchmarks/hydrodynamic_radius, docs/spm.md); beyond σ ≈ 1 no profile of a cell or two
 // restores the radius, and from σ = 0.5 on the fit spreads with the grid, so a longer step is
 // refused (SmoothedProfile::max_time_step gives the longest; dfsi::Solver::time_step keeps to it).
+// At a particle Reynolds number Re the viscous part c1 σ^p is divided by 1 + Re/Re_c: in a
+// stream the Stokes width over-thickens the body (a fixed cylinder at Re 20 and 40 takes the
+// drag of the converged grids with about that part, docs/spm.md); Re = 0 is Stokes flow.
 struct CalibratedThickness {
   double c0, c1, power;
   static constexpr double max_viscous_courant = 0.5;
+  static constexpr double reynolds_scale = 20;  // Re_c
 
   // The longest step it holds for.
   template <class Real>
@@ -64,15 +68,16 @@ struct CalibratedThickness {
     return Real(max_viscous_courant) * dx * dx / viscosity;
   }
   template <class Real>
-  Real operator()(Real dx, Real viscosity, Real dt) const {
-    if (!(dx > 0) || !(viscosity > 0) || !(dt > 0))
-      fail("spm: the calibrated interface thickness needs Δx, ν and Δt > 0 (got {}, {}, {})", dx, viscosity, dt);
+  Real operator()(Real dx, Real viscosity, Real dt, Real reynolds = 0) const {
+    if (!(dx > 0) || !(viscosity > 0) || !(dt > 0) || !(reynolds >= 0))
+      fail("spm: the calibrated interface thickness needs Δx, ν, Δt > 0 and Re ≥ 0 (got {}, {}, {}, {})", dx, viscosity,
+           dt, reynolds);
     const Real sigma = viscosity * dt / (dx * dx);
     if (dt > max_step(dx, viscosity) * (1 + Real(1e-9)))
       fail("spm: the step Δt = {:.4g} gives ν Δt/Δx² = {:.3g}, above the {} the calibrated interface thickness "
            "holds for; take Δt ≤ {:.4g} (max_time_step(), which dfsi::Solver::time_step keeps to), or give "
            "interface_thickness", dt, sigma, max_viscous_courant, max_step(dx, viscosity));
-    return dx * Real(c0 + c1 * std::pow(double(sigma), power));
+    return dx * Real(c0 + c1 * std::pow(double(sigma), power) / (1 + double(reynolds) / reynolds_scale));
   }
 };
 

@@ -21,6 +21,8 @@ struct Parameters {
   // ξ of (3-15)/(3-27): the profile's width, a length (indicator.hpp); 0: the form's calibrated
   // thickness for each step's viscous Courant number (CalibratedThickness)
   Real interface_thickness = 0;
+  // The particle Reynolds number the calibrated thickness is taken at; 0: Stokes flow.
+  Real reynolds = 0;
   Real fluid_density = 1;
   Vec<dim, Real> gravity = Vec<dim, Real>::Zero();
   // One projection only: the forcing's strength η in η φ (u_p − u*) / Δt. The thesis's (5-3)
@@ -86,6 +88,8 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
     if (!(parameters.interface_thickness >= 0))
       fail("spm: the interface thickness must be positive (or 0 for the calibrated one), got {}",
            parameters.interface_thickness);
+    if (!(parameters.reynolds >= 0))
+      fail("spm: the Reynolds number of the calibrated thickness must be ≥ 0 (0: Stokes flow), got {}", parameters.reynolds);
   }
 
   const Parameters<dim, Real>& parameters() const { return parameters_; }
@@ -117,7 +121,8 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   template <class Flow>
   void begin_coupled_step(Flow& flow, std::vector<Particle>& particles, Real dt) {
     xi_ = parameters_.interface_thickness > 0 ? parameters_.interface_thickness
-                                              : Derived::calibrated_thickness(grid_.min_spacing(), Real(flow.viscosity()), dt);
+                                              : Derived::calibrated_thickness(grid_.min_spacing(), Real(flow.viscosity()), dt,
+                                                                                            parameters_.reynolds);
     profiles_.resize(particles.size());
     ScopedTimer timer(times_.profiles);
     for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], xi_);

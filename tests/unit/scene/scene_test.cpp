@@ -99,6 +99,18 @@ TEST_CASE("Scene errors name the file, line, key and reason", "[scene]") {
     CHECK_THROWS_WITH(dfsi::scene::read(write("choice.toml", text)),
                       Catch::Contains("[method] interface: 'ibm' is not one of sim, sim-fresh, spm-1p, spm-2p"));
   }
+  SECTION("a thickness rule that cannot be applied") {
+    std::string text = base_scene;
+    text.replace(text.find("coupling = \"constant\""), 0, "thickness = \"3-29\"\n");
+    CHECK_THROWS_WITH(dfsi::scene::read(write("both.toml", text)),
+                      Catch::Contains("[method] thickness: names a rule for ξ, and interface_thickness gives ξ"));
+    text.erase(text.find("interface_thickness = 0.05"), 26);
+    CHECK_THROWS_WITH(dfsi::scene::read(write("no_re.toml", text)), Catch::Contains("needs the particle Reynolds number"));
+    text.replace(text.find("\"3-29\""), 6, "\"thin\"");
+    CHECK_THROWS_WITH(dfsi::scene::read(write("rule.toml", text)), Catch::Contains("'thin' is not one of 3-29, calibrated"));
+    text.replace(text.find("\"thin\""), 6, "\"3-29\"\nreynolds = 40");
+    CHECK(dfsi::scene::read(write("rule.toml", text)).thickness == "3-29");
+  }
   SECTION("a particle outside the domain") {
     const auto file = write("outside.toml", std::string(base_scene) + R"(
 [[particle]]

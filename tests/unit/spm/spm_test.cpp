@@ -234,6 +234,12 @@ TEST_CASE("The calibrated thickness follows the viscous Courant number and bound
   CHECK(rule(3 * dx, 9 * nu, 0.1 * dx * dx / nu) == Approx(3 * xi_over_dx(0.1) * dx));  // in any units
   CHECK(spm::OneProjection<2>::calibrated_thickness(dx, nu, 0.1 * dx * dx / nu) > rule(dx, nu, 0.1 * dx * dx / nu));
   CHECK_THROWS_WITH(rule(dx, 0.0, 1.0), Catch::Contains("calibrated"));
+  // in a stream the viscous part is divided by 1 + Re/Re_c: halved at Re_c, the floor c0 kept
+  const double dt = 0.1 * dx * dx / nu, re_c = spm::CalibratedThickness::reynolds_scale;
+  CHECK(rule(dx, nu, dt, re_c) / dx == Approx(0.17 + 0.5 * 1.5 * std::pow(0.1, 0.75)));
+  CHECK(rule(dx, nu, dt, 1e9) / dx == Approx(0.17).epsilon(1e-6));
+  CHECK(rule(dx, nu, dt, 0.0) == rule(dx, nu, dt));
+  CHECK_THROWS_WITH(rule(dx, nu, dt, -1.0), Catch::Contains("Re ≥ 0"));
 
   // with it the solver's step stays within σ ≤ 0.5; with a given ξ it does not
   grid::Grid<2> g({32, 32}, Vec<2>(0, 0), Vec<2>(1, 1));
