@@ -1,4 +1,5 @@
-// Accuracy against cost for SPM with two projections, with one, and SIM, side by side in one run:
+// Accuracy against cost for SPM with two projections, with one, and SIM, side by side in one run
+// (the disk and the sphere with SPM's ξ from (3-29) and from its calibrated thickness):
 //   disk        the settling disk (examples/05) at 12, 16 and 24 cells per diameter, Aitken:
 //               largest |y − y_Bergmann| against wall time;
 //   sphere      the fixed sphere at Re 50 (examples/07) at 5, 6 and 8 cells per diameter:
@@ -38,10 +39,11 @@ struct Row {
   std::string status = "ok";
 };
 
-Row settling_disk_row(const std::string& study, int cells, Interface form, coupling::Method method, int rep) {
+Row settling_disk_row(const std::string& study, int cells, examples::Method form, coupling::Method method, int rep) {
   settling_disk::Case c;
   c.cells_per_diameter = cells;
-  c.interface = form;
+  c.interface = form.interface;
+  c.calibrated = form.calibrated;
   c.method = method;
   Row row{study, examples::label(form), coupling::name(method), cells, rep};
   try {
@@ -55,8 +57,9 @@ Row settling_disk_row(const std::string& study, int cells, Interface form, coupl
   return row;
 }
 
-Row sphere_row(const std::string& study, int cells, Interface form, double end_time, int rep) {
-  const auto c = bluff_body::sphere_case(50, cells, 0.4, form, end_time);
+Row sphere_row(const std::string& study, int cells, examples::Method form, double end_time, int rep) {
+  auto c = bluff_body::sphere_case(50, cells, 0.4, form.interface, end_time);
+  c.calibrated = form.calibrated;
   const double reference = bluff_body::johnson_patel_cd(c.reynolds);
   const auto r = bluff_body::run<3>(c);
   return {study, examples::label(form), "explicit", cells, rep, std::abs(r.cd / reference - 1), r.wall_seconds, 1};
@@ -127,21 +130,25 @@ int main(int argc, char** argv) try {
     fmt::print("CSV in {}\n", path.string());
     return 0;
   }
+  // SPM with (3-29) and with the calibrated thickness where the case has both, and SIM
+  const bool both_thicknesses = study == "disk" || study == "sphere";
+  std::vector<examples::Method> forms{{Interface::Spm2P}, {Interface::Spm1P}, {Interface::Sim}};
+  if (both_thicknesses) forms.insert(forms.begin() + 2, {{Interface::Spm2P, true}, {Interface::Spm1P, true}});
   for (int rep = 0; rep < reps; ++rep)
-    for (Interface form : {Interface::Spm2P, Interface::Spm1P, Interface::Sim}) {
+    for (const examples::Method& form : forms) {
       if (study == "disk")
         for (int cells : {12, 16, 24}) record(settling_disk_row(study, cells, form, coupling::Method::Aitken, rep));
       else if (study == "sphere")
         for (int cells : {5, 6, 8}) record(sphere_row(study, cells, form, 30, rep));
       else if (study == "oscillating")
-        for (int cells : {16, 24}) record(oscillating_row(cells, form, rep));
+        for (int cells : {16, 24}) record(oscillating_row(cells, form.interface, rep));
       else if (study == "couplings")
         for (auto m : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken,
                        coupling::Method::QuasiNewton})
           record(settling_disk_row(study, 16, form, m, rep));
       else if (study == "efficiency") {
         record(sphere_row("fixed sphere", 5, form, 20, rep));
-        record(heavy_disk_row(form, heavy_reference, rep));
+        record(heavy_disk_row(form.interface, heavy_reference, rep));
         record(settling_disk_row("settling disk", 16, form, coupling::Method::Aitken, rep));
       } else
         fail("accuracy_cost: the study is disk, sphere, oscillating, couplings, efficiency or columns, not '{}'", study);

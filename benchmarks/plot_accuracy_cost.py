@@ -26,7 +26,8 @@ labels = {"disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken, CFL 
           "heavy disk": ("|V - V(SPM 2P, d/dx 32)| at T = 3", "Heavy disk, rho_s/rho_f = 20 (Aitken)"),
           "oscillating": ("largest |C_D - C_D(Dütsch)|, last cycle", "Oscillating cylinder, CFL 0.2")}
 same_case = {"fixed sphere": "sphere", "settling disk": "disk"}  # the efficiency study's cases are the studies'
-methods = ["SPM 2P", "SPM 1P", "SIM", "SIM fresh only", "SIM thesis's blend"]  # the last: C_H = 0, before 2026-12-15
+methods = ["SPM 2P", "SPM 1P", "SIM", "SIM fresh only", "SIM thesis's blend",  # the last: C_H = 0, before 2026-12-15
+           "SPM 2P calibrated", "SPM 1P calibrated"]
 
 
 def median(rs, key):

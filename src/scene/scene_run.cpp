@@ -133,7 +133,7 @@ int run_scene(const Scene& s) {
   Progress progress(s.end_time, 2.0);
   long subiterations = 0;
   while (flow.time() < s.end_time - 1e-12) {
-    const double dt = std::min({solver.time_step(s.cfl), s.dt_max, s.end_time - flow.time()});
+    const double dt = flow::step_to_end(std::min(solver.time_step(s.cfl), s.dt_max), s.end_time - flow.time());
     solver.step(dt);
     trajectory.write(flow.time(), ps);
     write_frame();

@@ -58,7 +58,7 @@ RunSummary run(Solver& solver, const RunOptions& o,
   double next_check = solver.time() + o.steady_interval, last_check = solver.time();
   if (output) output(solver, summary.outputs++);
   while (solver.time() < o.end_time - eps) {
-    const double step_dt = std::min(dt, o.end_time - solver.time());
+    const double step_dt = step_to_end(dt, o.end_time - solver.time());
     solver.step(step_dt);
     const double s = solver.speed_over_spacing();
     const double cfl = s * step_dt;

@@ -20,4 +20,16 @@ inline double held_step(double previous, double target,
   return std::min(target, max_growth * previous);
 }
 
+// The step dt cut to land on the end `remaining` away without a sliver: where one step would
+// overshoot but two would not reach it, the two last steps share what is left, so none is under
+// half a step (a sliver's convergence test (4-27) can be beyond round-off, and variable-step BDF
+// loses accuracy at large step ratios). The comparisons allow for round-off, so that the same run
+// in other units takes the same steps.
+inline double step_to_end(double dt, double remaining) {
+  constexpr double slack = 1e-9;
+  if (remaining <= dt * (1 + slack)) return remaining;
+  if (remaining < 2 * dt * (1 - slack)) return remaining / 2;
+  return dt;
+}
+
 }  // namespace dfsi::flow

@@ -86,6 +86,21 @@ TEST_CASE("Solver: a run restored from a checkpoint takes the steps of the one t
   std::filesystem::remove(path);
 }
 
+TEST_CASE("The last steps land on the end without a sliver", "[solver]") {
+  CHECK(flow::step_to_end(0.1, 0.5) == 0.1);
+  CHECK(flow::step_to_end(0.1, 0.08) == 0.08);           // within one step: the rest
+  CHECK(flow::step_to_end(0.1, 0.12) == Approx(0.06));  // 0.1 would leave 0.02: two halves instead
+  // a run of any length ends on it, and no step is under half the one asked for
+  double t = 0, smallest = 1;
+  while (t < 1.234 - 1e-12) {
+    const double dt = flow::step_to_end(0.1, 1.234 - t);
+    smallest = std::min(smallest, dt);
+    t += dt;
+  }
+  CHECK(t == Approx(1.234));
+  CHECK(smallest >= 0.05);
+}
+
 TEST_CASE("The time step is held while its CFL stays within [0.7, 1] of the target", "[solver]") {
   CHECK(flow::held_step(0, 0.1) == 0.1);          // the first step: the target's
   CHECK(flow::held_step(0.08, 0.1) == 0.08);      // CFL 0.8 × target: kept

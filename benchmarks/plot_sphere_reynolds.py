@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""The fixed sphere's drag error against the Reynolds number, one line per method and grid, from
+the CSVs of `build/examples/sphere reynolds` (benchmarks/results/sphere_reynolds.csv); prints the
+table it draws, as Markdown.
+  usage: plot_sphere_reynolds.py <csv>... [-o chart.png]"""
+import csv
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+LABELS = {"2p": "SPM 2P, (3-29)", "1p": "SPM 1P, (3-29)", "2p-cal": "SPM 2P calibrated at Re",
+          "1p-cal": "SPM 1P calibrated at Re", "2p-cal-re0": "SPM 2P calibrated, Re 0",
+          "1p-cal-re0": "SPM 1P calibrated, Re 0", "sim": "SIM", "sim-fresh": "SIM fresh only"}
+
+
+def main():
+    args = sys.argv[1:]
+    out = None
+    if "-o" in args:
+        i = args.index("-o")
+        out = Path(args[i + 1])
+        del args[i:i + 2]
+    if not args:
+        sys.exit(__doc__)
+    lines = defaultdict(dict)  # (method, cells, box) -> Re -> row
+    for path in args:
+        for r in csv.DictReader(open(path)):
+            box = f"{float(r['upstream']):g}+{float(r['downstream']):g}, half width {float(r['half_width']):g}"
+            lines[(r["method"], int(r["cells_per_diameter"]), box)][float(r["reynolds"])] = r
+    print("| method | D/Δx | box (D) | Re | C_D | reference | error | ξ/Δx | wall |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for (method, cells, box), by_re in sorted(lines.items()):
+        for re_, r in sorted(by_re.items()):
+            print(f"| {LABELS.get(method, method)} | {cells} | {box} | {re_:g} | {float(r['cd']):.4f} | "
+                  f"{float(r['cd_reference']):.4f} | {100 * float(r['error']):+.1f}% | {float(r['xi_over_dx']):.3f} | "
+                  f"{float(r['wall_seconds']):.0f} s |")
+    if out:
+        fig, ax = plt.subplots(figsize=(10, 4.8))
+        boxes = sorted({k[2] for k in lines})  # the first box filled, others hollow
+        for (method, cells, box), by_re in sorted(lines.items()):
+            res = sorted(by_re)
+            colour = f"C{list(LABELS).index(method) % 10}" if method in LABELS else "k"
+            ax.plot(res, [100 * float(by_re[x]["error"]) for x in res], ("s" if cells > 8 else "o") +
+                    ("--" if method.endswith("re0") else "-"), color=colour,
+                    mfc=colour if box == boxes[-1] else "none", label=f"{LABELS.get(method, method)}, D/Δx {cells}, box {box}")
+        ax.axhspan(-3, 3, color="0.9", zorder=0)
+        ax.axhline(0, color="k", lw=0.6)
+        ax.set(xscale="log", xlabel="Re", ylabel="C_D / C_D,ref − 1 [%]",
+               title="Fixed sphere: (3-28) below Re 25, Johnson & Patel above")
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
+        fig.tight_layout()
+        fig.savefig(out, dpi=120)
+        print(f"chart in {out}")
+
+
+if __name__ == "__main__":
+    main()
