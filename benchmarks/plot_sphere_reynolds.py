@@ -3,8 +3,8 @@
 the CSVs of `build/examples/sphere reynolds` (benchmarks/results/sphere_reynolds.csv); prints the
 table it draws, as Markdown.
   usage: plot_sphere_reynolds.py <csv>... [-o chart.png]"""
+import argparse
 import csv
-import sys
 from collections import defaultdict
 from pathlib import Path
 
@@ -19,16 +19,13 @@ LABELS = {"2p": "SPM 2P, (3-29)", "1p": "SPM 1P, (3-29)", "2p-cal": "SPM 2P cali
 
 
 def main():
-    args = sys.argv[1:]
-    out = None
-    if "-o" in args:
-        i = args.index("-o")
-        out = Path(args[i + 1])
-        del args[i:i + 2]
-    if not args:
-        sys.exit(__doc__)
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("csv", nargs="+")
+    p.add_argument("-o", type=Path, help="the chart")
+    a = p.parse_args()
+    out = a.o
     lines = defaultdict(dict)  # (method, cells, box) -> Re -> row
-    for path in args:
+    for path in a.csv:
         for r in csv.DictReader(open(path)):
             box = f"{float(r['upstream']):g}+{float(r['downstream']):g}, half width {float(r['half_width']):g}"
             lines[(r["method"], int(r["cells_per_diameter"]), box)][float(r["reynolds"])] = r
