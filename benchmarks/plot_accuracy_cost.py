@@ -21,11 +21,12 @@ if "-o" in args:
     out = Path(args[i + 1])
     del args[i:i + 2]
 labels = {"disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken, CFL 0.5)"),
-          "settling disk": ("largest |y - y_Bergmann| [cm]", "Settling disk (Aitken, CFL 0.5)"),
           "sphere": ("|C_D / C_D(Johnson & Patel) - 1|", "Fixed sphere, Re 50"),
           "heavy disk": ("|V - V(SPM 2P, d/dx 32)| at T = 3", "Heavy disk, rho_s/rho_f = 20 (Aitken)"),
           "oscillating": ("largest |C_D - C_D(Dütsch)|, last cycle", "Oscillating cylinder, CFL 0.2")}
-same_case = {"fixed sphere": "sphere", "settling disk": "disk"}  # the efficiency study's cases are the studies'
+# The efficiency study's fixed sphere is the sphere study's case; its settling disk is drawn only by
+# the disk study, whose CSV is rerun whenever the disk's method changes (the two would not agree).
+same_case = {"fixed sphere": "sphere"}
 methods = ["SPM 2P", "SPM 1P", "SIM", "SIM fresh only", "SIM thesis's blend",  # the last: C_H = 0, before 2026-12-15
            "SPM 2P calibrated", "SPM 1P calibrated"]
 
