@@ -42,6 +42,7 @@ Result run(int cells, examples::Interface form, double xi_over_dx, double sigma,
   examples::InterfaceSettings<dim> settings;
   settings.xi_over_dx = xi_over_dx;
   settings.calibrated = !(xi_over_dx > 0);
+  settings.reynolds = 0;  // Stokes flow: the calibrated thickness as it was fitted
   const double dt = sigma * h * h / nu;
   return examples::with_interface(form, g, settings, [&](auto& coupling) {
     coupling::Options options;

@@ -75,7 +75,7 @@ struct NoObserver {
 template <int dim>
 struct InterfaceSettings {
   double length = 1;      // the body's diameter: the length scale of (3-29)
-  double reynolds = 1;    // of (3-29) and of the calibrated thickness
+  double reynolds = 0;    // of (3-29), which needs it > 0, and of the calibrated thickness (0: Stokes flow)
   double cfl = 0.5;       // of (3-29)
   double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
   double xi_over_dx = 0;        // ξ in cells instead, if > 0
