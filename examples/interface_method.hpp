@@ -102,7 +102,7 @@ decltype(auto) with_interface(Interface m, const dfsi::grid::Grid<dim>& g, const
     using Form = typename decltype(tag)::type;
     const double h = g.min_spacing();
     auto parameters = s.spm;
-    if (s.calibrated) parameters.reynolds = s.reynolds;
+    parameters.reynolds = s.reynolds;  // the calibrated thickness's; (3-29) is given its own below
     parameters.interface_thickness =
         s.calibrated     ? 0.0
         : s.xi_over_dx > 0 ? s.xi_over_dx * h

@@ -16,7 +16,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
 
  public:
   using Particle = particles::Particle<dim, Real>;
-  // Its calibrated thickness (indicator.hpp): ξ/Δx = c0 + c1 σ^p.
+  // Its calibrated thickness (indicator.hpp): ξ/Δx = c0 + c1 σ^p / (1 + Re/Re_c).
   static constexpr CalibratedThickness calibrated_thickness{0.17, 2.24, 0.77};
   // The multiple of the correlation (3-29) this form takes for ξ when (3-29) is asked for.
   static constexpr double thickness_factor = one_projection_thickness_factor;

@@ -15,7 +15,7 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
 
  public:
   using Particle = particles::Particle<dim, Real>;
-  // Its calibrated thickness (indicator.hpp): ξ/Δx = c0 + c1 σ^p.
+  // Its calibrated thickness (indicator.hpp): ξ/Δx = c0 + c1 σ^p / (1 + Re/Re_c).
   static constexpr CalibratedThickness calibrated_thickness{0.17, 1.5, 0.75};
   // The multiple of the correlation (3-29) this form takes for ξ when (3-29) is asked for.
   static constexpr double thickness_factor = 1.0;
