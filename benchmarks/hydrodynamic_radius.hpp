@@ -1,9 +1,11 @@
 #pragma once
-// The hydrodynamic radius of an SPM body (benchmarks/hydrodynamic_radius.cpp): a fixed disk (2D)
-// or sphere (3D) of diameter d = 1 in a periodic box of side L, Stokes flow (Re ≈ 1e-3) driven by
-// a uniform body force f and run to steady state; the drag f L^dim (the whole box's momentum
-// input) against the mean velocity U through the box gives, by the array's Stokes drag
-// (diagnostics/periodic_array.hpp), the radius a_h of the exact body that would feel it.
+// The hydrodynamic radius of a body (benchmarks/hydrodynamic_radius.cpp): a fixed disk (2D) or
+// sphere (3D) of diameter d = 1 in a periodic box of side L, creeping flow driven by a uniform
+// body force f and run to steady state; the drag f L^dim (the whole box's momentum input: the
+// mean pressure gradient's force on the array's cell, which the array's drag is stated for)
+// against the mean velocity U through the box gives, by the array's Stokes drag
+// (diagnostics/periodic_array.hpp), the radius a_h of the exact body that would feel it, and
+// the drag's error against that of the exact body.
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -16,15 +18,17 @@ namespace hydrodynamic_radius {
 using namespace dfsi;
 
 struct Result {
-  double mean_velocity = 0, radius_error = 0, wall_seconds = 0;
+  double mean_velocity = 0, radius_error = 0, drag_error = 0, wall_seconds = 0;
   long steps = 0;
 };
 
-// xi_over_dx ≤ 0: the form's calibrated thickness.
+// SPM's ξ is that of the method (the calibrated thickness or (3-29)) unless xi_over_dx > 0.
+// reynolds: U d / ν the force is set for by the array's drag; 0: f = 1e-3 (Re ≈ 4e-4).
 template <int dim>
-Result run(int cells, examples::Interface form, double xi_over_dx, double sigma, double side) {
+Result run(int cells, examples::Method method, double xi_over_dx, double sigma, double side, double reynolds = 0) {
   const int n = int(side * cells + 0.5);
-  const double L = double(n) / cells, h = 1.0 / cells, nu = 1, force = 1e-3;
+  const double L = double(n) / cells, h = 1.0 / cells, nu = 1;
+  const double force = reynolds > 0 ? diagnostics::array_drag<dim>(0.5, nu, reynolds * nu, L) / std::pow(L, dim) : 1e-3;
   std::array<int, dim> counts;
   counts.fill(n);
   grid::Grid<dim> g(counts, Vec<dim>::Zero(), Vec<dim>::Constant(L));
@@ -39,12 +43,13 @@ Result run(int cells, examples::Interface form, double xi_over_dx, double sigma,
   at.position = Vec<dim>::Constant(L / 2);
   std::vector<particles::Particle<dim>> body;
   body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, at, particles::Motion::Fixed);
+  const double dt = sigma * h * h / nu;
   examples::InterfaceSettings<dim> settings;
   settings.xi_over_dx = xi_over_dx;
-  settings.calibrated = !(xi_over_dx > 0);
-  settings.reynolds = 0;  // Stokes flow: the calibrated thickness as it was fitted
-  const double dt = sigma * h * h / nu;
-  return examples::with_interface(form, g, settings, [&](auto& coupling) {
+  settings.calibrated = method.calibrated && !(xi_over_dx > 0);
+  settings.reynolds = reynolds;           // 0: Stokes flow, the calibrated thickness as it was fitted
+  settings.cfl = reynolds * nu * dt / h;  // of (3-29): U Δt / Δx at U = Re ν / d
+  return examples::with_interface(method.interface, g, settings, [&](auto& coupling) {
     coupling::Options options;
     options.method = coupling::Method::Explicit;
     // U: the volume flux through the face x = 0 (exact for the projected face velocities) per area
@@ -73,6 +78,7 @@ Result run(int cells, examples::Interface form, double xi_over_dx, double sigma,
     r.mean_velocity = previous;
     r.steps = flow.steps();
     const double drag = force * std::pow(L, dim);  // all the box's momentum input goes to the body
+    r.drag_error = drag / diagnostics::array_drag<dim>(0.5, nu, r.mean_velocity, L) - 1;
     try {
       r.radius_error = diagnostics::hydrodynamic_radius<dim>(drag, nu, r.mean_velocity, L) / 0.5 - 1;
     } catch (const dfsi::Error&) {  // a body so thick that the dilute array's drag does not reach it

@@ -3,6 +3,7 @@
 // that builds each: SPM with two projections or one (thesis chapter 3; ξ from (3-29), ×1.3 for
 // one projection as section 5.3 has it), and SIM, hybridised or with fresh-node interpolation
 // alone (section 3.1.4).
+#include <cstdlib>
 #include <string>
 #include <type_traits>
 
@@ -38,22 +39,39 @@ inline bool is_sim(Interface m) { return m == Interface::Sim || m == Interface::
 inline Interface parse_interface(const std::string& text) {
   for (Interface m : {Interface::Spm2P, Interface::Spm1P, Interface::Sim, Interface::SimFreshOnly})
     if (text == name(m)) return m;
-  dfsi::fail("the interface method is 2p, 1p, sim or sim-fresh (SPM with -cal: the calibrated thickness), not '{}'", text);
+  dfsi::fail("the interface method is 2p, 1p, sim or sim-fresh (SPM with -cal: the calibrated thickness; -xi0.25: ξ = 0.25 Δx), not '{}'", text);
 }
 
 // A method as the examples' command lines name it: the interface method, and for SPM whether ξ
-// is the form's calibrated thickness (spm/indicator.hpp) instead of (3-29): "2p-cal", "1p-cal".
+// is the form's calibrated thickness (spm/indicator.hpp) instead of (3-29), "2p-cal", "1p-cal",
+// or a fixed number of cells, "2p-xi0.25".
 struct Method {
   Interface interface = Interface::Spm2P;
   bool calibrated = false;
+  double xi_over_dx = 0;  // > 0: ξ/Δx fixed
 };
-inline std::string name(const Method& m) { return std::string(name(m.interface)) + (m.calibrated ? "-cal" : ""); }
-inline std::string label(const Method& m) { return std::string(label(m.interface)) + (m.calibrated ? " calibrated" : ""); }
+inline std::string name(const Method& m) {
+  return std::string(name(m.interface)) + (m.calibrated ? "-cal" : "") + (m.xi_over_dx > 0 ? fmt::format("-xi{:g}", m.xi_over_dx) : "");
+}
+inline std::string label(const Method& m) {
+  return std::string(label(m.interface)) + (m.calibrated ? " calibrated" : "") +
+         (m.xi_over_dx > 0 ? fmt::format(" xi/dx {:g}", m.xi_over_dx) : "");
+}
 inline Method parse_method(const std::string& text) {
-  const std::string suffix = "-cal";
-  const bool calibrated = text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-  const Method m{parse_interface(calibrated ? text.substr(0, text.size() - suffix.size()) : text), calibrated};
-  if (m.calibrated && is_sim(m.interface)) dfsi::fail("'{}': the calibrated thickness is SPM's (2p-cal, 1p-cal)", text);
+  const auto dash = text.find('-', 1);
+  const std::string suffix = dash == std::string::npos ? "" : text.substr(dash + 1);
+  Method m;
+  if (suffix == "cal") {
+    m = {parse_interface(text.substr(0, dash)), true};
+  } else if (suffix.rfind("xi", 0) == 0) {
+    char* end = nullptr;
+    m = {parse_interface(text.substr(0, dash)), false, std::strtod(suffix.c_str() + 2, &end)};
+    if (*end != '\0' || !(m.xi_over_dx > 0)) dfsi::fail("'{}': a fixed thickness is -xi<ξ/Δx > 0>, as in 2p-xi0.25", text);
+  } else {
+    m.interface = parse_interface(text);  // sim-fresh has a dash of its own
+  }
+  if ((m.calibrated || m.xi_over_dx > 0) && is_sim(m.interface))
+    dfsi::fail("'{}': the calibrated or a fixed thickness is SPM's (2p-cal, 1p-xi0.25)", text);
   return m;
 }
 

@@ -152,6 +152,7 @@ int main(int argc, char** argv) try {
   const examples::Method method = argc > 5 ? examples::parse_method(argv[5]) : examples::Method{};
   c.method = method.interface;
   c.calibrated = method.calibrated;
+  if (method.xi_over_dx > 0) c.xi_over_dx = method.xi_over_dx;
   if (argc > 6) c.pressure_ghost = dfsi::sim::parse_pressure_ghost(argv[6]);
   if (argc > 7) c.end_time = std::atof(argv[7]);
   const auto r = bluff_body::run(c);

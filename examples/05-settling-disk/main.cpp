@@ -1,6 +1,6 @@
 // The settling disk of Glowinski et al. (2001): writes VTI frames, the trajectory as CSV, and
 // prints the largest deviation of its height from Bergmann et al. (2014).
-//   usage: settling_disk [cells per diameter = 16] [aitken|quasi-newton|constant|explicit] [output folder] [2p|1p|sim|sim-fresh|2p-cal|1p-cal] [1P penalty η = 1]
+//   usage: settling_disk [cells per diameter = 16] [aitken|quasi-newton|constant|explicit] [output folder] [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>] [1P penalty η = 1]
 //                        [ξ as a multiple of (3-29); default 1 for 2P, 1.3 for 1P] [CFL of the disk = 0.5]
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +14,7 @@ int main(int argc, char** argv) try {
   const examples::Method method = argc > 4 ? examples::parse_method(argv[4]) : examples::Method{};
   c.interface = method.interface;
   c.calibrated = method.calibrated;
+  c.xi_over_dx = method.xi_over_dx;
   if (argc > 5) c.penalty = std::atof(argv[5]);
   if (argc > 6) c.thickness_factor = std::atof(argv[6]);
   if (argc > 7) c.cfl = std::atof(argv[7]);

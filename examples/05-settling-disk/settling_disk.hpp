@@ -23,6 +23,7 @@ struct Case {
   double penalty = 1;  // η of spm::Parameters (one projection)
   double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
   bool calibrated = false;       // the form's calibrated thickness instead of (3-29)
+  double xi_over_dx = 0;         // > 0: ξ/Δx fixed instead
 };
 
 struct Sample {
@@ -55,6 +56,7 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
   settings.cfl = c.cfl;
   settings.thickness_factor = c.thickness_factor;
   settings.calibrated = c.calibrated;
+  settings.xi_over_dx = c.xi_over_dx;
   settings.spm.gravity = settings.sim.gravity = Vec<2>(0, -gravity);
   settings.spm.penalty = c.penalty;
   return examples::with_interface(c.interface, g, settings, [&](auto& coupling) {

@@ -1,7 +1,7 @@
 // A fixed sphere in the 24 × 10 × 10 box of thesis section 3.2.1 (centre 6 D from the inflow,
 // free stream on every boundary but the convective outflow): drag against (3-28) and Johnson &
 // Patel (1999). The same template as the cylinder, instantiated in 3D.
-//   usage: sphere [Re = 50] [cells per diameter = 8] [CFL = 0.4] [2p|1p|sim|sim-fresh|2p-cal|1p-cal] [end time = 30]
+//   usage: sphere [Re = 50] [cells per diameter = 8] [CFL = 0.4] [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>] [end time = 30]
 //                 [SIM's hybrid blend C_H = 0.25; 0 the thesis's]
 //          sphere study [end time = 30]     Re 10, 50, 100 × D/dx 5, 6, 8 × SPM 2P, 1P, as CSV
 //          sphere wake [Re list = 50,100,200] [cells per diameter = 8] [methods = 2p,1p,sim] [end time = 25]
@@ -30,7 +30,7 @@ bluff_body::Result drag(bluff_body::Case c) {
   const auto r = bluff_body::run<3>(c);
   const double re = c.reynolds, correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
   fmt::print("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, c.cells_per_diameter, c.cfl,
-             examples::label(examples::Method{c.method, c.calibrated}));
+             examples::label(examples::Method{c.method, c.calibrated, c.xi_over_dx}));
   if (c.method == examples::Interface::Sim) fmt::print(" (hybrid blend C_H {:g})", c.hybrid_cells_a_step);
   if (r.xi_over_dx > 0) fmt::print(" (xi/dx {:.3f})", r.xi_over_dx);
   fmt::print(": C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", r.cd, correlation, 100 * (r.cd / correlation - 1));
@@ -43,6 +43,7 @@ bluff_body::Result drag(double re, int cells, double cfl, examples::Method metho
                         double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step) {
   auto c = bluff_body::sphere_case(re, cells, cfl, method.interface, end_time);
   c.calibrated = method.calibrated;
+  c.xi_over_dx = method.xi_over_dx;
   c.hybrid_cells_a_step = hybrid_cells_a_step;
   return drag(c);
 }
@@ -158,6 +159,7 @@ int reynolds_study(int argc, char** argv) {
         const auto method = examples::parse_method(method_text);
         auto c = bluff_body::sphere_case(re, std::stoi(cells_text), 0.4, method.interface, end_time);
         c.calibrated = method.calibrated;
+        c.xi_over_dx = method.xi_over_dx;
         c.upstream = box.upstream;
         c.downstream = box.downstream;
         c.half_height = box.half_width;

@@ -1,6 +1,6 @@
 // The settling sphere (settling_sphere.hpp): writes the fall history as CSV and prints the
 // terminal velocity.
-//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh|2p-cal|1p-cal] [explicit|aitken] [width = 15] [height = 40]
+//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>|1p-xi<ξ/Δx>] [explicit|aitken] [width = 15] [height = 40]
 //                          [end time = 40] [CFL = 0.2] [SIM's hybrid blend C_H = 0.25; 0 the thesis's, inf the spatial]
 //                          [checkpoint minutes = 0: none; with them (results/checkpoints/) a run that dies goes
 //                          on from its last one when started again, and may be given a later end]
@@ -16,6 +16,7 @@ int main(int argc, char** argv) try {
   const examples::Method method = argc > 2 ? examples::parse_method(argv[2]) : examples::Method{};
   c.interface = method.interface;
   c.calibrated = method.calibrated;
+  c.xi_over_dx = method.xi_over_dx;
   if (argc > 3 && std::string(argv[3]) == "aitken") c.coupling = coupling::Method::Aitken;
   if (argc > 4) c.width = std::atof(argv[4]);
   if (argc > 5) c.height = std::atof(argv[5]);

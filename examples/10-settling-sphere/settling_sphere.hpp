@@ -24,6 +24,7 @@ struct Case {
   int cells_per_diameter = 6;
   examples::Interface interface = examples::Interface::Spm2P;
   bool calibrated = false;  // SPM: the form's calibrated thickness instead of (3-29)
+  double xi_over_dx = 0;    // SPM: > 0, ξ/Δx fixed instead
   coupling::Method coupling = coupling::Method::Explicit;
   double width = 15, height = 40;  // the sphere starts 8 d below the lid and stops 4 d above the floor
   double end_time = 40, cfl = 0.2;
@@ -50,8 +51,8 @@ struct Result {
 // What a checkpoint must match: everything of the case but its end, which a restarted run may
 // move, and where its files go.
 inline std::string checkpoint_key(const Case& c) {
-  return fmt::format("settling sphere, d/dx {}, {}{}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}", c.cells_per_diameter,
-                     examples::name(c.interface), c.calibrated ? " calibrated" : "", int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step);
+  return fmt::format("settling sphere, d/dx {}, {}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}", c.cells_per_diameter,
+                     examples::name(examples::Method{c.interface, c.calibrated, c.xi_over_dx}), int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step);
 }
 
 // The fall from rest; on_step(t) is called after every step of this process (a run resumed from
@@ -71,6 +72,7 @@ Result run(const Case& c, OnStep&& on_step = {}) {
   settings.reynolds = reynolds;
   settings.cfl = c.cfl;
   settings.calibrated = c.calibrated;
+  settings.xi_over_dx = c.xi_over_dx;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   settings.spm.gravity = settings.sim.gravity = Vec<3>(0, 0, -gravity);
   return examples::with_interface(c.interface, g, settings, [&](auto& coupling) {

@@ -26,16 +26,18 @@ double array_drag_factor(double c) {
   }
 }
 
-// The radius a of the body whose array drag is `force` at mean velocity U, viscosity μ, in a
-// periodic cell of side L: F = 6π μ a U K(c(a)) in 3D, 4π μ U K(c(a)) in 2D; by bisection
-// (the drag grows with a).
+// The array's drag on a body of radius a at mean velocity U, viscosity μ, in a periodic cell of
+// side L: F = 6π μ a U K(c(a)) in 3D, 4π μ U K(c(a)) per unit length in 2D.
+template <int dim>
+double array_drag(double a, double mu, double mean_velocity, double side) {
+  const double c = dim == 3 ? 4 * M_PI / 3 * a * a * a / (side * side * side) : M_PI * a * a / (side * side);
+  return (dim == 3 ? 6 * M_PI * a : 4 * M_PI) * mu * mean_velocity * array_drag_factor<dim>(c);
+}
+
+// The radius a of the body whose array drag is `force`; by bisection (the drag grows with a).
 template <int dim>
 double hydrodynamic_radius(double force, double mu, double mean_velocity, double side) {
-  auto drag = [&](double a) {
-    const double c = dim == 3 ? 4 * M_PI / 3 * a * a * a / (side * side * side) : M_PI * a * a / (side * side);
-    return dim == 3 ? 6 * M_PI * mu * a * mean_velocity * array_drag_factor<3>(c)
-                    : 4 * M_PI * mu * mean_velocity * array_drag_factor<2>(c);
-  };
+  auto drag = [&](double a) { return array_drag<dim>(a, mu, mean_velocity, side); };
   double lo = 1e-3 * side, hi = (dim == 3 ? 0.45 : 0.35) * side;  // c below 0.4
   if (!(drag(lo) < force && drag(hi) > force))
     fail("hydrodynamic_radius: a drag of {} at U = {} is outside the array's range", force, mean_velocity);
