@@ -24,3 +24,14 @@ TEST_CASE("SPM's calibrated thickness gives a sphere its radius in a periodic St
   const auto r = hydrodynamic_radius::run<3>(8, {Interface::Spm2P, true}, 0, 0.3, 3);
   CHECK(std::abs(r.radius_error) < 0.03);
 }
+
+TEST_CASE("At Re 0.1 the calibrated thickness gives a sphere array its Stokes drag, where (3-29) does not", "[validation][spm]") {
+  // σ = 0.5, the longest step the calibrated thickness takes: what dfsi::Solver runs at Re 0.1
+  for (const Interface form : {Interface::Spm2P, Interface::Spm1P}) {
+    INFO(examples::name(form));
+    const auto calibrated = hydrodynamic_radius::run<3>(8, {form, true}, 0, 0.5, 3, 0.1);
+    CHECK(std::abs(calibrated.drag_error) < 0.03);  // −1.3% (2P) and +2.2% (1P) measured
+    const auto correlation = hydrodynamic_radius::run<3>(8, {form, false}, 0, 0.5, 3, 0.1);
+    CHECK(correlation.drag_error < -0.2);  // −26% and −32%: (3-29) was fitted from Re 10 up
+  }
+}
