@@ -9,10 +9,10 @@
 //            Re = U d / ν: the drag's error against the array's Stokes drag on the exact body;
 //            appends to build/results/array_drag.csv
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "command_line.hpp"
 #include "hydrodynamic_radius.hpp"
 
 namespace {
@@ -22,10 +22,7 @@ using hydrodynamic_radius::Result;
 using hydrodynamic_radius::run;
 
 std::vector<std::string> items(const std::string& text) {
-  std::vector<std::string> v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) v.push_back(item);
+  const auto v = examples::split(text);
   if (v.empty()) fail("hydrodynamic_radius: an empty list '{}'", text);
   return v;
 }
@@ -49,7 +46,7 @@ int drag(int argc, char** argv) {
   for (double n : cells)
     for (const auto& text : methods) {
       const auto method = examples::parse_method(text);
-      const Result r = dim == 2 ? run<2>(int(n), method, 0, sigma, side, reynolds) : run<3>(int(n), method, 0, sigma, side, reynolds);
+      const Result r = dim == 2 ? run<2>(int(n), method, sigma, side, reynolds) : run<3>(int(n), method, sigma, side, reynolds);
       csv.row(std::vector<std::string>{std::to_string(dim), examples::name(method), fmt::format("{:g}", n), fmt::format("{:g}", side),
                                        fmt::format("{:g}", sigma), fmt::format("{:g}", reynolds), fmt::format("{:.10g}", r.mean_velocity),
                                        fmt::format("{:.6f}", r.drag_error), fmt::format("{:.6f}", r.radius_error),
@@ -75,8 +72,8 @@ int main(int argc, char** argv) try {
                            "radius_error", "steps", "wall_seconds"}, true);
   for (double sigma : sigmas)
     for (double xi : xis) {
-      const examples::Method method{form, !(xi > 0)};
-      const Result r = dim == 2 ? run<2>(cells, method, xi, sigma, side, 0) : run<3>(cells, method, xi, sigma, side, 0);
+      const examples::Method method{form, !(xi > 0), xi > 0 ? xi : 0};  // 0: calibrated
+      const Result r = dim == 2 ? run<2>(cells, method, sigma, side) : run<3>(cells, method, sigma, side);
       csv.row(std::vector<std::string>{std::to_string(dim), examples::name(form), std::to_string(cells),
                                        fmt::format("{:g}", side), fmt::format("{:g}", xi), fmt::format("{:g}", sigma),
                                        fmt::format("{:.10g}", r.mean_velocity), fmt::format("{:.6f}", r.radius_error),

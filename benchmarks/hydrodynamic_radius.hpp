@@ -22,10 +22,10 @@ struct Result {
   long steps = 0;
 };
 
-// SPM's ξ is that of the method (the calibrated thickness or (3-29)) unless xi_over_dx > 0.
+// SPM's ξ is the method's: calibrated, fixed in cells, or (3-29).
 // reynolds: U d / ν the force is set for by the array's drag; 0: f = 1e-3 (Re ≈ 4e-4).
 template <int dim>
-Result run(int cells, examples::Method method, double xi_over_dx, double sigma, double side, double reynolds = 0) {
+Result run(int cells, const examples::Method& method, double sigma, double side, double reynolds = 0) {
   const int n = int(side * cells + 0.5);
   const double L = double(n) / cells, h = 1.0 / cells, nu = 1;
   const double force = reynolds > 0 ? diagnostics::array_drag<dim>(0.5, nu, reynolds * nu, L) / std::pow(L, dim) : 1e-3;
@@ -45,8 +45,8 @@ Result run(int cells, examples::Method method, double xi_over_dx, double sigma, 
   body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, at, particles::Motion::Fixed);
   const double dt = sigma * h * h / nu;
   examples::InterfaceSettings<dim> settings;
-  settings.xi_over_dx = xi_over_dx;
-  settings.calibrated = method.calibrated && !(xi_over_dx > 0);
+  settings.xi_over_dx = method.xi_over_dx;
+  settings.calibrated = method.calibrated;
   settings.reynolds = reynolds;           // 0: Stokes flow, the calibrated thickness as it was fitted
   settings.cfl = reynolds * nu * dt / h;  // of (3-29): U Δt / Δx at U = Re ν / d
   return examples::with_interface(method.interface, g, settings, [&](auto& coupling) {

@@ -11,17 +11,17 @@ TEST_CASE("SPM's calibrated thickness gives a disk its radius in a periodic Stok
   for (const Interface form : {Interface::Spm2P, Interface::Spm1P})
     for (const double sigma : {0.03, 0.1, 0.5}) {
       INFO(examples::name(form) << " at sigma " << sigma);
-      const auto calibrated = hydrodynamic_radius::run<2>(8, {form, true}, 0, sigma, 3);
+      const auto calibrated = hydrodynamic_radius::run<2>(8, {form, true}, sigma, 3);
       CHECK(std::abs(calibrated.radius_error) < 0.04);  // at most 3.6% measured (1P, σ = 0.5)
       if (sigma == 0.5) {  // a sharp profile (a tenth of a cell) loses a fifth of the radius
-        const auto sharp = hydrodynamic_radius::run<2>(8, {form, false}, 0.1, sigma, 3);
+        const auto sharp = hydrodynamic_radius::run<2>(8, {form, false, 0.1}, sigma, 3);
         CHECK(sharp.radius_error < -0.15);
       }
     }
 }
 
 TEST_CASE("SPM's calibrated thickness gives a sphere its radius in a periodic Stokes array", "[validation][spm]") {
-  const auto r = hydrodynamic_radius::run<3>(8, {Interface::Spm2P, true}, 0, 0.3, 3);
+  const auto r = hydrodynamic_radius::run<3>(8, {Interface::Spm2P, true}, 0.3, 3);
   CHECK(std::abs(r.radius_error) < 0.03);
 }
 
@@ -29,9 +29,9 @@ TEST_CASE("At Re 0.1 the calibrated thickness gives a sphere array its Stokes dr
   // σ = 0.5, the longest step the calibrated thickness takes: what dfsi::Solver runs at Re 0.1
   for (const Interface form : {Interface::Spm2P, Interface::Spm1P}) {
     INFO(examples::name(form));
-    const auto calibrated = hydrodynamic_radius::run<3>(8, {form, true}, 0, 0.5, 3, 0.1);
+    const auto calibrated = hydrodynamic_radius::run<3>(8, {form, true}, 0.5, 3, 0.1);
     CHECK(std::abs(calibrated.drag_error) < 0.03);  // −1.3% (2P) and +2.2% (1P) measured
-    const auto correlation = hydrodynamic_radius::run<3>(8, {form, false}, 0, 0.5, 3, 0.1);
+    const auto correlation = hydrodynamic_radius::run<3>(8, {form, false}, 0.5, 3, 0.1);
     CHECK(correlation.drag_error < -0.2);  // −26% and −32%: (3-29) was fitted from Re 10 up
   }
 }
