@@ -1,5 +1,6 @@
 // The settling disk (thesis section 4.2.4) with SPM 2P: strongly coupled with Aitken
-// relaxation it follows Bergmann et al. (2014); explicitly coupled it diverges.
+// relaxation it follows Bergmann et al. (2014); explicitly coupled it diverges. SPM 1P follows
+// it too once its loads take the inner fluid's momentum rate (spm/one_projection.hpp).
 #include <catch2/catch.hpp>
 
 #include "05-settling-disk/settling_disk.hpp"
@@ -16,6 +17,21 @@ TEST_CASE("The settling disk with Aitken coupling follows Bergmann et al. (2014)
   CHECK(d.points > 40);
   CHECK(d.max_dy < 0.25);                     // of a 3.7 cm fall
   CHECK(r.peak_fall_speed > 12.0);            // Bergmann's curve: 13.5-14.2 cm/s
+  CHECK(r.peak_fall_speed < 15.0);
+}
+
+TEST_CASE("The settling disk with SPM 1P follows Bergmann et al. (2014) as closely as 2P's first grids",
+          "[validation][settling-disk]") {
+  settling_disk::Case c;
+  c.interface = examples::Interface::Spm1P;
+  c.calibrated = true;
+  const auto r = settling_disk::run(c);
+  const auto d = settling_disk::compare(r);
+  fmt::print("settling disk, SPM 1P calibrated: max |y - y_B| {:.4f} cm at t = {:.3f}, peak fall speed {:.2f} cm/s\n",
+             d.max_dy, d.at, r.peak_fall_speed);
+  CHECK(d.points > 40);
+  CHECK(d.max_dy < 0.25);  // 0.46 cm when its loads carried the inner fluid's inertia
+  CHECK(r.peak_fall_speed > 12.0);
   CHECK(r.peak_fall_speed < 15.0);
 }
 

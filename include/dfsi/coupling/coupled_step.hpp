@@ -7,8 +7,8 @@
 //   Real sub_iteration(Flow&, std::vector<Particle>&, Real dt)       one pass; returns the
 //                                                                    largest body-velocity change
 //   void end_coupled_step()                                           after the step is accepted
-//   void checkpoint_method(Archive&, const std::string& prefix)       what it keeps from one step
-//                                                                    to the next
+//   void checkpoint_method(Archive&, std::vector<Particle>&,         what it keeps from one step
+//                          const std::string& prefix)                to the next
 #include <limits>
 #include <string>
 #include <vector>
@@ -79,7 +79,7 @@ class CoupledStep {
   void checkpoint(Archive& archive, std::vector<Particle>& particles, const std::string& prefix = "bodies.") {
     archive.same(prefix + "count", particles.size());
     for (Particle& p : particles) p.checkpoint(archive, prefix + std::to_string(p.id()) + ".");
-    derived().checkpoint_method(archive, prefix);
+    derived().checkpoint_method(archive, particles, prefix);
   }
 
  protected:

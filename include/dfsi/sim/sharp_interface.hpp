@@ -92,7 +92,7 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
 
   // The accepted levels (for the next step's fresh nodes); the rows are rebuilt at the next step.
   template <class Archive>
-  void checkpoint_method(Archive& archive, const std::string& prefix) {
+  void checkpoint_method(Archive& archive, std::vector<Particle>&, const std::string& prefix) {
     ghost_.checkpoint(archive, prefix + "sim.");
     built_for_ = {-1};
   }

@@ -2,7 +2,11 @@
 // The Smoothed Profile Method with one projection, the thesis's own form (section 5.2,
 // (5-3)/(5-4)): the forcing φ (u_p − u*) / Δt enters the implicit momentum step, with the
 // particle velocity field of the latest sub-iterate, so that a single projection per
-// sub-iteration suffices. The loads are the reaction of that forcing.
+// sub-iteration suffices. The loads are the reaction of that forcing plus the rate of change of
+// the momentum of the fluid inside the profile, which stands in for the body (hydrodynamic_loads).
+#include <string>
+#include <vector>
+
 #include "dfsi/flow/fractional_step.hpp"
 #include "dfsi/spm/smoothed_profile.hpp"
 
@@ -33,6 +37,87 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   using Base::profiles_;
   using Base::times_;
 
+  // The momentum of the fluid that stands in for a body at one time level: that of the body's
+  // own volume of fluid moving with the rigid motion that fits the fluid inside the profile
+  // best (φ-weighted least squares). Taken from the fit rather than as ρ ∫ φ u dV, it does not
+  // change as the sampled profile's volume and centroid change from cell to cell: a body carried
+  // by a uniform stream has a constant one.
+  struct InnerMomentum {
+    Vec<dim, Real> momentum = Vec<dim, Real>::Zero();
+    geometry::AngularVector<dim, Real> moment = geometry::AngularVector<dim, Real>::Zero();  // about centre
+    Vec<dim, Real> centre = Vec<dim, Real>::Zero();  // the body's, at that level
+  };
+
+  // u is the fluid's velocity at the level, the profile and the body's trial state the body's.
+  InnerMomentum inner_momentum(const grid::VectorField<dim, Real>& u, const Particle& p,
+                               const ParticleProfile<dim, Real>& prof) const {
+    using Angular = geometry::AngularVector<dim, Real>;
+    const auto& s = p.body().trial();
+    Real weight = 0;
+    Vec<dim, Real> first = Vec<dim, Real>::Zero(), momentum = Vec<dim, Real>::Zero();
+    Angular moment = Angular::Zero();
+    geometry::AngularMatrix<dim, Real> inertia = geometry::AngularMatrix<dim, Real>::Zero();
+    std::size_t q = 0;
+    for_each_cell(prof.box, [&](int i, int j, int k) {
+      const Real phi = prof.phi[q++];
+      if (phi < Real(1e-12)) return;
+      const Vec<dim, Real> r = grid_.cell_centre(i, j, k) - s.position;
+      Vec<dim, Real> v;
+      for (int c = 0; c < dim; ++c) v[c] = u[c](i, j, k);
+      weight += phi;
+      first += phi * r;
+      momentum += phi * v;
+      moment += phi * geometry::moment(r, v);
+      inertia += phi * geometry::point_inertia(r);
+    });
+    InnerMomentum m;
+    m.centre = s.position;
+    if (weight == 0) return m;
+    // the fit about the profile's centroid r̄: mean velocity ū and ω̄ = I_c⁻¹ Σ φ (r − r̄) × u
+    const Vec<dim, Real> centroid = first / weight, mean = momentum / weight;
+    const Angular spin = (inertia - weight * geometry::point_inertia(centroid))
+                             .inverse() * Angular(moment - geometry::moment(centroid, momentum));
+    const Real rho = parameters_.fluid_density;
+    m.momentum = rho * geometry::volume(p.shape()) * Vec<dim, Real>(mean - geometry::cross(spin, centroid));
+    const auto unit_inertia = geometry::principal_inertia(p.shape(), Real(1));
+    m.moment = rho * s.orientation.to_world(Angular(unit_inertia.cwiseProduct(s.orientation.to_body(spin))));
+    return m;
+  }
+
+  // The inner momentum at t^n from φ^n and u^n; the one at t^{n−1} is the previous step's (a
+  // body new to the run takes its present one).
+  template <class Flow>
+  void begin_coupled_step(Flow& flow, std::vector<Particle>& particles, Real dt) {
+    Base::begin_coupled_step(flow, particles, dt);
+    ScopedTimer timer(times_.loads);
+    std::swap(now_, before_);
+    std::swap(ids_, before_ids_);
+    now_.resize(particles.size());
+    ids_.resize(particles.size());
+    previous_.resize(particles.size());
+    for (std::size_t n = 0; n < particles.size(); ++n) {
+      now_[n] = inner_momentum(flow.velocity(), particles[n], profiles_[n]);
+      ids_[n] = particles[n].id();
+      previous_[n] = now_[n];
+      for (std::size_t b = 0; b < before_ids_.size(); ++b)
+        if (before_ids_[b] == ids_[n]) previous_[n] = before_[b];
+    }
+  }
+
+  // The inner momenta at the start of the last step, which the next one takes as t^{n−1}'s.
+  template <class Archive>
+  void checkpoint_method(Archive& archive, std::vector<Particle>& particles, const std::string& prefix) {
+    now_.resize(particles.size());
+    ids_.resize(particles.size());
+    for (std::size_t n = 0; n < particles.size(); ++n) {
+      const std::string name = prefix + std::to_string(particles[n].id()) + ".inner_";
+      ids_[n] = particles[n].id();
+      archive.array(name + "momentum", now_[n].momentum.data(), dim);
+      archive.array(name + "moment", now_[n].moment.data(), std::size_t(now_[n].moment.size()));
+      archive.array(name + "centre", now_[n].centre.data(), dim);
+    }
+  }
+
   template <class Flow>
   Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
     // (5-4): χ = η φ^k / Δt on the diagonal, χ u_p^k on the right-hand side
@@ -56,7 +141,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
       ScopedTimer timer(times_.loads);
       for (std::size_t n = 0; n < particles.size(); ++n) {
         Particle& p = particles[n];
-        loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], dt);
+        loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], n, dt);
         if (p.motion() != particles::Motion::Fixed)
           body_change = std::max(body_change, this->advance(p, n, dt, flow.time() + dt));
       }
@@ -75,27 +160,49 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     return body_change;
   }
 
-  // The reaction of the forcing (5-2): F = ρ ∫ η φ_i (u* − u_p^k) / Δt dV − ∫ φ_i ρ g dV, with
-  // u* the penalised provisional velocity; T likewise about X_i. Its damping: inside the body
-  // (a rigid motion has no Laplacian) u* ≈ (b + χ u_p)/(a + χ) with χ = η φ/Δt and a = α/Δt the
-  // implicit coefficient, so the force density φ f falls by χ a/(a + χ) per unit of u_p.
+  // The loads on the body are those on the fluid that stands in for it, which gains momentum
+  // from the fluid around it (the loads asked for) and from the forcing, whose reaction
+  // ρ ∫ χ (u* − u_p^k) dV the body feels (χ = η φ_i/Δt, u* the penalised provisional velocity).
+  // So the body takes the reaction plus the rate of change of the inner momentum P:
+  //   F = ρ ∫ χ (u* − u_p^k) dV + dP/dt − ∫ φ_i ρ g dV,
+  // the rate by the step's BDF, c_0 P^{k+1} + Σ_{j≥1} c_j P^{n+1−j}, with P^{k+1} from the
+  // projected iterate (what the step accepts) and each level's own profile (InnerMomentum).
+  // Without the rate the body carries the inner fluid's inertia as its own, ρ_f V too heavy.
+  // T likewise, each level's moment shifted to X_i^n. A fixed body's steady loads are the
+  // reaction alone. The profile's own motion is kept out of the rate (the rate of ρ ∫ φ u dV at
+  // fixed φ, the moving profile's momentum flux included, drives a falling disk 30% too fast).
+  // The damping is an estimate for the sub-iterations only: inside the body (a rigid motion has
+  // no Laplacian) u* ≈ (b + χ u_p)/(a + χ) with a = α/Δt the implicit coefficient, so the
+  // reaction falls by χ a/(a + χ) per unit of u_p.
   template <class Flow>
   Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof,
-                                      Real dt) const {
+                                      std::size_t n, Real dt) const {
     const Real a = flow.implicit_coefficient(), eta = parameters_.penalty;
-    return this->integrate_loads(
+    Loads<dim, Real> l = this->integrate_loads(
         p, prof,
         [&](int i, int j, int k, const Vec<dim, Real>& x) {
           Vec<dim, Real> f;
-          for (int c = 0; c < dim; ++c) f[c] = flow.provisional_velocity(c)(i, j, k);
+          for (int d = 0; d < dim; ++d) f[d] = flow.provisional_velocity(d)(i, j, k);
           return Vec<dim, Real>(eta * (f - p.trial_velocity_at(x)) / dt);
         },
         [&](Real phi) {
           const Real chi = eta * phi / dt;
           return chi * a / (a + chi);
         });
+    const auto& c = flow.bdf_coefficients();
+    const Vec<dim, Real> centre = p.state().position;  // integrate_loads' torque axis
+    auto add = [&](Real coefficient, const InnerMomentum& m) {
+      l.force += coefficient * m.momentum;
+      l.torque += coefficient * (m.moment + geometry::moment(Vec<dim, Real>(m.centre - centre), m.momentum));
+    };
+    add(c[0], inner_momentum(flow.trial_velocity(), p, prof));
+    add(c[1], now_[n]);
+    if (flow.bdf_order() > 1) add(c[2], previous_[n]);
+    return l;
   }
 
+  std::vector<InnerMomentum> now_, previous_, before_;  // t^n, t^{n−1} of the open step; the last step's t^n
+  std::vector<int> ids_, before_ids_;                  // the bodies of now_ and before_
   grid::Field<dim, Real> coefficient_;
   grid::VectorField<dim, Real> forcing_;
 };

@@ -46,7 +46,8 @@ struct ParticleTimes {
 template <int dim, class Real = double>
 using Loads = coupling::Loads<dim, Real>;
 
-// The indicator of one particle on its box, (3-27) from the analytic surface function.
+// The indicator of one particle on its box, (3-27) from the analytic surface function, where the
+// body's trial state puts it: φ^k of (5-2) in a sub-iteration, φ^n between steps.
 template <int dim, class Real>
 struct ParticleProfile {
   Box<dim> box;
@@ -59,7 +60,7 @@ struct ParticleProfile {
     if (fixed && xi == kept_xi && p.id() == kept_id) return;  // a fixed body's φ never changes
     kept_xi = fixed ? xi : Real(0);
     kept_id = p.id();
-    const auto& s = p.state();
+    const auto& s = p.body().trial();
     box = grid::cells_near(g, s.position, p.world_half_extent(), band_width(xi));
     phi.resize(std::size_t(box.count()));  // reuses its capacity: no allocation in steady use
     std::visit(
@@ -130,7 +131,7 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   void end_coupled_step() {}
   // φ is evaluated afresh from the bodies each step: nothing of the method's to keep.
   template <class Archive>
-  void checkpoint_method(Archive&, const std::string&) {}
+  void checkpoint_method(Archive&, std::vector<Particle>&, const std::string&) {}
 
   // Advances body n for its loads loads_[n], with gravity and, if asked, their damping.
   Real advance(Particle& p, std::size_t n, Real dt, Real t_new) {

@@ -130,6 +130,47 @@ TEST_CASE("A particle outside the domain stops the coupling with its id", "[spm]
   CHECK_THROWS_WITH(coupling.step(flow, ps, 0.01), Catch::Contains("particle 7 is outside the domain"));
 }
 
+// The force on a disk accelerated from rest at a through fluid at rest is, in the inviscid
+// limit, its added mass: F = −C_a ρ_f V a with C_a = 1. The 1P loads carry the rate of the
+// inner fluid's momentum: without it they hold that fluid's inertia too (about −2.5 ρ_f V a here).
+TEST_CASE("The 1P load on a disk accelerated through fluid at rest converges to its added mass", "[spm]") {
+  const double a = 1, nu = 1e-4, L = 6;  // Re = a t d/ν = 4000 at the end: the inviscid limit
+  std::vector<double> load;
+  for (int n : {8, 16, 32}) {
+    grid::Grid<2> g({int(n * L), int(n * L)}, Vec<2>(0, 0), Vec<2>(L, L));
+    grid::BoundaryConditions<2> bc;
+    bc.set_axis(0, grid::BoundaryCondition<2>::no_slip()).set_axis(1, grid::BoundaryCondition<2>::no_slip());
+    flow::FractionalStep<2> flow(g, bc, nu);
+    const Vec<2> start(L / 2 + 0.013, L / 2 + 0.021);  // off the grid's symmetry
+    std::vector<particles::Particle<2>> ps;
+    ps.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, [&](double t) {
+      rigid::State<2> s;
+      s.position = start + Vec<2>(0.5 * a * t * t, 0);
+      s.velocity = Vec<2>(a * t, 0);
+      return s;
+    });
+    spm::Parameters<2> prm;
+    prm.interface_thickness = 0.5 * g.spacing(0);
+    spm::OneProjection<2> coupling(g, prm);
+    const double V = geometry::volume(ps[0].shape()), dt = 0.16 / n;  // CFL 0.064 at the end
+    double sum = 0;
+    int count = 0;
+    while (flow.time() < 0.4 - 1e-9) {
+      coupling.step(flow, ps, dt, coupling::Options{coupling::Method::Aitken});
+      if (flow.time() > 0.2) sum += coupling.loads()[0].force[0] / (V * a), ++count;
+    }
+    load.push_back(sum / count);  // F / (ρ_f V a) over t 0.2–0.4
+  }
+  const double r1 = (load[1] + 1) / (load[0] + 1), r2 = (load[2] + 1) / (load[1] + 1);
+  const double limit = load[2] + (load[2] - load[1]) * r2 / (1 - r2);  // Richardson
+  INFO("F/(rho V a) at d/dx 8, 16, 32: " << load[0] << " " << load[1] << " " << load[2] << "; extrapolated " << limit);
+  CHECK(load[2] < -1);
+  CHECK(r1 > 0.3);
+  CHECK(r1 < 0.9);
+  CHECK(r2 < 0.9);
+  CHECK(std::abs(limit + 1) < 0.1);
+}
+
 TEST_CASE("A prescribed particle follows its trajectory and, moving with the stream, feels no force", "[spm]") {
   grid::Grid<2> g({48, 32}, Vec<2>(0, 0), Vec<2>(3, 2));
   grid::BoundaryConditions<2> bc;
