@@ -2,8 +2,8 @@
 // median time per explicitly coupled step spent on the indicators, loads and forcing
 // (spm::ParticleTimes), per cell the particles' boxes cover. It must stay flat as N grows
 // (each particle works on its own box, DESIGN decision 5); a loop over all cells per particle
-// would grow it like N. The whole step is timed beside it, and for one projection the
-// penalised momentum solve's conjugate-gradient iterations, which the particles also cost.
+// would grow it like N. The whole step is timed beside it: 2P, 1P with the split penalty (the
+// default) and 1P unsplit, whose penalised momentum solve takes conjugate-gradient iterations.
 //   usage: particle_terms [cells per axis = 512] [csv file]
 #include <cstdlib>
 #include <string>
@@ -37,7 +37,7 @@ struct Timing {
 };
 
 template <class Form>
-Timing measure_step(int n, int count) {
+Timing measure_step(int n, int count, bool split) {
   grid::Grid<2> g({n, n}, Vec<2>(0, 0), Vec<2>(1, 1));
   grid::BoundaryConditions<2> bc;
   bc.set(1, 1, grid::BoundaryCondition<2>::moving_wall(Vec<2>(1, 0)));
@@ -47,6 +47,7 @@ Timing measure_step(int n, int count) {
   auto particles = disks(count, h);
   spm::Parameters<2> parameters;
   parameters.interface_thickness = spm::interface_thickness(h, 8 * h, 10.0, 0.2);
+  parameters.split_penalty = split;
   Form spm(g, parameters);
   Timing timing;
   for (const auto& p : particles)
@@ -69,9 +70,9 @@ Timing measure_step(int n, int count) {
 }
 
 template <class Form>
-void measure(const char* form, int n, std::FILE* csv) {
+void measure(const char* form, int n, std::FILE* csv, bool split = true) {
   for (int count : {1, 4, 16, 64, 256}) {
-    const Timing t = measure_step<Form>(n, count);
+    const Timing t = measure_step<Form>(n, count, split);
     const double per_cell = 1e9 * t.particle_terms / double(t.covered);
     fmt::print(csv, "{},{},{},{},{:.6e},{:.6e},{:.2f},{:g}\n", form, n, count, t.covered, t.step, t.particle_terms,
                per_cell, t.solver_iterations);
@@ -93,6 +94,7 @@ int main(int argc, char** argv) try {
   fmt::print(csv, "form,n,particles,covered_cells,step_s,particle_terms_s,ns_per_covered_cell,momentum_iterations\n");
   measure<spm::TwoProjection<2>>("2P", n, csv);
   measure<spm::OneProjection<2>>("1P", n, csv);
+  measure<spm::OneProjection<2>>("1P unsplit", n, csv, false);
   std::fclose(csv);
   fmt::print("CSV in {}\n", path);
   return 0;

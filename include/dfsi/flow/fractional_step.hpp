@@ -42,6 +42,10 @@ template <int dim, class Real>
 struct Penalty {
   const grid::Field<dim, Real>* coefficient = nullptr;     // χ
   const grid::VectorField<dim, Real>* forcing = nullptr;   // χ u_target, per component
+  // false: (a + χ − ν∇²) u* = b + χ u_target by conjugate gradients. true: split, the
+  // constant-coefficient solve (a − ν∇²) ũ = b and then the penalty pointwise,
+  // u* = (a ũ + χ u_target)/(a + χ): one solve of the grid's solver per component.
+  bool split = false;
 };
 
 // A sharp embedded boundary (sim::GhostFluid). It solves the momentum and pressure-increment
@@ -211,7 +215,13 @@ class FractionalStep {
       {
         ScopedTimer timer(times_.helmholtz);
         helmholtz_[comp].set_coefficients(a_, nu_);
-        if (penalty) {
+        if (penalty && penalty->split) {
+          helmholtz_[comp].solve(r, work_.data());
+          iterations_ += helmholtz_[comp].iterations();
+          const Real *f = (*penalty->forcing)[comp].data(), *chi = penalty->coefficient->data();
+          Real* u = work_.data();
+          for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) u[m] = (a_ * u[m] + f[m]) / (a_ + chi[m]);
+        } else if (penalty) {
           const Real* f = (*penalty->forcing)[comp].data();
           for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] += f[m];
           auto& solver = helmholtz_[comp];

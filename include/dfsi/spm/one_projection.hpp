@@ -1,8 +1,10 @@
 #pragma once
 // The Smoothed Profile Method with one projection, the thesis's own form (section 5.2,
-// (5-3)/(5-4)): the forcing φ (u_p − u*) / Δt enters the implicit momentum step, with the
-// particle velocity field of the latest sub-iterate, so that a single projection per
-// sub-iteration suffices. The loads are the reaction of that forcing plus the rate of change of
+// (5-3)/(5-4)): the forcing φ (u_p − u*) / Δt enters the momentum step, with the particle
+// velocity field of the latest sub-iterate, so that a single projection per sub-iteration
+// suffices. By default the penalty follows the grid's solve pointwise
+// (Parameters::split_penalty), so a sub-iteration costs one solve a component and one
+// projection, against 2P's two projections. The loads are the reaction of that forcing plus the rate of change of
 // the momentum of the fluid inside the profile, which stands in for the body (hydrodynamic_loads).
 #include <string>
 #include <vector>
@@ -134,7 +136,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
         });
       }
     }
-    const flow::Penalty<dim, Real> penalty{&coefficient_, &forcing_};
+    const flow::Penalty<dim, Real> penalty{&coefficient_, &forcing_, parameters_.split_penalty};
     flow.iterate(&penalty);
     Real body_change = 0;
     {

@@ -34,6 +34,12 @@ struct Parameters {
   // lighter than the fluid. The converged step is unchanged; an explicitly coupled step becomes
   // semi-implicit in the added mass. false: the thesis's scheme.
   bool linearised_loads = true;
+  // One projection only: the penalised momentum step split into the grid's constant-coefficient
+  // solve and the penalty applied pointwise after it (flow::Penalty::split), one FFT solve a
+  // component; false: (5-4) as written, by conjugate gradients preconditioned with that solve
+  // (12–18 iterations at 512², docs/performance.md). The split step is what makes 1P cheaper
+  // than 2P; its answers are the unsplit ones' within their discretisation error (docs/spm.md).
+  bool split_penalty = true;
 };
 
 // Wall time spent on the particle terms, by phase: the indicators on the particles' boxes, the

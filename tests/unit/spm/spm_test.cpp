@@ -130,6 +130,45 @@ TEST_CASE("A particle outside the domain stops the coupling with its id", "[spm]
   CHECK_THROWS_WITH(coupling.step(flow, ps, 0.01), Catch::Contains("particle 7 is outside the domain"));
 }
 
+// The split penalty (flow::Penalty::split) drops ν∇²(u* − ũ)/(a + χ): it is the penalised
+// solve in the inviscid limit, inside the penalty and out, and differs from it with viscosity.
+TEST_CASE("The split penalty is the penalised solve without viscosity and departs from it with viscosity", "[spm][flow]") {
+  grid::Grid<2> g({32, 32}, Vec<2>(0, 0), Vec<2>(1, 1));
+  grid::BoundaryConditions<2> bc;
+  bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
+  grid::Field<2> chi(g.box(), 0);
+  grid::VectorField<2> forcing;
+  for (int c = 0; c < 2; ++c) forcing[c] = grid::Field<2>(g.box(), 0);
+  const double dt = 0.01;
+  for_each_cell(g.box(), [&](int i, int j, int k) {
+    const Vec<2> x = g.cell_centre(i, j, k);
+    if ((x - Vec<2>(0.5, 0.5)).norm() < 0.2) {
+      chi(i, j, k) = 1 / dt;
+      forcing[0](i, j, k) = chi(i, j, k) * 0.3;  // u_target = (0.3, 0)
+    }
+  });
+  auto provisional = [&](double nu, bool split) {
+    flow::FractionalStep<2> flow(g, bc, nu);
+    flow.set_initial([](const Vec<2>& x) { return Vec<2>(std::sin(2 * M_PI * x[1]), std::cos(2 * M_PI * x[0])); });
+    flow.begin_step(dt);
+    const flow::Penalty<2, double> penalty{&chi, &forcing, split};
+    flow.iterate(&penalty);
+    return flow.provisional_velocity(0);
+  };
+  auto largest_difference = [&](const grid::Field<2>& a, const grid::Field<2>& b, bool penalised) {
+    double d = 0;
+    for_each_cell(g.box(), [&](int i, int j, int k) {
+      if ((chi(i, j, k) > 0) == penalised) d = std::max(d, std::abs(a(i, j, k) - b(i, j, k)));
+    });
+    return d;
+  };
+  const auto inviscid_split = provisional(1e-12, true), inviscid = provisional(1e-12, false);
+  CHECK(largest_difference(inviscid_split, inviscid, true) < 1e-9);
+  CHECK(largest_difference(inviscid_split, inviscid, false) < 1e-9);
+  const auto viscous_split = provisional(0.01, true), viscous = provisional(0.01, false);
+  CHECK(largest_difference(viscous_split, viscous, true) > 1e-3);  // the dropped term, where χ > 0
+}
+
 // The force on a disk accelerated from rest at a through fluid at rest is, in the inviscid
 // limit, its added mass: F = −C_a ρ_f V a with C_a = 1. The 1P loads carry the rate of the
 // inner fluid's momentum: without it they hold that fluid's inertia too (about −2.5 ρ_f V a here).
