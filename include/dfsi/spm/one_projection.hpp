@@ -86,38 +86,60 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     return m;
   }
 
-  // The inner momentum at t^n from φ^n and u^n; the one at t^{n−1} is the previous step's (a
-  // body new to the run takes its present one).
+  // Each body's inner momenta at t^n and t^{n−1}: those of the last passes of the two steps
+  // before, measured on the profile their forcing acted on (taken afresh from u^n on the moved
+  // profile instead, an explicitly coupled body is measured partly on fluid not yet forced, and
+  // the rate drives it). A body new to the run takes its present one, from u^n and φ^n.
   template <class Flow>
   void begin_coupled_step(Flow& flow, std::vector<Particle>& particles, Real dt) {
     Base::begin_coupled_step(flow, particles, dt);
     ScopedTimer timer(times_.loads);
-    std::swap(now_, before_);
-    std::swap(ids_, before_ids_);
     now_.resize(particles.size());
-    ids_.resize(particles.size());
     previous_.resize(particles.size());
+    pass_.resize(particles.size());
+    ids_.resize(particles.size());
     for (std::size_t n = 0; n < particles.size(); ++n) {
-      now_[n] = inner_momentum(flow.velocity(), particles[n], profiles_[n]);
       ids_[n] = particles[n].id();
-      previous_[n] = now_[n];
-      for (std::size_t b = 0; b < before_ids_.size(); ++b)
-        if (before_ids_[b] == ids_[n]) previous_[n] = before_[b];
+      const History* h = history(ids_[n]);
+      if (h && !h->known) h = nullptr;
+      now_[n] = h ? h->now : inner_momentum(flow.velocity(), particles[n], profiles_[n]);
+      previous_[n] = h ? h->previous : now_[n];
+    }
+  }
+  // The step is accepted: its last pass's inner momenta are those at t^{n+1}.
+  void end_coupled_step() {
+    history_.resize(now_.size());
+    for (std::size_t n = 0; n < now_.size(); ++n) history_[n] = {ids_[n], true, pass_[n], now_[n]};
+  }
+
+  // The inner momenta at t^n and t^{n−1} that the next step takes.
+  template <class Archive>
+  void checkpoint_method(Archive& archive, std::vector<Particle>& particles, const std::string& prefix) {
+    for (const Particle& p : particles) {
+      if (!history(p.id())) history_.push_back({p.id(), false, {}, {}});  // none yet: taken afresh
+      History& h = *history(p.id());
+      const std::string name = prefix + std::to_string(h.id) + ".inner_";
+      int known = h.known;
+      archive.value(name + "known", known);
+      h.known = known != 0;
+      for (auto* level : {&h.now, &h.previous}) {
+        const std::string at = name + (level == &h.now ? "now." : "previous.");
+        archive.array(at + "momentum", level->momentum.data(), dim);
+        archive.array(at + "moment", level->moment.data(), std::size_t(level->moment.size()));
+        archive.array(at + "centre", level->centre.data(), dim);
+      }
     }
   }
 
-  // The inner momenta at the start of the last step, which the next one takes as t^{n−1}'s.
-  template <class Archive>
-  void checkpoint_method(Archive& archive, std::vector<Particle>& particles, const std::string& prefix) {
-    now_.resize(particles.size());
-    ids_.resize(particles.size());
-    for (std::size_t n = 0; n < particles.size(); ++n) {
-      const std::string name = prefix + std::to_string(particles[n].id()) + ".inner_";
-      ids_[n] = particles[n].id();
-      archive.array(name + "momentum", now_[n].momentum.data(), dim);
-      archive.array(name + "moment", now_[n].moment.data(), std::size_t(now_[n].moment.size()));
-      archive.array(name + "centre", now_[n].centre.data(), dim);
-    }
+  struct History {
+    int id = -1;
+    bool known = true;            // false: to be taken afresh from u^n and φ^n
+    InnerMomentum now, previous;  // t^n, t^{n−1}
+  };
+  History* history(int id) {
+    for (History& h : history_)
+      if (h.id == id) return &h;
+    return nullptr;
   }
 
   template <class Flow>
@@ -143,6 +165,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
       ScopedTimer timer(times_.loads);
       for (std::size_t n = 0; n < particles.size(); ++n) {
         Particle& p = particles[n];
+        pass_[n] = inner_momentum(flow.trial_velocity(), p, profiles_[n]);
         loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], n, dt);
         if (p.motion() != particles::Motion::Fixed)
           body_change = std::max(body_change, this->advance(p, n, dt, flow.time() + dt));
@@ -197,14 +220,15 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
       l.force += coefficient * m.momentum;
       l.torque += coefficient * (m.moment + geometry::moment(Vec<dim, Real>(m.centre - centre), m.momentum));
     };
-    add(c[0], inner_momentum(flow.trial_velocity(), p, prof));
+    add(c[0], pass_[n]);
     add(c[1], now_[n]);
     if (flow.bdf_order() > 1) add(c[2], previous_[n]);
     return l;
   }
 
-  std::vector<InnerMomentum> now_, previous_, before_;  // t^n, t^{n−1} of the open step; the last step's t^n
-  std::vector<int> ids_, before_ids_;                  // the bodies of now_ and before_
+  std::vector<InnerMomentum> now_, previous_, pass_;  // t^n, t^{n−1} and the latest pass's, of the open step
+  std::vector<int> ids_;                              // the bodies of pass_
+  std::vector<History> history_;                      // between steps
   grid::Field<dim, Real> coefficient_;
   grid::VectorField<dim, Real> forcing_;
 };

@@ -44,19 +44,21 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
           body_change = std::max(body_change, this->advance(p, n, dt, flow.time() + dt));
       }
     }
-    // (3-24): u = u* + φ (u_p − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17)
-    for (std::size_t n = 0; n < particles.size(); ++n) {
-      {
-        ScopedTimer timer(times_.profiles);
-        profiles_[n].evaluate(grid_, particles[n], this->xi_);
-      }
+    // (3-24): u = u* + φ (u_p − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17), on the
+    // profile the loads were measured on, so that the momentum the forcing gives the fluid a
+    // moving profile sweeps into is measured by the loads of the next pass (docs/spm.md)
+    {
       ScopedTimer timer(times_.forcing);
-      add_forcing(flow, particles[n], profiles_[n]);
+      for (std::size_t n = 0; n < particles.size(); ++n) add_forcing(flow, particles[n], profiles_[n]);
     }
     flow.add_and_project(delta_);
-    ScopedTimer timer(times_.forcing);
-    for (const auto& prof : profiles_)
-      for (int c = 0; c < dim; ++c) for_each_cell(prof.box, [&](int i, int j, int k) { delta_[c](i, j, k) = 0; });
+    {
+      ScopedTimer timer(times_.forcing);
+      for (const auto& prof : profiles_)
+        for (int c = 0; c < dim; ++c) for_each_cell(prof.box, [&](int i, int j, int k) { delta_[c](i, j, k) = 0; });
+    }
+    ScopedTimer timer(times_.profiles);
+    for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], this->xi_);  // φ^{k+1}
     return body_change;
   }
 
