@@ -4,8 +4,9 @@
 // velocity field of the latest sub-iterate, so that a single projection per sub-iteration
 // suffices. By default the penalty follows the grid's solve pointwise
 // (Parameters::split_penalty), so a sub-iteration costs one solve a component and one
-// projection, against 2P's two projections. The loads are the reaction of that forcing plus the rate of change of
-// the momentum of the fluid inside the profile, which stands in for the body (hydrodynamic_loads).
+// projection, against 2P's two projections. The loads are the reaction of that forcing plus
+// the rate of change of the momentum of the fluid inside the profile, which stands in for the
+// body (hydrodynamic_loads).
 #include <string>
 #include <vector>
 
@@ -194,8 +195,8 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   // projected iterate (what the step accepts) and each level's own profile (InnerMomentum).
   // Without the rate the body carries the inner fluid's inertia as its own, ρ_f V too heavy.
   // T likewise, each level's moment shifted to X_i^n. A fixed body's steady loads are the
-  // reaction alone. The profile's own motion is kept out of the rate (the rate of ρ ∫ φ u dV at
-  // fixed φ, the moving profile's momentum flux included, drives a falling disk 30% too fast).
+  // reaction alone. Each level's P is taken on its own profile, so that the moving profile's
+  // momentum flux is not a load (docs/spm.md measures the alternatives).
   // The damping is an estimate for the sub-iterations only: inside the body (a rigid motion has
   // no Laplacian) u* ≈ (b + χ u_p)/(a + χ) with a = α/Δt the implicit coefficient, so the
   // reaction falls by χ a/(a + χ) per unit of u_p.
