@@ -215,13 +215,7 @@ class FractionalStep {
       {
         ScopedTimer timer(times_.helmholtz);
         helmholtz_[comp].set_coefficients(a_, nu_);
-        if (penalty && penalty->split) {
-          helmholtz_[comp].solve(r, work_.data());
-          iterations_ += helmholtz_[comp].iterations();
-          const Real *f = (*penalty->forcing)[comp].data(), *chi = penalty->coefficient->data();
-          Real* u = work_.data();
-          for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) u[m] = (a_ * u[m] + f[m]) / (a_ + chi[m]);
-        } else if (penalty) {
+        if (penalty && !penalty->split) {
           const Real* f = (*penalty->forcing)[comp].data();
           for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] += f[m];
           auto& solver = helmholtz_[comp];
@@ -234,6 +228,11 @@ class FractionalStep {
         } else {
           helmholtz_[comp].solve(r, work_.data());
           iterations_ += helmholtz_[comp].iterations();
+          if (penalty) {  // split: the penalty pointwise after the solve
+            const Real *f = (*penalty->forcing)[comp].data(), *chi = penalty->coefficient->data();
+            Real* u = work_.data();
+            for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) u[m] = (a_ * u[m] + f[m]) / (a_ + chi[m]);
+          }
         }
       }
       w_[comp].copy_interior_from(work_.data());
