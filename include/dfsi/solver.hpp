@@ -1,10 +1,11 @@
 #pragma once
 // A solver is a composition of components named once, in a policy bundle (DESIGN): the
-// interface method, the coupling, and the flow's linear-solver backend. A user overrides it
-// alias by alias:
+// interface method, the coupling, the collision law and the flow's linear-solver backend. A
+// user overrides it alias by alias:
 //
 //   struct Mine : dfsi::DefaultPolicies {
 //     template <int d> using interface = dfsi::spm::TwoProjection<d>;
+//     template <int d> using collision = MyContactLaw<d>;  // collision/none.hpp says what it has
 //     using coupling = dfsi::coupling::QuasiNewton;
 //   };
 //   dfsi::Solver<2, Mine> solver(grid, boundaries, viscosity, spm_parameters);
@@ -12,7 +13,7 @@
 //   while (solver.time() < end) solver.step(solver.time_step(0.5));
 //
 // Runtime choices (a scene naming its method) are made once, at the edge, by instantiating
-// the Solver a scene names (src/scene). Collision laws join the bundle when they exist.
+// the Solver a scene names (src/scene).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,6 +21,9 @@
 #include <utility>
 #include <vector>
 
+#include <functional>
+
+#include "dfsi/collision/none.hpp"
 #include "dfsi/coupling/relaxation.hpp"
 #include "dfsi/flow/fractional_step.hpp"
 #include "dfsi/flow/step_size.hpp"
@@ -45,10 +49,12 @@ struct QuasiNewton {
 };
 }  // namespace coupling
 
-// SPM with one projection, Aitken sub-iterations, the FFT backend (uniform grids).
+// SPM with one projection, Aitken sub-iterations, no collisions, the FFT backend (uniform grids).
 struct DefaultPolicies {
   template <int d>
   using interface = spm::OneProjection<d>;
+  template <int d>
+  using collision = collision::None<d>;
   using coupling = dfsi::coupling::Aitken;
   using backend = linalg::Fft;
 };
@@ -61,6 +67,14 @@ struct steps_particles<Interface, Flow, Particles,
                        std::void_t<decltype(std::declval<Interface&>().step(std::declval<Flow&>(), std::declval<Particles&>(),
                                                                             0.0, std::declval<const coupling::Options&>()))>>
     : std::true_type {};
+
+template <class Collision, class Particles, class Grid, class Boundaries, class Forces, class = void>
+struct adds_forces : std::false_type {};
+template <class Collision, class Particles, class Grid, class Boundaries, class Forces>
+struct adds_forces<Collision, Particles, Grid, Boundaries, Forces,
+                   std::void_t<decltype(std::declval<Collision&>().add_forces(
+                       std::declval<const Particles&>(), std::declval<const Grid&>(), std::declval<const Boundaries&>(),
+                       0.0, std::declval<Forces&>()))>> : std::true_type {};
 }  // namespace detail
 
 template <int dim, class Policies = DefaultPolicies>
@@ -71,11 +85,20 @@ class Solver {
   using Flow = flow::FractionalStep<dim, typename Policies::backend>;
   using Interface = typename Policies::template interface<dim>;
   using Particle = particles::Particle<dim>;
+  using Collision = typename Policies::template collision<dim>;
+  using BodyForces = std::vector<coupling::BodyForce<dim>>;
+  // A force on the bodies besides the fluid's, gravity and contacts: adds to each body's entry
+  // from the bodies' trial states at t.
+  using UserForce = std::function<void(const std::vector<Particle>& bodies, double t, BodyForces& forces)>;
   static_assert(detail::steps_particles<Interface, Flow, std::vector<Particle>>::value,
                 "dfsi::Solver: Policies::interface<dim> must have step(flow, particles, dt, coupling::Options), as "
                 "spm::OneProjection and spm::TwoProjection do");
   static_assert(std::is_same<std::remove_cv_t<decltype(Policies::coupling::method)>, coupling::Method>::value,
                 "dfsi::Solver: Policies::coupling must name a coupling::Method, as coupling::Aitken does");
+  static_assert(!Collision::active || detail::adds_forces<Collision, std::vector<Particle>, grid::Grid<dim>,
+                                                          grid::BoundaryConditions<dim>, BodyForces>::value,
+                "dfsi::Solver: an active Policies::collision<dim> must have add_forces(bodies, grid, boundaries, t, "
+                "forces), as collision/none.hpp describes");
 
   template <class Parameters>
   Solver(const grid::Grid<dim>& g, const grid::BoundaryConditions<dim>& boundaries, double viscosity,
@@ -99,14 +122,25 @@ class Solver {
   }
 
   // One time step of flow and particles under the bundle's coupling; returns the sub-iterations.
+  // Its phases (coupling/coupled_step.hpp): 1. predict the bodies; then each pass 2. the
+  // interface method's fluid pass and loads, 3. body forces (gravity, the collision law, the
+  // user's forces), 4. body solve and relaxation; until converged; 5. accept.
   int step(double dt) {
-    const int k = interface_.step(flow_, particles_, dt, options_);
+    const int k = interface_.step(flow_, particles_, dt, options_,
+                                  [this](const std::vector<Particle>& bodies, double t, BodyForces& forces) {
+                                    if constexpr (Collision::active)
+                                      collision_.add_forces(bodies, flow_.grid(), flow_.boundary_conditions(), t, forces);
+                                    for (const UserForce& f : user_forces_) f(bodies, t, forces);
+                                  });
     last_step_ = dt;
     if (!std::isfinite(flow_.speed_over_spacing()))
       fail("solver: the flow became NaN at step {} (t = {:.6g})", flow_.steps(), flow_.time());
     subiterations_ += k;
     return k;
   }
+  // A force of the user's, in phase 3 of every pass from now on.
+  void add_force(UserForce f) { user_forces_.push_back(std::move(f)); }
+
   // Δt for a CFL number from the fastest of the fluid, the particles and the boundary, and the
   // speed a body starting from rest reaches under gravity in that step (which bounds Δt when
   // everything starts at rest): all in the run's own scales, so the same scene in other units
@@ -150,6 +184,7 @@ class Solver {
   Flow& flow() { return flow_; }
   const Flow& flow() const { return flow_; }
   Interface& interface() { return interface_; }
+  Collision& collision() { return collision_; }
   std::vector<Particle>& particles() { return particles_; }
   const std::vector<Particle>& particles() const { return particles_; }
   coupling::Options& options() { return options_; }
@@ -157,6 +192,8 @@ class Solver {
  private:
   Flow flow_;
   Interface interface_;
+  Collision collision_;
+  std::vector<UserForce> user_forces_;
   std::vector<Particle> particles_;
   coupling::Options options_;
   long subiterations_ = 0;

@@ -1,16 +1,24 @@
 #pragma once
-// The time step of flow and bodies that every interface method shares (both SPM forms and SIM):
-// explicit coupling (one pass), or sub-iterations with relaxation of the bodies' velocities
-// until the changes are below ε Δt² (4-25)–(4-27), each free body advanced for its loads. The
-// method supplies, by CRTP,
-//   void begin_coupled_step(Flow&, std::vector<Particle>&, Real dt)  what the first pass needs
-//   Real sub_iteration(Flow&, std::vector<Particle>&, Real dt)       one pass; returns the
-//                                                                    largest body-velocity change
+// The time step of flow and bodies that every interface method shares (both SPM forms and SIM),
+// as a list of phases (DESIGN, "Components"):
+//   1. predict: the flow opens its step, the method places the bodies for it;
+//   2. fluid pass: the method imposes the bodies on the flow and measures their loads (fluid
+//      and buoyancy only);
+//   3. body forces: gravity, and whatever the caller adds (a collision law, user forces);
+//   4. body solve and relaxation (4-25)/(4-26), then the rest of the method's pass;
+//   5. 2–4 again until the bodies' velocities change by less than ε Δt² (4-27), or once for
+//      explicit coupling; then accept.
+// The method supplies, by CRTP,
+//   void begin_coupled_step(Flow&, std::vector<Particle>&, Real dt)  phase 1: what the first pass needs
+//   void fluid_pass(Flow&, std::vector<Particle>&, Real dt)          phase 2: fills loads_
+//   void after_bodies(Flow&, std::vector<Particle>&, Real dt)        the pass after the body solve
+//   Vec gravity() const; bool damped_loads() const                   phase 3 and 4's settings
 //   void end_coupled_step()                                           after the step is accepted
 //   void checkpoint_method(Archive&, std::vector<Particle>&,         what it keeps from one step
 //                          const std::string& prefix)                to the next
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dfsi/coupling/relaxation.hpp"
@@ -28,6 +36,21 @@ struct Loads {
   rigid::Damping<dim, Real> damping;  // their dependence on the body's trial velocity, where the method gives it
 };
 
+// A force and torque on a body besides the fluid's (phase 3), world frame, torque about its centre.
+template <int dim, class Real = double>
+struct BodyForce {
+  Vec<dim, Real> force = Vec<dim, Real>::Zero();
+  geometry::AngularVector<dim, Real> torque = geometry::AngularVector<dim, Real>::Zero();
+};
+
+// Phase 3's forces besides gravity: a callable
+//   void(const std::vector<Particle>& particles, Real t, std::vector<BodyForce<dim, Real>>& forces)
+// that adds to each body's entry, from the bodies' trial states at t = t^{n+1}; none by default.
+struct NoBodyForces {
+  template <class Particles, class Real, class Forces>
+  void operator()(const Particles&, Real, Forces&) const {}
+};
+
 template <int dim, class Real, class Derived>
 class CoupledStep {
  public:
@@ -35,23 +58,30 @@ class CoupledStep {
 
   explicit CoupledStep(const grid::Grid<dim, Real>& g) : grid_(g) {}
 
-  // One time step of flow and bodies. Returns the number of passes.
-  template <class Flow>
-  int step(Flow& flow, std::vector<Particle>& particles, Real dt, const Options& options = {Method::Explicit}) {
+  // One time step of flow and bodies, the phases above; body_forces as NoBodyForces describes.
+  // Returns the number of passes.
+  template <class Flow, class BodyForces = NoBodyForces>
+  int step(Flow& flow, std::vector<Particle>& particles, Real dt, const Options& options = {Method::Explicit},
+           BodyForces&& body_forces = {}) {
     for (const Particle& p : particles)
       if (p.motion() != particles::Motion::Fixed) check_inside(p, flow.time());  // a fixed body may reach past a wall
     loads_.resize(particles.size());
+    forces_.resize(particles.size());
     relaxation_.resize(particles.size(), Relaxation(options));
     for (auto& r : relaxation_) r.reset(options);  // keeps last step's storage
+    const Real t_new = flow.time() + dt;
     flow.begin_step(dt);
-    derived().begin_coupled_step(flow, particles, dt);
+    derived().begin_coupled_step(flow, particles, dt);  // 1
     const int max_k = options.method == Method::Explicit ? 1 : options.max_subiterations;
     const Real tolerance = Real(options.velocity_tolerance(dt));
     int k = 0;
     bool converged = options.method == Method::Explicit;
     while (k < max_k && !(k > 1 && converged)) {
       if (k > 0 && options.converge_fluid) remember_iterate(flow);  // only the fluid test needs it
-      const Real body_change = derived().sub_iteration(flow, particles, dt);
+      derived().fluid_pass(flow, particles, dt);                    // 2
+      add_body_forces(particles, t_new, body_forces);               // 3
+      const Real body_change = solve_bodies(particles, dt, t_new);  // 4
+      derived().after_bodies(flow, particles, dt);
       ++k;
       if (k > 1) converged = body_change < tolerance && (!options.converge_fluid || flow_converged(flow, options, dt));
     }
@@ -94,9 +124,28 @@ class CoupledStep {
              p.id(), t, "xyz"[d], x[d], grid_.lower(d), grid_.upper(d));
   }
 
-  // Advances body n for its loads (with gravity; with their damping if asked) and relaxes its
-  // velocities; returns the change of velocity and angular velocity from the previous iterate.
-  Real advance(Particle& p, std::size_t n, Real dt, Real t_new, const Vec<dim, Real>& gravity, bool damped) {
+  // Phase 3: each body's weight, where it translates freely, and the caller's forces.
+  template <class BodyForces>
+  void add_body_forces(const std::vector<Particle>& particles, Real t_new, BodyForces& body_forces) {
+    const Vec<dim, Real> g = derived().gravity();
+    for (std::size_t n = 0; n < particles.size(); ++n) {
+      const Particle& p = particles[n];
+      forces_[n] = {};
+      if (p.motion() == particles::Motion::Free) forces_[n].force = p.body().mass().mass * g;
+    }
+    if constexpr (!std::is_same_v<std::decay_t<BodyForces>, NoBodyForces>) body_forces(particles, t_new, forces_);
+  }
+
+  // Phase 4: each moving body advanced for its loads and forces (with the loads' damping if the
+  // method asks) and its velocities relaxed; returns the largest change of velocity or angular
+  // velocity from the previous iterate.
+  Real solve_bodies(std::vector<Particle>& particles, Real dt, Real t_new) {
+    Real change = 0;
+    for (std::size_t n = 0; n < particles.size(); ++n)
+      if (particles[n].motion() != particles::Motion::Fixed) change = std::max(change, advance(particles[n], n, dt, t_new));
+    return change;
+  }
+  Real advance(Particle& p, std::size_t n, Real dt, Real t_new) {
     const Loads<dim, Real>& l = loads_[n];
     auto& body = p.body();
     if (p.motion() == particles::Motion::Prescribed) {
@@ -107,12 +156,14 @@ class CoupledStep {
     const bool translates = p.motion() == particles::Motion::Free;
     const bool rotates = !p.rotation_held(t_new);
     rigid::Damping<dim, Real> damping;
-    if (damped) {
+    if (derived().damped_loads()) {
       if (translates) damping.translation = l.damping.translation;
       if (rotates) damping.rotation = l.damping.rotation;
     }
-    body.solve(dt, translates ? Vec<dim, Real>(l.force + body.mass().mass * gravity) : Vec<dim, Real>::Zero(),
-               rotates ? l.torque : geometry::AngularVector<dim, Real>::Zero(), damping);
+    body.solve(dt, translates ? Vec<dim, Real>(l.force + forces_[n].force) : Vec<dim, Real>::Zero(),
+               rotates ? geometry::AngularVector<dim, Real>(l.torque + forces_[n].torque)
+                       : geometry::AngularVector<dim, Real>::Zero(),
+               damping);
     constexpr int nv = dim, nw = geometry::rotational_dofs<dim>;
     Eigen::VectorXd old(nv + nw), fresh(nv + nw);
     old << previous.velocity.template cast<double>(), previous.angular_velocity.template cast<double>();
@@ -141,6 +192,7 @@ class CoupledStep {
 
   grid::Grid<dim, Real> grid_;
   std::vector<Loads<dim, Real>> loads_;
+  std::vector<BodyForce<dim, Real>> forces_;
   std::vector<Relaxation> relaxation_;
   grid::VectorField<dim, Real> previous_u_;
   grid::Field<dim, Real> previous_p_;

@@ -67,26 +67,30 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
     if (moved) rebuild(particles, dt);
   }
 
+  // The flow through the ghost-fluid boundary and the loads from its surface tractions.
   template <class Flow>
-  Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
+  void fluid_pass(Flow& flow, std::vector<Particle>& particles, Real) {
     flow.restart_pressure();  // a pass is a function of the walls' velocities alone
     flow.iterate();
     surface_ = ghost_.surface_loads(particles, flow.trial_velocity(), flow.trial_pressure(), flow.viscosity(),
                                     parameters_.fluid_density);
-    Real body_change = 0;
-    bool moved = false;
     for (std::size_t n = 0; n < particles.size(); ++n) {
-      Particle& p = particles[n];
-      const Real volume = geometry::volume(p.shape());
+      const Real volume = geometry::volume(particles[n].shape());
       loads_[n].force = surface_[n].force() - parameters_.fluid_density * volume * parameters_.gravity;  // buoyancy
       loads_[n].torque = surface_[n].torque();
-      if (!moves(p)) continue;
-      body_change = std::max(body_change, Step::advance(p, n, dt, flow.time() + dt, parameters_.gravity, false));
-      moved = true;
     }
-    if (moved) ghost_.update_wall(particles, dt);  // the next pass's wall velocities, at the held placement
-    return body_change;
   }
+  // The next pass's wall velocities, at the held placement.
+  template <class Flow>
+  void after_bodies(Flow&, std::vector<Particle>& particles, Real dt) {
+    for (const Particle& p : particles)
+      if (moves(p)) {
+        ghost_.update_wall(particles, dt);
+        return;
+      }
+  }
+  Vec<dim, Real> gravity() const { return parameters_.gravity; }
+  static constexpr bool damped_loads() { return false; }
 
   void end_coupled_step() { ghost_.accept(); }
 

@@ -143,9 +143,10 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     return nullptr;
   }
 
+  // (5-4): χ = η φ^k / Δt on the diagonal, χ u_p^k on the right-hand side, one projection, and
+  // the loads of the penalised, projected iterate.
   template <class Flow>
-  Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
-    // (5-4): χ = η φ^k / Δt on the diagonal, χ u_p^k on the right-hand side
+  void fluid_pass(Flow& flow, std::vector<Particle>& particles, Real dt) {
     {
       ScopedTimer timer(times_.forcing);
       for (std::size_t n = 0; n < particles.size(); ++n) {
@@ -161,17 +162,15 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     }
     const flow::Penalty<dim, Real> penalty{&coefficient_, &forcing_, parameters_.split_penalty};
     flow.iterate(&penalty);
-    Real body_change = 0;
-    {
-      ScopedTimer timer(times_.loads);
-      for (std::size_t n = 0; n < particles.size(); ++n) {
-        Particle& p = particles[n];
-        pass_[n] = inner_momentum(flow.trial_velocity(), p, profiles_[n]);
-        loads_[n] = hydrodynamic_loads(flow, p, profiles_[n], n, dt);
-        if (p.motion() != particles::Motion::Fixed)
-          body_change = std::max(body_change, this->advance(p, n, dt, flow.time() + dt));
-      }
+    ScopedTimer timer(times_.loads);
+    for (std::size_t n = 0; n < particles.size(); ++n) {
+      pass_[n] = inner_momentum(flow.trial_velocity(), particles[n], profiles_[n]);
+      loads_[n] = hydrodynamic_loads(flow, particles[n], profiles_[n], n, dt);
     }
+  }
+  // The forcing cleared, and φ^{k+1} at the bodies' new trial positions.
+  template <class Flow>
+  void after_bodies(Flow&, std::vector<Particle>& particles, Real) {
     {
       ScopedTimer timer(times_.forcing);
       for (auto& prof : profiles_)
@@ -181,9 +180,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
         });
     }
     ScopedTimer timer(times_.profiles);
-    for (std::size_t n = 0; n < particles.size(); ++n)
-      profiles_[n].evaluate(grid_, particles[n], this->xi_);  // φ^{k+1}
-    return body_change;
+    for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], this->xi_);
   }
 
   // The loads on the body are those on the fluid that stands in for it, which gains momentum

@@ -139,10 +139,10 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   template <class Archive>
   void checkpoint_method(Archive&, std::vector<Particle>&, const std::string&) {}
 
-  // Advances body n for its loads loads_[n], with gravity and, if asked, their damping.
-  Real advance(Particle& p, std::size_t n, Real dt, Real t_new) {
-    return Step::advance(p, n, dt, t_new, parameters_.gravity, parameters_.linearised_loads);
-  }
+  // Phases 3 and 4 of the step (coupling/coupled_step.hpp): the bodies' weight, and the loads'
+  // damping in the body solve if asked.
+  Vec<dim, Real> gravity() const { return parameters_.gravity; }
+  bool damped_loads() const { return parameters_.linearised_loads; }
 
   // F = ρ ∫ φ_i f dV − ρ V g (3-22) and T = ρ ∫ r × φ_i f dV (3-23) over the particle's
   // box, for the form's force density f(i, j, k, x) per unit mass. A form that knows how φ_i f

@@ -31,22 +31,19 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
   using Base::profiles_;
   using Base::times_;
 
+  // The first projection (the particle-free step) and the loads it gives.
   template <class Flow>
-  Real sub_iteration(Flow& flow, std::vector<Particle>& particles, Real dt) {
+  void fluid_pass(Flow& flow, std::vector<Particle>& particles, Real) {
     flow.iterate();
-    Real body_change = 0;
-    {
-      ScopedTimer timer(times_.loads);
-      for (std::size_t n = 0; n < particles.size(); ++n) {
-        Particle& p = particles[n];
-        loads_[n] = hydrodynamic_loads(flow, p, profiles_[n]);
-        if (p.motion() != particles::Motion::Fixed)
-          body_change = std::max(body_change, this->advance(p, n, dt, flow.time() + dt));
-      }
-    }
-    // (3-24): u = u* + φ (u_p − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17), on the
-    // profile the loads were measured on, so that the momentum the forcing gives the fluid a
-    // moving profile sweeps into is measured by the loads of the next pass (docs/spm.md)
+    ScopedTimer timer(times_.loads);
+    for (std::size_t n = 0; n < particles.size(); ++n) loads_[n] = hydrodynamic_loads(flow, particles[n], profiles_[n]);
+  }
+  // (3-24): u = u* + φ (u_p − u*) − ∇p_p Δt/ρ, summed over particles (3-16)/(3-17), with the
+  // bodies' new velocities, on the profile the loads were measured on, so that the momentum the
+  // forcing gives the fluid a moving profile sweeps into is measured by the loads of the next
+  // pass (docs/spm.md); then φ^{k+1}.
+  template <class Flow>
+  void after_bodies(Flow& flow, std::vector<Particle>& particles, Real) {
     {
       ScopedTimer timer(times_.forcing);
       for (std::size_t n = 0; n < particles.size(); ++n) add_forcing(flow, particles[n], profiles_[n]);
@@ -58,8 +55,7 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
         for (int c = 0; c < dim; ++c) for_each_cell(prof.box, [&](int i, int j, int k) { delta_[c](i, j, k) = 0; });
     }
     ScopedTimer timer(times_.profiles);
-    for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], this->xi_);  // φ^{k+1}
-    return body_change;
+    for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], this->xi_);
   }
 
   // (3-22)/(3-23): F = ρ ∫ φ_i (a u* + Σ_{j≥1} c_j u_p^{n+1−j}) dV − ∫ φ_i ρ g dV, the

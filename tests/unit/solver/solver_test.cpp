@@ -6,6 +6,7 @@
 #include "dfsi/solver.hpp"
 #include "dfsi/spm/two_projection.hpp"
 #include "support/scratch.hpp"
+#include "wall_spring.hpp"
 
 using namespace dfsi;
 
@@ -147,4 +148,35 @@ TEST_CASE("Solver: the first step comes from the run's own scales, not from a sp
   p.interface_thickness = g.spacing(0);
   Solver<2> cavity(g, lid, 0.05, p);
   CHECK(cavity.time_step(0.5) == Approx(0.5 * h / 3));
+}
+
+namespace {
+struct Bouncing : DefaultPolicies {
+  template <int d>
+  using collision = WallSpring<d>;
+};
+}  // namespace
+
+TEST_CASE("Solver: a collision policy's force enters the step; a disk dropped on a wall spring bounces", "[solver]") {
+  auto solver = box<Bouncing>();
+  solver.collision().range = 2 * solver.flow().grid().spacing(1);
+  // stiff enough to stop the disk within the range: k range²/2 well above its kinetic energy
+  solver.collision().stiffness = 2000;
+  solver.add(disk(1, 0.5, 0.3));
+  double fastest_down = 0, fastest_up = 0, lowest = 1;
+  while (solver.time() < 4) {
+    solver.step(solver.time_step(0.5));
+    const auto& s = solver.particles()[0].state();
+    lowest = std::min(lowest, double(s.position[1]) - 0.1);
+    if (fastest_up == 0) fastest_down = std::min(fastest_down, double(s.velocity[1]));
+    fastest_up = std::max(fastest_up, double(s.velocity[1]));
+  }
+  INFO("falls at " << fastest_down << ", rises at " << fastest_up << ", lowest gap " << lowest);
+  CHECK(fastest_down < -0.1);
+  CHECK(fastest_up > 0.1 * -fastest_down);  // it came back up
+  CHECK(lowest > 0);                         // and never reached the wall
+  auto free_fall = box<DefaultPolicies>();   // without the policy the disk falls through the wall
+  free_fall.add(disk(1, 0.5, 0.3));
+  CHECK_THROWS_WITH(([&] { while (free_fall.time() < 4) free_fall.step(free_fall.time_step(0.5)); })(),
+                    Catch::Contains("outside the domain"));
 }
