@@ -36,3 +36,9 @@ if(DFSI_WITH_PETSC)
 endif()
 
 add_subdirectory(packaging)
+
+# dfsi-run killed with SIGKILL halfway and restarted ends with the uninterrupted trajectory
+add_test(NAME dfsi_run.restart_after_sigkill
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validation/dfsi_run_restart.sh $<TARGET_FILE:dfsi-run>
+                 ${PROJECT_SOURCE_DIR}/examples/05-settling-disk/settling_disk.toml ${CMAKE_CURRENT_BINARY_DIR}/dfsi_run_restart)
+set_tests_properties(dfsi_run.restart_after_sigkill PROPERTIES LABELS validation)

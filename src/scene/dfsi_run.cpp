@@ -1,17 +1,60 @@
-// dfsi-run scene.toml: reads a scene, composes the solver it names and runs it.
+// dfsi-run [options] scene.toml: reads a scene, composes the solver it names and runs it.
 #include <fmt/format.h>
+
+#include <cstdlib>
+#include <exception>
+#include <string>
 
 #include "dfsi/core/error.hpp"
 #include "scene.hpp"
 
+namespace {
+constexpr const char* usage =
+    "usage: dfsi-run [--output DIR] [--restart] [--checkpoint-seconds S] scene.toml\n"
+    "  --output DIR            write into DIR (default: $DFSI_RESULTS_DIR/<the scene's folder name> if\n"
+    "                          DFSI_RESULTS_DIR is set, else the scene's [output] folder)\n"
+    "  --restart               go on from DIR/checkpoint, left by a run that was stopped\n"
+    "  --checkpoint-seconds S  write DIR/checkpoint every S seconds of wall time (default 300)\n";
+
+double positive_number(const std::string& option, const char* text) {
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(v > 0)) dfsi::fail("{} takes a number > 0, not '{}'", option, text);
+  return v;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    fmt::print(stderr, "usage: dfsi-run scene.toml\n");
-    return 2;
-  }
   try {
-    return dfsi::scene::run(dfsi::scene::read(argv[1]));
-  } catch (const dfsi::Error& e) {
+    dfsi::scene::RunOptions options;
+    std::filesystem::path output, file;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      const bool has_value = i + 1 < argc;
+      if (a == "--help" || a == "-h") {
+        fmt::print("{}", usage);
+        return 0;
+      } else if (a == "--restart") {
+        options.restart = true;
+      } else if (a == "--output" && has_value) {
+        output = argv[++i];
+      } else if (a == "--checkpoint-seconds" && has_value) {
+        options.checkpoint_seconds = positive_number(a, argv[++i]);
+      } else if (a.rfind("--", 0) == 0 || !file.empty()) {
+        fmt::print(stderr, "dfsi-run: unknown or incomplete argument '{}'\n{}", a, usage);
+        return 2;
+      } else {
+        file = a;
+      }
+    }
+    if (file.empty()) {
+      fmt::print(stderr, "{}", usage);
+      return 2;
+    }
+    auto scene = dfsi::scene::read(file);
+    scene.output = dfsi::scene::output_folder(scene, output);
+    return dfsi::scene::run(scene, options);
+  } catch (const std::exception& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;
   }

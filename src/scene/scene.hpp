@@ -55,7 +55,21 @@ struct Scene {
 // Reads and checks a scene; relative paths (particle CSV, output) are relative to the file.
 Scene read(const std::filesystem::path& file);
 
+// How dfsi-run runs a scene.
+struct RunOptions {
+  // A checkpoint of the whole run (flow, bodies, method, output counters) is written to
+  // <output>/checkpoint this often (wall time) and removed when the run ends.
+  double checkpoint_seconds = 300;
+  // Go on from <output>/checkpoint, with the trajectory cut back to the checkpoint's time;
+  // refused if there is none or it is of another scene.
+  bool restart = false;
+};
+
+// The folder a scene's run writes into: `output` if given, else $DFSI_RESULTS_DIR/<the last
+// part of the scene's folder> when that variable is set, else the scene's folder.
+std::filesystem::path output_folder(const Scene& scene, const std::filesystem::path& output = {});
+
 // Composes the solver the scene names and runs it, with the progress line; returns 0.
-int run(const Scene& scene);
+int run(const Scene& scene, const RunOptions& options = {});
 
 }  // namespace dfsi::scene

@@ -1,6 +1,8 @@
 // Composes the solver a scene names and runs it: the runtime choice happens here, once, by
 // dispatching to run_scene<dim, Form>() (DESIGN: "runtime choice at the edge").
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "dfsi/dfsi.hpp"
 #include "dfsi/solver.hpp"
@@ -81,8 +83,30 @@ auto interface_parameters(const Scene& s, double h, double d) {
   }
 }
 
+// What a checkpoint must be of: the scene file's text (a restarted run may not change it).
+std::string scene_key(const Scene& s) {
+  std::ifstream in(s.file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return std::to_string(std::hash<std::string>{}(text.str()));
+}
+
+// Cuts a CSV series back to its header and the rows whose first column (t) is at most t_end: a
+// restarted run writes the rows after its checkpoint again.
+void keep_rows_until(const std::filesystem::path& path, double t_end) {
+  std::ifstream in(path);
+  if (!in) fail("--restart: the trajectory {} is missing", path.string());
+  std::string line, kept;
+  std::getline(in, line);
+  kept = line + '\n';
+  while (std::getline(in, line))
+    if (std::strtod(line.c_str(), nullptr) <= t_end * (1 + 1e-14)) kept += line + '\n';
+  in.close();
+  io::write_atomically(path, [&](std::ostream& out) { out << kept; });
+}
+
 template <int dim, class Policies>
-int run_scene(const Scene& s) {
+int run_scene(const Scene& s, const RunOptions& run_options) {
   std::array<int, dim> cells;
   for (int d = 0; d < dim; ++d) cells[d] = s.cells[d];
   grid::Grid<dim> g(cells, vec<dim>(s.lower), vec<dim>(s.upper));
@@ -117,10 +141,30 @@ int run_scene(const Scene& s) {
   const auto& flow = solver.flow();
   const auto& ps = solver.particles();
 
-  diagnostics::TrajectoryWriter<dim> trajectory(s.output / "trajectory.csv");
-  io::VtiWriter<dim> vti(g);
+  // the run's checkpoint: all of the solver's state and the output counters, for this scene only
+  io::CheckpointFile checkpoint(s.output / "checkpoint", run_options.checkpoint_seconds);
   int frame = 0;
   double next_frame = 0;
+  const std::string key = scene_key(s);
+  const auto visit = [&](auto& archive) {
+    archive.same("run.scene", key);
+    solver.checkpoint(archive);
+    archive.value("run.frame", frame);
+    archive.value("run.next_frame", next_frame);
+  };
+  const auto trajectory_path = s.output / "trajectory.csv";
+  if (run_options.restart) {
+    if (!std::filesystem::exists(checkpoint.path()))
+      fail("{}: --restart, but there is no checkpoint {} to go on from", s.file.string(), checkpoint.path().string());
+    checkpoint.restore(visit);
+    keep_rows_until(trajectory_path, flow.time());
+    fmt::print("{}: restarted from {} at t = {:.6g}, step {}\n", s.file.string(), checkpoint.path().string(), flow.time(),
+               flow.steps());
+  } else {
+    checkpoint.remove();  // of an earlier run: this one starts afresh
+  }
+  diagnostics::TrajectoryWriter<dim> trajectory(trajectory_path, run_options.restart);
+  io::VtiWriter<dim> vti(g);
   auto write_frame = [&] {
     if (s.vti_interval <= 0 || flow.time() < next_frame - 1e-12) return;
     vti.clear();
@@ -128,18 +172,22 @@ int run_scene(const Scene& s) {
     vti.write(s.output / fmt::format("frame_{:04d}.vti", frame++), flow.time());
     next_frame += s.vti_interval;
   };
-  trajectory.write(0, ps);
-  write_frame();
+  if (!run_options.restart) {
+    trajectory.write(0, ps);
+    write_frame();
+  }
   Progress progress(s.end_time, 2.0);
-  long subiterations = 0;
+  progress.set_start_time(flow.time());
   while (flow.time() < s.end_time - 1e-12) {
     const double dt = flow::step_to_end(std::min(solver.time_step(s.cfl), s.dt_max), s.end_time - flow.time());
     solver.step(dt);
     trajectory.write(flow.time(), ps);
     write_frame();
     progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(solver.mean_subiterations()));
+    checkpoint.save_if_due(visit, progress.elapsed());
   }
   progress.update(flow.steps(), flow.time(), 0, 0, 0, true);
+  checkpoint.remove();
   fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), flow.time(),
              flow.steps(), solver.mean_subiterations(), s.output.string());
   return 0;
@@ -158,14 +206,27 @@ struct SharpInterfacePolicies : DefaultPolicies {
 };
 
 template <int dim>
-int run_dim(const Scene& s) {
-  if (s.interface == "spm-1p") return run_scene<dim, OneProjectionPolicies>(s);
-  if (s.interface == "spm-2p") return run_scene<dim, TwoProjectionPolicies>(s);
-  return run_scene<dim, SharpInterfacePolicies>(s);
+int run_dim(const Scene& s, const RunOptions& o) {
+  if (s.interface == "spm-1p") return run_scene<dim, OneProjectionPolicies>(s, o);
+  if (s.interface == "spm-2p") return run_scene<dim, TwoProjectionPolicies>(s, o);
+  return run_scene<dim, SharpInterfacePolicies>(s, o);
 }
 
 }  // namespace
 
-int run(const Scene& s) { return s.dimension == 2 ? run_dim<2>(s) : run_dim<3>(s); }
+std::filesystem::path output_folder(const Scene& s, const std::filesystem::path& output) {
+  if (!output.empty()) return output;
+  if (const char* env = std::getenv("DFSI_RESULTS_DIR"); env && *env) {
+    const auto name = s.output.lexically_normal().filename();
+    return std::filesystem::path(env) / (name.empty() ? s.output.lexically_normal().parent_path().filename() : name);
+  }
+  return s.output;
+}
+
+int run(const Scene& s, const RunOptions& o) {
+  fmt::print("{}: output in {}\n", s.file.string(), s.output.string());
+  std::fflush(stdout);
+  return s.dimension == 2 ? run_dim<2>(s, o) : run_dim<3>(s, o);
+}
 
 }  // namespace dfsi::scene

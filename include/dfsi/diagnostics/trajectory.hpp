@@ -12,8 +12,11 @@ namespace dfsi::diagnostics {
 template <int dim, class Real = double>
 class TrajectoryWriter {
  public:
-  // Every bit of the state: two runs can be compared to round-off.
-  explicit TrajectoryWriter(const std::filesystem::path& path) : csv_(path, columns()) { csv_.set_digits(17); }
+  // Every bit of the state: two runs can be compared to round-off. append: go on with an
+  // existing series of the same columns (a restarted run).
+  explicit TrajectoryWriter(const std::filesystem::path& path, bool append = false) : csv_(path, columns(), append) {
+    csv_.set_digits(17);
+  }
 
   void write(double t, const std::vector<particles::Particle<dim, Real>>& ps) {
     for (const auto& p : ps) {
