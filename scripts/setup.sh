@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Installs exactly the Debian packages dfsi needs, then configures and builds.
 # Idempotent: apt skips what is installed, cmake reuses the build folder.
-# Usage: scripts/setup.sh [build-dir]
+# Usage: scripts/setup.sh [build-dir] [target ...]   (no targets: all of them)
 #   DFSI_WITH_PETSC=ON|OFF switches the PETSc backend (and its packages) on or off; unset, the
 #   build folder keeps what it had (OFF on a new one).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
+shift $(( $# > 0 ? 1 : 0 ))
+targets=("$@")
 packages=(build-essential cmake pkg-config
           libeigen3-dev libfmt-dev catch2 libfftw3-dev
           libsuitesparse-dev libopenblas-dev libtomlplusplus-dev
@@ -28,4 +30,8 @@ options=(-DCMAKE_BUILD_TYPE=Release)
 mkdir -p "$build"
 cmake -S "$here" -B "$build" "${options[@]}" > "$build/configure.log" 2>&1 \
   || { cat "$build/configure.log"; exit 1; }
-cmake --build "$build" -j "$(nproc)"
+if ((${#targets[@]})); then
+  cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"
+else
+  cmake --build "$build" -j "$(nproc)"
+fi
