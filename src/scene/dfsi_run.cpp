@@ -10,11 +10,13 @@
 
 namespace {
 constexpr const char* usage =
-    "usage: dfsi-run [--output DIR] [--restart] [--checkpoint-seconds S] scene.toml\n"
+    "usage: dfsi-run [--output DIR] [--restart] [--checkpoint-seconds S] [--fft-wisdom FILE] scene.toml\n"
     "  --output DIR            write into DIR (default: $DFSI_RESULTS_DIR/<the scene's folder name> if\n"
     "                          DFSI_RESULTS_DIR is set, else the scene's [output] folder)\n"
     "  --restart               go on from DIR/checkpoint, left by a run that was stopped\n"
-    "  --checkpoint-seconds S  write DIR/checkpoint every S seconds of wall time (default 300)\n";
+    "  --checkpoint-seconds S  write DIR/checkpoint every S seconds of wall time (default 300)\n"
+    "  --fft-wisdom FILE       FFTW's plans from FILE if it is there, and into it: runs given the same\n"
+    "                          FILE plan alike and agree to the last bit\n";
 
 double positive_number(const std::string& option, const char* text) {
   char* end = nullptr;
@@ -38,6 +40,8 @@ int main(int argc, char** argv) {
         options.restart = true;
       } else if (a == "--output" && has_value) {
         output = argv[++i];
+      } else if (a == "--fft-wisdom" && has_value) {
+        options.fft_wisdom = argv[++i];
       } else if (a == "--checkpoint-seconds" && has_value) {
         options.checkpoint_seconds = positive_number(a, argv[++i]);
       } else if (a.rfind("--", 0) == 0 || !file.empty()) {

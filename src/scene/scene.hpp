@@ -63,6 +63,10 @@ struct RunOptions {
   // Go on from <output>/checkpoint, with the trajectory cut back to the checkpoint's time;
   // refused if there is none or it is of another scene.
   bool restart = false;
+  // FFTW's plans (linalg::export_fft_wisdom): read from this file if it is there, written to it
+  // as the run plans, so that runs given the same file plan alike and agree to the last bit.
+  // Empty: <output>/fftw_wisdom, read on a restart and removed when the run ends.
+  std::filesystem::path fft_wisdom;
 };
 
 // The folder a scene's run writes into: `output` if given, else $DFSI_RESULTS_DIR/<the last

@@ -121,6 +121,10 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
     const double d = geometry::size(bodies.back().shape());
     smallest = i == 0 ? d : std::min(smallest, d);
   }
+  // the plans of the run before, so that a restarted run repeats its steps to the last bit
+  const bool own_wisdom = run_options.fft_wisdom.empty();
+  const auto wisdom = own_wisdom ? s.output / "fftw_wisdom" : run_options.fft_wisdom;
+  if ((run_options.restart || !own_wisdom) && std::filesystem::exists(wisdom)) linalg::import_fft_wisdom(wisdom);
   Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity,
                                interface_parameters<dim, Form>(s, g.min_spacing(), smallest));
   const Vec<dim> u0 = vec<dim>(s.initial_velocity);
@@ -147,6 +151,8 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   double next_frame = 0;
   const std::string key = scene_key(s);
   const auto visit = [&](auto& archive) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(archive)>, io::CheckpointWriter>)
+      linalg::export_fft_wisdom(wisdom);  // with every plan made so far
     archive.same("run.scene", key);
     solver.checkpoint(archive);
     archive.value("run.frame", frame);
@@ -163,6 +169,7 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   } else {
     checkpoint.remove();  // of an earlier run: this one starts afresh
   }
+  if (!own_wisdom) linalg::export_fft_wisdom(wisdom);
   diagnostics::TrajectoryWriter<dim> trajectory(trajectory_path, run_options.restart);
   io::VtiWriter<dim> vti(g);
   auto write_frame = [&] {
@@ -188,6 +195,7 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   }
   progress.update(flow.steps(), flow.time(), 0, 0, 0, true);
   checkpoint.remove();
+  if (own_wisdom) std::filesystem::remove(wisdom);
   fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), flow.time(),
              flow.steps(), solver.mean_subiterations(), s.output.string());
   return 0;

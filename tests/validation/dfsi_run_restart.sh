@@ -5,9 +5,10 @@
 set -euo pipefail
 run=$1 scene=$2 scratch=$3
 rm -rf "$scratch" && mkdir -p "$scratch"
-"$run" --output "$scratch/whole" "$scene" > "$scratch/whole.log" 2>&1
+# both runs take the same FFTW plans: FFTW_MEASURE may plan differently in two processes
+"$run" --output "$scratch/whole" --fft-wisdom "$scratch/wisdom" "$scene" > "$scratch/whole.log" 2>&1
 
-"$run" --output "$scratch/killed" --checkpoint-seconds 0.5 "$scene" > "$scratch/killed.log" 2>&1 &
+"$run" --output "$scratch/killed" --fft-wisdom "$scratch/wisdom" --checkpoint-seconds 0.5 "$scene" > "$scratch/killed.log" 2>&1 &
 pid=$!
 # kill it once it has written a checkpoint and gone on for a while after it
 for _ in $(seq 600); do [ -f "$scratch/killed/checkpoint" ] && break; sleep 0.1; done
@@ -16,7 +17,7 @@ kill -9 "$pid" 2>/dev/null || { echo "the run ended before it could be killed"; 
 wait "$pid" 2>/dev/null || true
 [ -f "$scratch/killed/checkpoint" ] || { echo "no checkpoint was written"; exit 1; }
 rows_at_kill=$(wc -l < "$scratch/killed/trajectory.csv")
-"$run" --output "$scratch/killed" --restart "$scene" > "$scratch/restart.log" 2>&1
+"$run" --output "$scratch/killed" --fft-wisdom "$scratch/wisdom" --restart "$scene" > "$scratch/restart.log" 2>&1
 grep "restarted from" "$scratch/restart.log"
 
 awk -F, -v rows_at_kill="$rows_at_kill" '

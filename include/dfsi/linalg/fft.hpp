@@ -6,9 +6,15 @@
 #include <fftw3.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
+#include "dfsi/core/error.hpp"
+#include "dfsi/io/files.hpp"
 #include "dfsi/linalg/grid_operator.hpp"
 
 namespace dfsi::linalg {
@@ -132,6 +138,26 @@ class FftSolver {
   Real* buffer_ = nullptr;
   fftw_plan forward_ = nullptr, backward_ = nullptr;
 };
+
+// FFTW's wisdom, the plans this process has measured, to a file (atomically) and back. The
+// backend plans with FFTW_MEASURE, which times candidate plans, so two processes may choose
+// different ones and their results differ at round-off; a run restarted from a checkpoint that
+// first imports the wisdom of the run before plans the same transforms and repeats its steps to
+// the last bit.
+inline void export_fft_wisdom(const std::filesystem::path& path) {
+  char* text = fftw_export_wisdom_to_string();
+  if (!text) fail("fft: FFTW could not export its wisdom");
+  const std::string wisdom(text);
+  fftw_free(text);
+  io::write_atomically(path, [&](std::ostream& out) { out << wisdom; });
+}
+inline void import_fft_wisdom(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) fail("fft: cannot read FFTW wisdom from {}", path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!fftw_import_wisdom_from_string(text.str().c_str())) fail("fft: {} is not FFTW wisdom", path.string());
+}
 
 struct Fft {
   template <int dim, class Real = double>
