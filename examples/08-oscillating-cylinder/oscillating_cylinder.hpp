@@ -93,7 +93,7 @@ Result run(const Case& c, OnStep&& on_step = {}) {
   settings.reynolds = 100;
   settings.cfl = c.cfl;
   settings.xi_over_dx = c.xi_over_dx;
-  settings.sim.ghost.green_columns = c.green_columns;
+  settings.sim.ghost.solver.green_columns = c.green_columns;
   return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
     const double dt = c.cfl * h / U;
     const long steps = long((c.cycles + 0.25) * period / dt + 0.5);  // ends with a full cycle in Dütsch's phase

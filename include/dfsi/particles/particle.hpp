@@ -81,6 +81,20 @@ class Particle {
   Vec<dim, Real> velocity_at(const Vec<dim, Real>& x) const { return velocity_at(state(), x); }
   Vec<dim, Real> trial_velocity_at(const Vec<dim, Real>& x) const { return velocity_at(body_.trial(), x); }
   Vec<dim, Real> past_velocity_at(int level, const Vec<dim, Real>& x) const { return velocity_at(body_.past(level), x); }
+  // The rigid acceleration at a point of the trial state: the change of V and ω from the
+  // accepted state over dt (if dt > 0) and the centripetal ω × (ω × r).
+  Vec<dim, Real> trial_acceleration_at(const Vec<dim, Real>& x, Real dt) const {
+    const auto& trial = body_.trial();
+    const auto w = trial.orientation.to_world(trial.angular_velocity);
+    const Vec<dim, Real> r = x - trial.position;
+    Vec<dim, Real> a = geometry::cross(w, Vec<dim, Real>(geometry::cross(w, r)));
+    if (dt > 0) {
+      const auto& now = body_.current();
+      a += (trial.velocity - now.velocity) / dt +
+           geometry::cross(decltype(w)((w - now.orientation.to_world(now.angular_velocity)) / dt), r);
+    }
+    return a;
+  }
 
  private:
   static Vec<dim, Real> velocity_at(const State& s, const Vec<dim, Real>& x) {

@@ -353,9 +353,9 @@ TEST_CASE("SIM: the capacitance solve matches BiCGSTAB, for fixed and moving row
       fft.setup(op, FFTW_ESTIMATE);
       auto precondition = [&](const double* in, double* out) { fft.solve(in, out); };
       sim::GhostFluid<2>::Options iterate;
-      iterate.direct_max_rows = 0;
+      iterate.solver.direct_max_rows = 0;
       sim::GhostFluid<2>::Options solved;
-      solved.green_columns = false;
+      solved.solver.green_columns = false;
       sim::GhostFluid<2> iterative(g, iterate), direct(g, solved), green(g);
       for (auto* sharp : {&iterative, &direct, &green}) sharp->set_fft_preconditioner(true);
       std::mt19937 rng(5);
