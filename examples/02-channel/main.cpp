@@ -4,6 +4,7 @@
 //   usage: channel [cells across] [length]
 #include <cstdlib>
 
+#include "dfsi/diagnostics/mass.hpp"
 #include "channel.hpp"
 
 int main(int argc, char** argv) try {
@@ -32,7 +33,7 @@ int main(int argc, char** argv) try {
   }
   fmt::print("channel {}×{}: t = {:.1f}, outlet profile within {:.2e} of developed Poiseuille flow, "
              "net boundary flux {:.1e}, max |div U| {:.1e}\n",
-             solver.grid().cells(0), ny, solver.time(), deviation, solver.boundary_outflux(), solver.max_divergence());
+             solver.grid().cells(0), ny, solver.time(), deviation, dfsi::diagnostics::boundary_outflux(solver), dfsi::diagnostics::max_divergence(solver));
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "dfsi/diagnostics/mass.hpp"
 #include "dfsi/dfsi.hpp"
 #include "support/study.hpp"
 
@@ -79,7 +80,7 @@ TEST_CASE("Taylor-Green 2D: velocity and pressure converge at second order in sp
     const test::Norms p = test::error_norms(s.grid(), s.pressure(), [&](const Vec<2>& x) { return exact_p(x, T); }, mean(s.pressure()));
     csv.row({double(n), h, T / steps, u.l2, u.linf, p.l2, p.linf});
     hs.push_back(h); ul2.push_back(u.l2); ulinf.push_back(u.linf); pl2.push_back(p.l2); plinf.push_back(p.linf);
-    CHECK(s.max_divergence() < 1e-9);
+    CHECK(diagnostics::max_divergence(s) < 1e-9);
   }
   const double o_ul2 = test::observed_order(hs, ul2), o_ulinf = test::observed_order(hs, ulinf);
   const double o_pl2 = test::observed_order(hs, pl2), o_plinf = test::observed_order(hs, plinf);

@@ -2,6 +2,7 @@
 // it enters.
 #include <catch2/catch.hpp>
 
+#include "dfsi/diagnostics/mass.hpp"
 #include "02-channel/channel.hpp"
 
 using namespace dfsi;
@@ -21,7 +22,7 @@ TEST_CASE("A channel with convective outflow keeps Poiseuille flow and conserves
   o.quiet = true;
   double worst_flux = 0;
   const auto summary = flow::run<channel::Solver>(s, o, [&](const channel::Solver& solver, int) {
-    worst_flux = std::max(worst_flux, std::abs(solver.boundary_outflux()));
+    worst_flux = std::max(worst_flux, std::abs(diagnostics::boundary_outflux(solver)));
   });
   double du = 0, dv = 0;
   for_each_cell(s.grid().box(), [&](int i, int j, int k) {
@@ -35,12 +36,12 @@ TEST_CASE("A channel with convective outflow keeps Poiseuille flow and conserves
   }
   fmt::print("channel: {} steps at CFL <= {:.2f}: |u - u_P| = {:.2e}, |v| = {:.2e}, net flux {:.2e}, "
              "max div {:.2e}; discrete vs analytic profile {:.2e}\n",
-             summary.steps, summary.max_cfl, du, dv, std::abs(s.boundary_outflux()), s.max_divergence(), analytic);
+             summary.steps, summary.max_cfl, du, dv, std::abs(diagnostics::boundary_outflux(s)), diagnostics::max_divergence(s), analytic);
   CHECK(summary.max_cfl <= 0.5 + 1e-12);
   CHECK(du < 1e-8);
   CHECK(dv < 1e-8);
-  CHECK(std::abs(s.boundary_outflux()) < 1e-13);
-  CHECK(s.max_divergence() < 1e-10);
+  CHECK(std::abs(diagnostics::boundary_outflux(s)) < 1e-13);
+  CHECK(diagnostics::max_divergence(s) < 1e-10);
   CHECK(analytic < 2.0 * h * h);
 }
 
@@ -54,8 +55,8 @@ TEST_CASE("A developing channel flow leaves through the convective outflow witho
   o.cfl = 0.5;
   o.quiet = true;
   flow::run<channel::Solver>(s, o);
-  CHECK(std::abs(s.boundary_outflux()) < 1e-12);
-  CHECK(s.max_divergence() < 1e-10);
+  CHECK(std::abs(diagnostics::boundary_outflux(s)) < 1e-12);
+  CHECK(diagnostics::max_divergence(s) < 1e-10);
   // after the entrance length (≈ 0.05 Re h) the outlet carries developed flow
   const auto developed = channel::discrete_poiseuille(ny);
   double deviation = 0;

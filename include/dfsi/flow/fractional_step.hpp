@@ -13,8 +13,8 @@
 // homogeneous Neumann data where the boundary prescribes the normal velocity, so the pressure
 // gradient at an inflow survives. The face projection is exact (compact Laplacian, no
 // checker-boarding); the cell velocities take the averaged face gradients (an approximate
-// projection). Projecting faces(u*) rather than the Almgren–Bell–Colella faces(u**) − G_f p^n
-// is deliberate: the latter measured an O(h² Δt) error that spoils the temporal order.
+// projection) of faces(u*), not Almgren–Bell–Colella's faces(u**) − G_f p^n, whose O(h² Δt)
+// error spoils the temporal order (docs/verification.md).
 #include <array>
 #include <cmath>
 #include <functional>
@@ -25,6 +25,8 @@
 
 #include "dfsi/bdf/bdf.hpp"
 #include "dfsi/core/stopwatch.hpp"
+#include "dfsi/flow/boundary_values.hpp"
+#include "dfsi/flow/embedded_boundary.hpp"
 #include "dfsi/grid/boundary.hpp"
 #include "dfsi/grid/field.hpp"
 #include "dfsi/grid/grid.hpp"
@@ -35,46 +37,6 @@
 #include "dfsi/parallel/serial.hpp"
 
 namespace dfsi::flow {
-
-// An implicit penalty in the momentum step, (5-3)/(5-4): the coefficient χ ≥ 0 joins α/Δt on
-// the diagonal and χ u_target the right-hand side (cell fields without ghosts).
-template <int dim, class Real>
-struct Penalty {
-  const grid::Field<dim, Real>* coefficient = nullptr;     // χ
-  const grid::VectorField<dim, Real>* forcing = nullptr;   // χ u_target, per component
-  // false: (a + χ − ν∇²) u* = b + χ u_target by conjugate gradients. true: split, the
-  // constant-coefficient solve (a − ν∇²) ũ = b and then the penalty pointwise,
-  // u* = (a ũ + χ u_target)/(a + χ): one solve of the grid's solver per component.
-  bool split = false;
-};
-
-// A sharp embedded boundary (sim::GhostFluid). It solves the momentum and pressure-increment
-// equations with the rows of the nodes near its bodies replaced, the grid's own solver given as
-// the preconditioner, and extends velocity and pressure into the bodies' ghost nodes, where the
-// stencils of the fluid nodes next to them read. Called once per solve, never per cell.
-template <int dim, class Real>
-class EmbeddedBoundary {
- public:
-  using Precondition = std::function<void(const Real*, Real*)>;
-  virtual ~EmbeddedBoundary() = default;
-  // op x = rhs for velocity component comp (rhs may be overwritten); x holds the guess.
-  virtual int solve_momentum(int comp, const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
-                             const Precondition& precondition) = 0;
-  virtual int solve_increment(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
-                              const Precondition& precondition) = 0;
-  // Whether the preconditioner of the solves is the FFT backend's exact inverse of op
-  // (linalg/fft.hpp), whose columns are then images of one Green's function (linalg/green.hpp).
-  virtual void set_fft_preconditioner(bool fft) = 0;
-  virtual void extend_velocity(grid::VectorField<dim, Real>& u) const = 0;
-  // p's ghost values; u is the latest velocity iterate and ν the viscosity, for a wall condition
-  // on the pressure that carries the viscous term of the momentum balance.
-  virtual void extend_pressure(grid::Field<dim, Real>& p, const grid::VectorField<dim, Real>& u, Real viscosity) const = 0;
-};
-
-// Wall time spent in the linear solves since construction (benchmarks read it).
-struct SolveTimes {
-  double helmholtz = 0, poisson = 0;
-};
 
 template <int dim, class Backend = linalg::Fft, class Real = double>
 class FractionalStep {
@@ -88,8 +50,7 @@ class FractionalStep {
   static constexpr int ghost_layers = 2;
 
   FractionalStep(const Grid& g, const BoundaryConditions& bcs, Real viscosity)
-      : grid_(g), bcs_(bcs), decomposition_(g), nu_(viscosity) {
-    bcs_.validate();
+      : grid_(g), bcs_(bcs), boundary_(g, bcs), decomposition_(g), nu_(viscosity) {
     if (!(viscosity > 0)) fail("flow: the viscosity must be positive, got {}", viscosity);
     for (int d = 0; d < dim; ++d)
       if (g.cells(d) < 2)
@@ -114,8 +75,9 @@ class FractionalStep {
     face_u_ = grid::make_face_field<dim, Real>(box);
     face_star_ = grid::make_face_field<dim, Real>(box);
     face_grad_ = grid::make_face_field<dim, Real>(box);
-    setup_boundary_storage();
-    setup_solvers();
+    for (int comp = 0; comp < dim; ++comp)
+      helmholtz_[comp].setup(linalg::GridOperator<dim, Real>(grid_, boundary_.velocity_sides(comp), Real(1), nu_));
+    poisson_.setup(linalg::GridOperator<dim, Real>(grid_, boundary_.increment_sides(), Real(0), Real(1)));
   }
 
   // A uniform acceleration of the fluid (a mean pressure gradient −G/ρ, or gravity that the
@@ -136,8 +98,8 @@ class FractionalStep {
       for (int c = 0; c < dim; ++c) u_[c](i, j, k) = u[c];
       p_(i, j, k) = pressure ? pressure(x) : Real(0);
     });
-    initial_outflow_values(velocity);
-    update_boundary_values(t0, 0);
+    boundary_.set_initial_outflow(velocity);
+    boundary_.update(t0, 0, u_);
     fill_velocity_ghosts(u_);
     // project a copy: the cell values stay as given, the faces become divergence-free
     for (int comp = 0; comp < dim; ++comp) w_[comp] = u_[comp];
@@ -173,7 +135,7 @@ class FractionalStep {
     iterations_ = 0;
     subiteration_ = 0;
     in_step_ = true;
-    update_boundary_values(t_ + dt, dt);
+    boundary_.update(t_ + dt, dt, u_);
     for (int comp = 0; comp < dim; ++comp) {
       ops::convection(u_[comp], face_u_, grid_, conv_[comp]);
       std::ptrdiff_t m = 0;
@@ -194,15 +156,13 @@ class FractionalStep {
   // One sub-iteration of (4-1): the momentum step (3-5) with the extrapolated convection on the
   // first, the convection of the latest iterate afterwards, and the latest pressure; then the
   // projection (3-7)–(3-12). The iterate is trial_velocity() and trial_pressure().
-  // With a penalty, the momentum step solves (a + χ − ν∇²) u* = … + χ u_target by conjugate
-  // gradients preconditioned with the constant-coefficient solver, and keeps u* (before the
-  // projection) as provisional_velocity().
+  // With a penalty (split or by CG, embedded_boundary.hpp) u* is kept as provisional_velocity().
   void iterate(const Penalty<dim, Real>* penalty = nullptr) {
     if (!in_step_) fail("flow: iterate() needs begin_step() first");
     if (subiteration_ > 0)
       for (int comp = 0; comp < dim; ++comp) ops::convection(w_[comp], face_u_, grid_, convection_[comp]);
     if (penalty && embedded_) fail("flow: a penalty (SPM) and a sharp embedded boundary (SIM) in one step");
-    decomposition_.fill_ghosts(p_iter_, pressure_rules_);
+    decomposition_.fill_ghosts(p_iter_, boundary_.pressure_rules());
     if (embedded_) embedded_->extend_pressure(p_iter_, subiteration_ == 0 ? u_ : w_, nu_);
     for (int d = 0; d < dim; ++d) ops::cell_gradient(p_iter_, d, grid_.spacing(d), grad_p_[d]);
     for (int comp = 0; comp < dim; ++comp) {  // (3-5)/(4-1)
@@ -210,14 +170,13 @@ class FractionalStep {
       const Real *history = history_[comp].data(), *convection = convection_[comp].data(), *gp = grad_p_[comp].data();
       const Real f = body_force_[comp];
       for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] = history[m] - convection[m] - gp[m] + f;
-      add_dirichlet_lifting(comp, r);
+      boundary_.add_dirichlet_lifting(comp, nu_, r);
       (subiteration_ == 0 ? u_ : w_)[comp].copy_interior_to(work_.data());  // guess for iterative backends
       {
         ScopedTimer timer(times_.helmholtz);
         helmholtz_[comp].set_coefficients(a_, nu_);
         if (penalty && !penalty->split) {
-          const Real* f = (*penalty->forcing)[comp].data();
-          for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] += f[m];
+          penalty->add_forcing(comp, r);
           auto& solver = helmholtz_[comp];
           iterations_ += pcg_.solve(solver.op(), penalty->coefficient->data(), r, work_.data(),
                                     [&solver](const Real* in, Real* out) { solver.solve(in, out); });
@@ -228,11 +187,7 @@ class FractionalStep {
         } else {
           helmholtz_[comp].solve(r, work_.data());
           iterations_ += helmholtz_[comp].iterations();
-          if (penalty) {  // split: the penalty pointwise after the solve
-            const Real *f = (*penalty->forcing)[comp].data(), *chi = penalty->coefficient->data();
-            Real* u = work_.data();
-            for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) u[m] = (a_ * u[m] + f[m]) / (a_ + chi[m]);
-          }
+          if (penalty) penalty->apply_split(comp, a_, work_.data());
         }
       }
       w_[comp].copy_interior_from(work_.data());
@@ -249,11 +204,8 @@ class FractionalStep {
   }
 
   // The next iterate() starts from the accepted pressure pⁿ instead of the latest iterate, as the
-  // step's first does: its pass is then a function of the boundary data alone. Sub-iterations
-  // that carry the pressure from pass to pass also iterate the splitting of velocity and
-  // pressure, which beside a sharp wall converges slowly: with SIM at ρs/ρf = 1 (disk in a
-  // channel) the force crept 11.4 → 11.7 over 30 passes and no relaxation but quasi-Newton
-  // converged; restarted, Aitken converges in 4.
+  // step's first does: its pass is then a function of the boundary data alone, which SIM's
+  // sub-iterations need to converge (docs/sim.md, Findings).
   void restart_pressure() {
     if (!in_step_) fail("flow: restart_pressure() needs an open step");
     p_iter_ = p_;
@@ -318,10 +270,7 @@ class FractionalStep {
     }
     field("p", p_);
     field("increment", phi_);  // the guess of an embedded boundary's next increment solve
-    for (int f = 0; f < 2 * dim; ++f)  // the boundary values: a convective outflow's carry its history
-      for (int c = 0; c < dim; ++c)
-        archive.array(prefix + "boundary" + std::to_string(f) + "." + std::to_string(c), values_[f][c].data(),
-                      values_[f][c].size());
+    boundary_.checkpoint(archive, prefix);
   }
 
   const Field& trial_velocity(int comp) const { return w_[comp]; }
@@ -367,176 +316,11 @@ class FractionalStep {
   Real cfl(Real dt) const { return dt * speed_over_spacing(); }
   // The largest speed the boundary prescribes now (inflow and moving walls): a speed scale of
   // the flow's own while the fluid is still at rest.
-  Real boundary_speed() const {
-    Real worst = 0;
-    for (int d = 0; d < dim; ++d)
-      for (int s = 0; s < 2; ++s) {
-        const grid::BcKind kind = bcs_.kind(d, s);
-        if (kind != grid::BcKind::Dirichlet && kind != grid::BcKind::MovingWall) continue;
-        const auto& v = values_[face(d, s)];
-        for (std::size_t m = 0; m < v[0].size(); ++m) {
-          Real squared = 0;
-          for (int c = 0; c < dim; ++c) squared += v[c][m] * v[c][m];
-          worst = std::max(worst, squared);
-        }
-      }
-    return std::sqrt(worst);
-  }
-
-  // Largest |∇·U| of the face velocities: the projection makes it vanish to solver tolerance.
-  Real max_divergence() const {
-    Field div(decomposition_.local_box(), 0);
-    ops::divergence(face_u_, grid_, div);
-    Real worst = 0;
-    for (std::ptrdiff_t m = 0; m < div.box().count(); ++m) worst = std::max(worst, std::abs(div[m]));
-    return worst;
-  }
-
-  // Net volume flux out through the boundary faces (zero when mass is conserved).
-  Real boundary_outflux() const {
-    Real q = 0;
-    for (int d = 0; d < dim; ++d) {
-      const Real area = grid_.cell_volume() / grid_.spacing(d);
-      for (int s = 0; s < 2; ++s) {
-        const int index = s == 0 ? 0 : grid_.cells(d);
-        for_each_cell(face_u_[d].box().slab(d, index),
-                      [&](int i, int j, int k) { q += (s == 0 ? -1 : 1) * face_u_[d](i, j, k) * area; });
-      }
-    }
-    return q;
-  }
+  Real boundary_speed() const { return boundary_.speed(); }
 
  private:
-  int face(int axis, int side) const { return 2 * axis + side; }
-
-  void setup_boundary_storage() {
-    for (int d = 0; d < dim; ++d)
-      for (int s = 0; s < 2; ++s) {
-        const int f = face(d, s);
-        const std::ptrdiff_t n = grid_.box().slab(d, 0).count();
-        for (int comp = 0; comp < dim; ++comp) {
-          values_[f][comp].assign(n, Real(0));
-          velocity_rules_[comp].rule[f] = bcs_.velocity_ghost(d, s, comp);
-        }
-        pressure_rules_.rule[f] = bcs_.pressure_ghost(d, s);
-        increment_rules_.rule[f] = bcs_.pressure_increment_ghost(d, s);
-      }
-  }
-
-  static linalg::Side side_of(grid::Ghost g) {
-    switch (g) {
-      case grid::Ghost::Periodic: return linalg::Side::Periodic;
-      case grid::Ghost::Dirichlet: return linalg::Side::Dirichlet;
-      default: return linalg::Side::Neumann;
-    }
-  }
-
-  void setup_solvers() {
-    for (int comp = 0; comp < dim; ++comp) {
-      std::array<linalg::Side, 2 * dim> sides;
-      for (int f = 0; f < 2 * dim; ++f) sides[f] = side_of(velocity_rules_[comp].rule[f]);
-      helmholtz_[comp].setup(linalg::GridOperator<dim, Real>(grid_, sides, Real(1), nu_));
-    }
-    std::array<linalg::Side, 2 * dim> sides;
-    for (int f = 0; f < 2 * dim; ++f) sides[f] = side_of(increment_rules_.rule[f]);
-    poisson_.setup(linalg::GridOperator<dim, Real>(grid_, sides, Real(0), Real(1)));
-  }
-
-  // The cells just inside face (axis, side), in the order of the boundary value arrays.
-  template <class F>
-  void for_each_boundary_cell(int axis, int side, F&& f) const {
-    const int index = side == 0 ? 0 : grid_.cells(axis) - 1;
-    std::ptrdiff_t t = 0;
-    for_each_cell(grid_.box().slab(axis, index), [&](int i, int j, int k) { f(t++, i, j, k); });
-  }
-
-  Point boundary_face_centre(int axis, int side, int i, int j, int k) const {
-    Point x = grid_.cell_centre(i, j, k);
-    x[axis] += (side == 0 ? Real(-0.5) : Real(0.5)) * grid_.spacing(axis);
-    return x;
-  }
-
-  void initial_outflow_values(const std::function<Point(const Point&)>& velocity) {
-    for (int d = 0; d < dim; ++d)
-      for (int s = 0; s < 2; ++s) {
-        if (bcs_.kind(d, s) != grid::BcKind::ConvectiveOutflow) continue;
-        for_each_boundary_cell(d, s, [&](std::ptrdiff_t t, int i, int j, int k) {
-          const Point u = velocity(boundary_face_centre(d, s, i, j, k));
-          for (int comp = 0; comp < dim; ++comp) values_[face(d, s)][comp][t] = u[comp];
-        });
-      }
-  }
-
-  // Boundary velocities b(t): functions of the faces at t, (3-4) on convective outflows
-  // (implicit upwind, so any Δt is stable) followed by the uniform mass correction.
-  void update_boundary_values(Real t, Real dt) {
-    Real inflow = 0, outflow_area = 0, outflow = 0;
-    for (int d = 0; d < dim; ++d) {
-      const Real area = grid_.cell_volume() / grid_.spacing(d);
-      for (int s = 0; s < 2; ++s) {
-        const auto& bc = bcs_.face(d, s);
-        auto& v = values_[face(d, s)];
-        const Real sign = s == 0 ? -1 : 1;  // outward normal
-        switch (bc.kind) {
-          case grid::BcKind::Dirichlet:
-          case grid::BcKind::MovingWall:
-            for_each_boundary_cell(d, s, [&](std::ptrdiff_t m, int i, int j, int k) {
-              const Point b = bc.velocity(boundary_face_centre(d, s, i, j, k), t);
-              for (int comp = 0; comp < dim; ++comp) v[comp][m] = b[comp];
-              inflow -= sign * b[d] * area;
-            });
-            break;
-          case grid::BcKind::ConvectiveOutflow: {
-            Real bulk = 0;
-            for (Real b : v[d]) bulk += sign * b;
-            bulk = std::max(Real(0), bulk / Real(v[d].size()));
-            const Real courant = dt > 0 ? bulk * dt / (Real(0.5) * grid_.spacing(d)) : Real(0);
-            for_each_boundary_cell(d, s, [&](std::ptrdiff_t m, int i, int j, int k) {
-              for (int comp = 0; comp < dim; ++comp)
-                v[comp][m] = (v[comp][m] + courant * u_[comp](i, j, k)) / (1 + courant);
-              outflow += sign * v[d][m] * area;
-              outflow_area += area;
-            });
-            break;
-          }
-          default: break;
-        }
-      }
-    }
-    if (outflow_area == 0) return;
-    const Real correction = (inflow - outflow) / outflow_area;
-    for (int d = 0; d < dim; ++d)
-      for (int s = 0; s < 2; ++s)
-        if (bcs_.kind(d, s) == grid::BcKind::ConvectiveOutflow)
-          for (Real& b : values_[face(d, s)][d]) b += (s == 0 ? -1 : 1) * correction;
-  }
-
-  // Ghost rules of one velocity component with its boundary values (built on use, so that a
-  // moved solver points at its own storage).
-  parallel::GhostRules<dim, Real> velocity_rules(int comp) const {
-    parallel::GhostRules<dim, Real> r = velocity_rules_[comp];
-    for (int f = 0; f < 2 * dim; ++f) r.value[f] = &values_[f][comp];
-    return r;
-  }
   void fill_velocity_ghosts(grid::VectorField<dim, Real>& u) const {
-    for (int comp = 0; comp < dim; ++comp) decomposition_.fill_ghosts(u[comp], velocity_rules(comp));
-  }
-
-  // Dirichlet data of the implicit viscous term moved to the right-hand side: the ghost
-  // 2b − u0 contributes ν 2b/h² to the boundary cell.
-  void add_dirichlet_lifting(int comp, Real* rhs) const {
-    const Box<dim>& box = grid_.box();
-    for (int d = 0; d < dim; ++d) {
-      const Real w = 2 * nu_ / (grid_.spacing(d) * grid_.spacing(d));
-      for (int s = 0; s < 2; ++s) {
-        if (velocity_rules_[comp].rule[face(d, s)] != grid::Ghost::Dirichlet) continue;
-        const auto& v = values_[face(d, s)][comp];
-        for_each_boundary_cell(d, s, [&](std::ptrdiff_t m, int i, int j, int k) {
-          const std::ptrdiff_t cell = (i - box.lo[0]) + std::ptrdiff_t(box.size(0)) * ((j - box.lo[1]) + std::ptrdiff_t(box.size(1)) * (k - box.lo[2]));
-          rhs[cell] += w * v[m];
-        });
-      }
-    }
+    for (int comp = 0; comp < dim; ++comp) decomposition_.fill_ghosts(u[comp], boundary_.velocity_rules(comp));
   }
 
   // Face-normal velocities from cell values (ghosts filled): the mean of the two cells, and
@@ -544,17 +328,7 @@ class FractionalStep {
   void faces_from_cells(const grid::VectorField<dim, Real>& u, FaceField& faces) const {
     for (int d = 0; d < dim; ++d) {
       ops::face_average(u[d], d, faces[d]);
-      restore_prescribed_faces(faces, d);
-    }
-  }
-
-  void restore_prescribed_faces(FaceField& faces, int d) const {
-    for (int s = 0; s < 2; ++s) {
-      if (!bcs_.normal_velocity_prescribed(d, s)) continue;
-      const auto& v = values_[face(d, s)][d];
-      const int index = s == 0 ? 0 : grid_.cells(d);
-      std::ptrdiff_t m = 0;
-      for_each_cell(faces[d].box().slab(d, index), [&](int i, int j, int k) { faces[d](i, j, k) = v[m++]; });
+      boundary_.restore_prescribed_faces(faces, d);
     }
   }
 
@@ -581,13 +355,13 @@ class FractionalStep {
       }
     }
     phi_.copy_interior_from(work_.data());
-    decomposition_.fill_ghosts(phi_, increment_rules_);
+    decomposition_.fill_ghosts(phi_, boundary_.increment_rules());
     for (int d = 0; d < dim; ++d) {
       ops::face_gradient(phi_, d, grid_.spacing(d), face_grad_[d]);
       for_each_cell(face_star_[d].box(), [&](int i, int j, int k) {
         face_u_[d](i, j, k) = face_star_[d](i, j, k) - face_grad_[d](i, j, k) / a;
       });
-      restore_prescribed_faces(face_u_, d);
+      boundary_.restore_prescribed_faces(face_u_, d);
       ops::cell_gradient(phi_, d, grid_.spacing(d), grad_p_[d]);
       const Real* gphi = grad_p_[d].data();
       std::ptrdiff_t m = 0;
@@ -598,6 +372,7 @@ class FractionalStep {
 
   Grid grid_;
   BoundaryConditions bcs_;
+  BoundaryValues<dim, Real> boundary_;
   parallel::Serial<dim, Real> decomposition_;
   Real nu_;
   Point body_force_ = Point::Zero();
@@ -615,9 +390,6 @@ class FractionalStep {
   grid::VectorField<dim, Real> u_, u_old_, w_, conv_, conv_old_, grad_p_, history_, convection_;
   Field p_, p_iter_, phi_, rhs_, work_, increment_;
   FaceField face_u_, face_star_, face_grad_;
-  std::array<std::array<std::vector<Real>, dim>, 2 * dim> values_;
-  std::array<parallel::GhostRules<dim, Real>, dim> velocity_rules_;
-  parallel::GhostRules<dim, Real> pressure_rules_, increment_rules_;
   std::array<LinearSolver, dim> helmholtz_;
   linalg::Pcg<Real> pcg_;
   grid::VectorField<dim, Real> provisional_;

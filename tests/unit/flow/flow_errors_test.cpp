@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "dfsi/diagnostics/mass.hpp"
 #include "dfsi/dfsi.hpp"
 
 using namespace dfsi;
@@ -62,8 +63,8 @@ TEST_CASE("The flow solver refuses bad parameters with a message", "[flow][error
 TEST_CASE("A lid-driven cavity keeps its face velocities divergence-free", "[flow]") {
   auto s = cavity(32, 0.01);
   for (int i = 0; i < 20; ++i) s.step(0.01);
-  CHECK(s.max_divergence() < 1e-10);
-  CHECK(std::abs(s.boundary_outflux()) < 1e-14);
+  CHECK(diagnostics::max_divergence(s) < 1e-10);
+  CHECK(std::abs(diagnostics::boundary_outflux(s)) < 1e-14);
 }
 
 TEST_CASE("Slip walls and a convective outflow carry a uniform stream unchanged", "[flow][boundary]") {
@@ -92,8 +93,8 @@ TEST_CASE("A time-dependent inflow is matched by the corrected convective outflo
   s.set_initial([&](const Vec<2>& x) { return inflow(x, 0); });
   for (int i = 0; i < 40; ++i) {
     s.step(0.02);
-    REQUIRE(std::abs(s.boundary_outflux()) < 1e-14);
-    REQUIRE(s.max_divergence() < 1e-10);
+    REQUIRE(std::abs(diagnostics::boundary_outflux(s)) < 1e-14);
+    REQUIRE(diagnostics::max_divergence(s) < 1e-10);
   }
   double outlet = 0;  // the outlet carries what enters: the mean outlet velocity follows the inflow
   for (int j = 0; j < 8; ++j) outlet += s.face_velocity()[0](32, j) / 8;
@@ -107,6 +108,6 @@ TEST_CASE("The 3D solver runs the same code: a cavity keeps divergence-free face
   flow::FractionalStep<3> s(g, bc, 0.01);
   s.set_initial([](const Vec<3>&) { return Vec<3>(0, 0, 0); });
   for (int i = 0; i < 10; ++i) s.step(0.02);
-  CHECK(s.max_divergence() < 1e-10);
+  CHECK(diagnostics::max_divergence(s) < 1e-10);
   CHECK(s.velocity(0)(6, 11, 6) > 0.05);  // dragged along by the lid
 }
