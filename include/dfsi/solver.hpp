@@ -82,6 +82,7 @@ class Solver {
   static_assert(dim == 2 || dim == 3, "dfsi::Solver: dim is 2 or 3");
 
  public:
+  static constexpr int dimension = dim;
   using Flow = flow::FractionalStep<dim, typename Policies::backend>;
   using Interface = typename Policies::template interface<dim>;
   using Particle = particles::Particle<dim>;

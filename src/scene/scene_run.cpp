@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "dfsi/dfsi.hpp"
+#include "dfsi/run.hpp"
 #include "dfsi/solver.hpp"
-#include "dfsi/diagnostics/trajectory.hpp"
 #include "dfsi/sim/sharp_interface.hpp"
 #include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
@@ -91,20 +91,6 @@ std::string scene_key(const Scene& s) {
   return std::to_string(std::hash<std::string>{}(text.str()));
 }
 
-// Cuts a CSV series back to its header and the rows whose first column (t) is at most t_end: a
-// restarted run writes the rows after its checkpoint again.
-void keep_rows_until(const std::filesystem::path& path, double t_end) {
-  std::ifstream in(path);
-  if (!in) fail("--restart: the trajectory {} is missing", path.string());
-  std::string line, kept;
-  std::getline(in, line);
-  kept = line + '\n';
-  while (std::getline(in, line))
-    if (std::strtod(line.c_str(), nullptr) <= t_end * (1 + 1e-14)) kept += line + '\n';
-  in.close();
-  io::write_atomically(path, [&](std::ostream& out) { out << kept; });
-}
-
 template <int dim, class Policies>
 int run_scene(const Scene& s, const RunOptions& run_options) {
   std::array<int, dim> cells;
@@ -121,10 +107,17 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
     const double d = geometry::size(bodies.back().shape());
     smallest = i == 0 ? d : std::min(smallest, d);
   }
-  // the plans of the run before, so that a restarted run repeats its steps to the last bit
-  const bool own_wisdom = run_options.fft_wisdom.empty();
-  const auto wisdom = own_wisdom ? s.output / "fftw_wisdom" : run_options.fft_wisdom;
-  if ((run_options.restart || !own_wisdom) && std::filesystem::exists(wisdom)) linalg::import_fft_wisdom(wisdom);
+  RunSettings<Solver<dim, Policies>> settings;
+  settings.end_time = s.end_time;
+  settings.cfl = s.cfl;
+  settings.dt_max = s.dt_max;
+  settings.output = s.output;
+  settings.frame_interval = s.vti_interval;
+  settings.checkpoint_seconds = run_options.checkpoint_seconds;
+  settings.key = scene_key(s);
+  settings.restart = run_options.restart;
+  settings.fft_wisdom = run_options.fft_wisdom;
+  plan_as_before(settings);  // a restarted run plans as the run before and repeats its steps
   Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity,
                                interface_parameters<dim, Form>(s, g.min_spacing(), smallest));
   const Vec<dim> u0 = vec<dim>(s.initial_velocity);
@@ -142,62 +135,9 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   options.density_scale = s.fluid_density;
   options.max_subiterations = s.max_subiterations;
   options.converge_fluid = s.converge_fluid;
-  const auto& flow = solver.flow();
-  const auto& ps = solver.particles();
-
-  // the run's checkpoint: all of the solver's state and the output counters, for this scene only
-  io::CheckpointFile checkpoint(s.output / "checkpoint", run_options.checkpoint_seconds);
-  int frame = 0;
-  double next_frame = 0;
-  const std::string key = scene_key(s);
-  const auto visit = [&](auto& archive) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(archive)>, io::CheckpointWriter>)
-      linalg::export_fft_wisdom(wisdom);  // with every plan made so far
-    archive.same("run.scene", key);
-    solver.checkpoint(archive);
-    archive.value("run.frame", frame);
-    archive.value("run.next_frame", next_frame);
-  };
-  const auto trajectory_path = s.output / "trajectory.csv";
-  if (run_options.restart) {
-    if (!std::filesystem::exists(checkpoint.path()))
-      fail("{}: --restart, but there is no checkpoint {} to go on from", s.file.string(), checkpoint.path().string());
-    checkpoint.restore(visit);
-    keep_rows_until(trajectory_path, flow.time());
-    fmt::print("{}: restarted from {} at t = {:.6g}, step {}\n", s.file.string(), checkpoint.path().string(), flow.time(),
-               flow.steps());
-  } else {
-    checkpoint.remove();  // of an earlier run: this one starts afresh
-  }
-  if (!own_wisdom) linalg::export_fft_wisdom(wisdom);
-  diagnostics::TrajectoryWriter<dim> trajectory(trajectory_path, run_options.restart);
-  io::VtiWriter<dim> vti(g);
-  auto write_frame = [&] {
-    if (s.vti_interval <= 0 || flow.time() < next_frame - 1e-12) return;
-    vti.clear();
-    vti.add("velocity", flow.velocity()).add("pressure", flow.pressure());
-    vti.write(s.output / fmt::format("frame_{:04d}.vti", frame++), flow.time());
-    next_frame += s.vti_interval;
-  };
-  if (!run_options.restart) {
-    trajectory.write(0, ps);
-    write_frame();
-  }
-  Progress progress(s.end_time, 2.0);
-  progress.set_start_time(flow.time());
-  while (flow.time() < s.end_time - 1e-12) {
-    const double dt = flow::step_to_end(std::min(solver.time_step(s.cfl), s.dt_max), s.end_time - flow.time());
-    solver.step(dt);
-    trajectory.write(flow.time(), ps);
-    write_frame();
-    progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(solver.mean_subiterations()));
-    checkpoint.save_if_due(visit, progress.elapsed());
-  }
-  progress.update(flow.steps(), flow.time(), 0, 0, 0, true);
-  checkpoint.remove();
-  if (own_wisdom) std::filesystem::remove(wisdom);
-  fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), flow.time(),
-             flow.steps(), solver.mean_subiterations(), s.output.string());
+  const RunSummary r = run(solver, settings);
+  fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), r.time,
+             r.steps, r.mean_subiterations, s.output.string());
   return 0;
 }
 

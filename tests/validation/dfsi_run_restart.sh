@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # dfsi-run killed with SIGKILL halfway and started again with --restart ends with the trajectory
-# of a run that was never stopped: every number of every row within 1e-12 relative.
+# and loads of a run that was never stopped: every number of every row within 1e-12 relative.
 #   usage: dfsi_run_restart.sh <dfsi-run> <scene.toml> <scratch folder>
 set -euo pipefail
 run=$1 scene=$2 scratch=$3
@@ -20,12 +20,14 @@ rows_at_kill=$(wc -l < "$scratch/killed/trajectory.csv")
 "$run" --output "$scratch/killed" --fft-wisdom "$scratch/wisdom" --restart "$scene" > "$scratch/restart.log" 2>&1
 grep "restarted from" "$scratch/restart.log"
 
-awk -F, -v rows_at_kill="$rows_at_kill" '
-  NR == FNR { whole[FNR] = $0; n = FNR; next }
-  { m = FNR; if (FNR == 1) next
-    split(whole[FNR], a, ","); for (i = 1; i <= NF; ++i) {
-      d = a[i] - $i; if (d < 0) d = -d; s = a[i] < 0 ? -a[i] : a[i]; if (s < 1) s = 1
-      if (d / s > worst) worst = d / s } }
-  END { printf "rows: %d uninterrupted, %d restarted (%d written when killed); largest relative difference %.3g\n",
-               n - 1, m - 1, rows_at_kill - 1, worst
-        exit !(n == m && n > rows_at_kill && worst <= 1e-12) }' "$scratch/whole/trajectory.csv" "$scratch/killed/trajectory.csv"
+for series in trajectory loads; do
+  awk -F, -v rows_at_kill="$rows_at_kill" -v series="$series" '
+    NR == FNR { whole[FNR] = $0; n = FNR; next }
+    { m = FNR; if (FNR == 1) next
+      split(whole[FNR], a, ","); for (i = 1; i <= NF; ++i) {
+        d = a[i] - $i; if (d < 0) d = -d; s = a[i] < 0 ? -a[i] : a[i]; if (s < 1) s = 1
+        if (d / s > worst) worst = d / s } }
+    END { printf "%s: rows: %d uninterrupted, %d restarted; largest relative difference %.3g\n", series, n - 1, m - 1, worst
+          exit !(n == m && n > rows_at_kill && worst <= 1e-12) }' "$scratch/whole/$series.csv" "$scratch/killed/$series.csv"
+done
+echo "the trajectory had $((rows_at_kill - 1)) rows when the run was killed"

@@ -1,0 +1,196 @@
+#pragma once
+// The run loop of a dfsi::Solver (DESIGN: one run loop in the library, which scenes and examples
+// drive): the step rule, the outputs (the bodies' trajectories and loads as CSV, VTI frames),
+// a checkpoint every so many seconds of wall time and the restart from it, blow-up detection
+// that stops the run with the step and keeps the outputs and checkpoint of the last good step,
+// and the progress line.
+//
+//   dfsi::RunSettings settings;
+//   settings.end_time = 0.3;
+//   settings.output = "results/disk";
+//   dfsi::run(solver, settings);
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "dfsi/core/progress.hpp"
+#include "dfsi/diagnostics/trajectory.hpp"
+#include "dfsi/flow/step_size.hpp"
+#include "dfsi/io/checkpoint.hpp"
+#include "dfsi/io/csv.hpp"
+#include "dfsi/io/vti.hpp"
+#include "dfsi/linalg/fft.hpp"
+
+namespace dfsi {
+
+template <class Solver>
+struct RunSettings {
+  double end_time = 1;
+  double cfl = 0.5;                                       // of Solver::time_step
+  double dt_max = std::numeric_limits<double>::infinity();
+  std::function<double(const Solver&)> step;              // the step rule instead of the CFL's
+  std::function<bool(const Solver&)> stop;                // ends the run early when true
+  std::function<void(const Solver&)> observe;             // after each accepted step (and at the start)
+  double cfl_limit = 5;                                   // above it the run is diverging
+  // Output: trajectory.csv and loads.csv (every body, every step), frame_NNNN.vti every
+  // frame_interval (0: none); nothing when empty.
+  std::filesystem::path output;
+  double frame_interval = 0;
+  // A checkpoint of the whole run in output/checkpoint every checkpoint_seconds of wall time,
+  // removed when the run ends; key names what it must be of (a restarted run may not differ).
+  double checkpoint_seconds = 300;
+  std::string key;
+  bool restart = false;  // go on from output/checkpoint, the trajectory cut back to its time
+  // FFTW's plans (linalg::export_fft_wisdom): empty, output/fftw_wisdom, read on a restart and
+  // removed at the end; given, read if there and written, so that runs given it plan alike.
+  std::filesystem::path fft_wisdom;
+  double progress_seconds = 2;
+};
+
+struct RunSummary {
+  long steps = 0;
+  double time = 0, wall_seconds = 0, mean_subiterations = 0;
+  bool stopped = false;  // by RunSettings::stop
+};
+
+namespace detail {
+// Cuts a CSV series back to its header and the rows whose first column (t) is at most t_end.
+inline void keep_rows_until(const std::filesystem::path& path, double t_end) {
+  std::ifstream in(path);
+  if (!in) fail("restart: the series {} is missing", path.string());
+  std::string line, kept;
+  std::getline(in, line);
+  kept = line + '\n';
+  while (std::getline(in, line))
+    if (std::strtod(line.c_str(), nullptr) <= t_end * (1 + 1e-14)) kept += line + '\n';
+  in.close();
+  io::write_atomically(path, [&](std::ostream& out) { out << kept; });
+}
+
+template <class Solver>
+std::filesystem::path wisdom_file(const RunSettings<Solver>& s) {
+  return s.fft_wisdom.empty() ? s.output / "fftw_wisdom" : s.fft_wisdom;
+}
+
+// loads.csv: each body's hydrodynamic force (with buoyancy) and torque of the last pass.
+template <int dim>
+std::vector<std::string> load_columns() {
+  std::vector<std::string> c{"t", "id"};
+  for (int d = 0; d < dim; ++d) c.push_back(std::string("f") + "xyz"[d]);
+  if (dim == 2) c.push_back("torque_z");
+  else c.insert(c.end(), {"torque_x", "torque_y", "torque_z"});
+  return c;
+}
+}  // namespace detail
+
+// Before the solver is built (its FFT plans are made then): the plans of the run before, for a
+// restart or for settings that share FFTW's wisdom.
+template <class Solver>
+void plan_as_before(const RunSettings<Solver>& s) {
+  const auto wisdom = detail::wisdom_file(s);
+  if ((s.restart || !s.fft_wisdom.empty()) && !s.output.empty() && std::filesystem::exists(wisdom))
+    linalg::import_fft_wisdom(wisdom);
+}
+
+// A solver built with its bodies added (after plan_as_before); a restart needs it built as the
+// run before was.
+template <class Solver>
+RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
+  constexpr int dim = Solver::dimension;
+  const auto& flow = solver.flow();
+  const bool writes = !s.output.empty();
+  const bool own_wisdom = s.fft_wisdom.empty();
+  const auto wisdom = detail::wisdom_file(s);
+  if (writes && !own_wisdom) linalg::export_fft_wisdom(wisdom);
+
+  io::CheckpointFile checkpoint(writes ? s.output / "checkpoint" : std::filesystem::path{}, s.checkpoint_seconds);
+  int frame = 0;
+  double next_frame = 0;
+  const auto visit = [&](auto& archive) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(archive)>, io::CheckpointWriter>)
+      linalg::export_fft_wisdom(wisdom);  // with every plan made so far
+    archive.same("run.key", s.key);
+    solver.checkpoint(archive);
+    archive.value("run.frame", frame);
+    archive.value("run.next_frame", next_frame);
+  };
+  if (s.restart) {
+    if (!writes || !std::filesystem::exists(checkpoint.path()))
+      fail("restart: there is no checkpoint {} to go on from", checkpoint.path().string());
+    checkpoint.restore(visit);
+    for (const char* series : {"trajectory.csv", "loads.csv"}) detail::keep_rows_until(s.output / series, flow.time());
+    fmt::print("restarted from {} at t = {:.6g}, step {}\n", checkpoint.path().string(), flow.time(), flow.steps());
+    std::fflush(stdout);
+  } else {
+    checkpoint.remove();  // of an earlier run: this one starts afresh
+  }
+
+  std::optional<diagnostics::TrajectoryWriter<dim>> trajectory;
+  std::optional<io::CsvWriter> loads;
+  std::optional<io::VtiWriter<dim>> vti;
+  if (writes) {
+    trajectory.emplace(s.output / "trajectory.csv", s.restart);
+    loads.emplace(s.output / "loads.csv", detail::load_columns<dim>(), s.restart);
+    loads->set_digits(17);
+    if (s.frame_interval > 0) vti.emplace(flow.grid());
+  }
+  const auto write = [&](bool with_loads) {
+    if (s.observe) s.observe(solver);
+    if (!writes) return;
+    const double t = flow.time();
+    trajectory->write(t, solver.particles());
+    if (with_loads)
+      for (std::size_t n = 0; n < solver.particles().size(); ++n) {
+        const auto& l = solver.interface().loads()[n];
+        std::vector<double> row{t, double(solver.particles()[n].id())};
+        for (int d = 0; d < dim; ++d) row.push_back(double(l.force[d]));
+        for (int i = 0; i < l.torque.size(); ++i) row.push_back(double(l.torque[i]));
+        loads->row(row);
+      }
+    if (vti && t >= next_frame - 1e-12) {
+      vti->clear();
+      vti->add("velocity", flow.velocity()).add("pressure", flow.pressure());
+      vti->write(s.output / fmt::format("frame_{:04d}.vti", frame++), t);
+      next_frame += s.frame_interval;
+    }
+  };
+  if (!s.restart) write(false);  // no loads before the first step
+
+  RunSummary summary;
+  Progress progress(s.end_time, s.progress_seconds);
+  progress.set_start_time(flow.time());
+  while (flow.time() < s.end_time - 1e-12 * std::max(1.0, std::abs(s.end_time))) {
+    if (s.stop && s.stop(solver)) {
+      summary.stopped = true;
+      break;
+    }
+    const double rule = s.step ? s.step(solver) : solver.time_step(s.cfl);
+    const double dt = flow::step_to_end(std::min(rule, s.dt_max), s.end_time - flow.time());
+    solver.step(dt);
+    const double cfl = flow.cfl(dt);
+    if (!(cfl <= s.cfl_limit))
+      fail("run: CFL {:.3g} above the limit {:g} at step {} (t = {:.6g}): the run diverged; the outputs and "
+           "checkpoint of the steps before are kept", cfl, s.cfl_limit, flow.steps(), flow.time());
+    write(true);
+    progress.update(flow.steps(), flow.time(), dt, cfl, int(solver.mean_subiterations()));
+    checkpoint.save_if_due(visit, progress.elapsed());
+  }
+  progress.update(flow.steps(), flow.time(), 0, 0, 0, true);
+  checkpoint.remove();
+  if (writes && own_wisdom) std::filesystem::remove(wisdom);
+  summary.steps = flow.steps();
+  summary.time = flow.time();
+  summary.wall_seconds = checkpoint.earlier_seconds() + progress.elapsed();
+  summary.mean_subiterations = solver.mean_subiterations();
+  return summary;
+}
+
+}  // namespace dfsi
