@@ -74,12 +74,12 @@ int main(int argc, char** argv) try {
     for (double xi : xis) {
       const examples::Method method{form, !(xi > 0), xi > 0 ? xi : 0};  // 0: calibrated
       const Result r = dim == 2 ? run<2>(cells, method, sigma, side) : run<3>(cells, method, sigma, side);
-      csv.row(std::vector<std::string>{std::to_string(dim), examples::name(form), std::to_string(cells),
+      csv.row(std::vector<std::string>{std::to_string(dim), examples::command_name(form), std::to_string(cells),
                                        fmt::format("{:g}", side), fmt::format("{:g}", xi), fmt::format("{:g}", sigma),
                                        fmt::format("{:.10g}", r.mean_velocity), fmt::format("{:.6f}", r.radius_error),
                                        std::to_string(r.steps), fmt::format("{:.1f}", r.wall_seconds)});
       fmt::print(stderr, "{}D {} d/dx {} xi/dx {:g} sigma {:g}: a_h/a - 1 = {:+.4f} ({} steps, {:.1f} s)\n", dim,
-                 examples::name(form), cells, xi, sigma, r.radius_error, r.steps, r.wall_seconds);
+                 examples::command_name(form), cells, xi, sigma, r.radius_error, r.steps, r.wall_seconds);
     }
   return 0;
 } catch (const std::exception& e) {

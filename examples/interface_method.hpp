@@ -8,37 +8,26 @@
 #include <type_traits>
 
 #include "dfsi/dfsi.hpp"
-#include "dfsi/sim/sharp_interface.hpp"
-#include "dfsi/spm/one_projection.hpp"
-#include "dfsi/spm/two_projection.hpp"
+#include "dfsi/methods.hpp"
 
 namespace examples {
 
-enum class Interface { Spm2P, Spm1P, Sim, SimFreshOnly };
+// The interface methods of the library's table (dfsi/methods.hpp). On the examples' command
+// lines SPM's names are short, and mean ξ from (3-29): 2p, 1p; sim and sim-fresh as the table.
+using Interface = dfsi::methods::Interface;
+using dfsi::methods::label;
 
-inline const char* name(Interface m) {
+inline const char* command_name(Interface m) {
   switch (m) {
     case Interface::Spm2P: return "2p";
     case Interface::Spm1P: return "1p";
-    case Interface::Sim: return "sim";
-    case Interface::SimFreshOnly: return "sim-fresh";
+    default: return dfsi::methods::name(m);
   }
-  return "?";
 }
-// "SPM 2P", "SIM fresh only": for tables and plots.
-inline const char* label(Interface m) {
-  switch (m) {
-    case Interface::Spm2P: return "SPM 2P";
-    case Interface::Spm1P: return "SPM 1P";
-    case Interface::Sim: return "SIM";
-    case Interface::SimFreshOnly: return "SIM fresh only";
-  }
-  return "?";
-}
-inline bool is_sim(Interface m) { return m == Interface::Sim || m == Interface::SimFreshOnly; }
+inline bool is_sim(Interface m) { return dfsi::methods::is_sharp(m); }
 inline Interface parse_interface(const std::string& text) {
-  for (Interface m : {Interface::Spm2P, Interface::Spm1P, Interface::Sim, Interface::SimFreshOnly})
-    if (text == name(m)) return m;
+  for (Interface m : {Interface::Spm2P, Interface::Spm1P, Interface::Sim, Interface::SimFresh})
+    if (text == command_name(m)) return m;
   dfsi::fail("the interface method is 2p, 1p, sim or sim-fresh (SPM with -cal: the calibrated thickness; -xi0.25: ξ = 0.25 Δx), not '{}'", text);
 }
 
@@ -51,7 +40,7 @@ struct Method {
   double xi_over_dx = 0;  // > 0: ξ/Δx fixed
 };
 inline std::string name(const Method& m) {
-  return std::string(name(m.interface)) + (m.calibrated ? "-cal" : "") + (m.xi_over_dx > 0 ? fmt::format("-xi{:g}", m.xi_over_dx) : "");
+  return std::string(command_name(m.interface)) + (m.calibrated ? "-cal" : "") + (m.xi_over_dx > 0 ? fmt::format("-xi{:g}", m.xi_over_dx) : "");
 }
 inline std::string label(const Method& m) {
   return std::string(label(m.interface)) + (m.calibrated ? " calibrated" : "") +
@@ -113,11 +102,15 @@ double cfl_or_stop(const Flow& flow, double dt, double limit = 5) {
   return cfl;
 }
 
-// Calls f(form) with the interface policy of method m built on grid g, and returns its result.
-template <int dim, class F>
-decltype(auto) with_interface(Interface m, const dfsi::grid::Grid<dim>& g, const InterfaceSettings<dim>& s, F&& f) {
-  auto spm = [&](auto tag) -> decltype(auto) {
-    using Form = typename decltype(tag)::type;
+// The parameters of method m's interface policy Form on grid g: SPM's with the thickness the
+// settings ask for, or SIM's, hybridised or not by the method.
+template <class Form, int dim>
+auto interface_parameters(Interface m, const dfsi::grid::Grid<dim>& g, const InterfaceSettings<dim>& s) {
+  if constexpr (is_sharp<Form>) {
+    auto parameters = s.sim;
+    parameters.ghost.hybridised = m == Interface::Sim;
+    return parameters;
+  } else {
     const double h = g.min_spacing();
     auto parameters = s.spm;
     parameters.reynolds = s.reynolds;  // the calibrated thickness's; (3-29) is given its own below
@@ -126,19 +119,30 @@ decltype(auto) with_interface(Interface m, const dfsi::grid::Grid<dim>& g, const
         : s.xi_over_dx > 0 ? s.xi_over_dx * h
                          : (s.thickness_factor > 0 ? s.thickness_factor : Form::thickness_factor) *
                                dfsi::spm::interface_thickness(h, s.length, s.reynolds, s.cfl);
-    Form form(g, parameters);
-    return f(form);
-  };
-  switch (m) {
-    case Interface::Spm2P: return spm(std::common_type<dfsi::spm::TwoProjection<dim>>{});
-    case Interface::Spm1P: return spm(std::common_type<dfsi::spm::OneProjection<dim>>{});
-    default: {
-      auto parameters = s.sim;
-      parameters.ghost.hybridised = m == Interface::Sim;
-      dfsi::sim::SharpInterface<dim> form(g, parameters);
-      return f(form);
-    }
+    return parameters;
   }
+}
+
+// Calls f(form) with the interface policy of method m built on grid g, and returns its result.
+template <int dim, class F>
+decltype(auto) with_interface(Interface m, const dfsi::grid::Grid<dim>& g, const InterfaceSettings<dim>& s, F&& f) {
+  return dfsi::methods::with_policies(m, [&](auto bundle) -> decltype(auto) {
+    using Form = typename decltype(bundle)::type::template interface<dim>;
+    Form form(g, interface_parameters<Form>(m, g, s));
+    return f(form);
+  });
+}
+
+// Calls f(solver) with a dfsi::Solver of method m on grid g, and returns its result.
+template <int dim, class F>
+decltype(auto) with_solver(Interface m, const dfsi::grid::Grid<dim>& g, const dfsi::grid::BoundaryConditions<dim>& boundaries,
+                           double viscosity, const InterfaceSettings<dim>& s, F&& f) {
+  return dfsi::methods::with_policies(m, [&](auto bundle) -> decltype(auto) {
+    using Policies = typename decltype(bundle)::type;
+    using Form = typename Policies::template interface<dim>;
+    dfsi::Solver<dim, Policies> solver(g, boundaries, viscosity, interface_parameters<Form>(m, g, s));
+    return f(solver);
+  });
 }
 
 }  // namespace examples

@@ -61,7 +61,7 @@ using examples::NoObserver;
 // What a checkpoint must match: everything of the case but its end, which a restarted run may move.
 inline std::string checkpoint_key(int dim, const Case& c) {
   return fmt::format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, xi/dx {:g}, {}{}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}",
-                     dim, c.reynolds, c.cells_per_diameter, c.cfl, c.xi_over_dx, examples::name(c.method), c.calibrated ? " calibrated" : "", int(c.pressure_ghost),
+                     dim, c.reynolds, c.cells_per_diameter, c.cfl, c.xi_over_dx, examples::command_name(c.method), c.calibrated ? " calibrated" : "", int(c.pressure_ghost),
                      c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
 }
 

@@ -59,7 +59,7 @@ int impulsive(int argc, char** argv) {
   c.half_height = 6;
   const auto total = koumoutsakos_leonard(""), pressure = koumoutsakos_leonard("_pressure"),
              friction = koumoutsakos_leonard("_friction");
-  io::CsvWriter csv(io::results_dir() / fmt::format("impulsive_cylinder_{}_{}.csv", examples::name(c.method), c.cells_per_diameter),
+  io::CsvWriter csv(io::results_dir() / fmt::format("impulsive_cylinder_{}_{}.csv", examples::command_name(c.method), c.cells_per_diameter),
                     {"T", "cd", "cd_pressure", "cd_friction", "cd_kl", "cd_pressure_kl", "cd_friction_kl"});
   Deviation d_total, d_pressure, d_friction;
   const auto r = bluff_body::run(c, [&](double t, const bluff_body::Result& now) {
@@ -73,7 +73,7 @@ int impulsive(int argc, char** argv) {
   });
   fmt::print("impulsive cylinder Re 1000, D/dx = {}, CFL {:g}, {}: C_D(T = {:g}) = {:.4f} (K&L {:.4f}); from T = 1, |C_D - K&L| "
              "largest {:.4f}, RMS {:.4f}",
-             c.cells_per_diameter, c.cfl, examples::name(c.method), end_T, r.cd, total(end_T), d_total.largest,
+             c.cells_per_diameter, c.cfl, examples::command_name(c.method), end_T, r.cd, total(end_T), d_total.largest,
              d_total.root_mean_square());
   if (d_pressure.points > 0)
     fmt::print("; pressure part largest {:.4f}, RMS {:.4f}; friction part largest {:.4f}, RMS {:.4f}", d_pressure.largest,
@@ -85,10 +85,10 @@ int impulsive(int argc, char** argv) {
 void print(const moving_frame::Case& c, const moving_frame::Result& r) {
   const std::string variant = c.method == examples::Interface::Sim
                                   ? fmt::format(", {}, hybrid C_H {:g}", sim::name(c.pressure_ghost), c.hybrid_cells_a_step)
-                                  : c.method == examples::Interface::SimFreshOnly ? fmt::format(", {}", sim::name(c.pressure_ghost)) : "";
+                                  : c.method == examples::Interface::SimFresh ? fmt::format(", {}", sim::name(c.pressure_ghost)) : "";
   fmt::print("moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
              "largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
-             c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::name(c.method), variant, r.mean_difference,
+             c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::command_name(c.method), variant, r.mean_difference,
              r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
 }
 
@@ -110,7 +110,7 @@ int moving(int argc, char** argv) {
                                         {Interface::Sim, Ghost::WallMomentum, thesis},
                                         {Interface::Sim, Ghost::WallMomentum, spatial},
                                         {Interface::Sim, Ghost::Extrapolated, bounded},
-                                        {Interface::SimFreshOnly, Ghost::WallMomentum, bounded},
+                                        {Interface::SimFresh, Ghost::WallMomentum, bounded},
                                         {Interface::Spm2P, Ghost::WallMomentum, bounded},
                                         {Interface::Spm1P, Ghost::WallMomentum, bounded}};
     for (int cells : {16, 32})

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "dfsi/run.hpp"
 #include "interface_method.hpp"
 
 namespace settling_disk {
@@ -41,13 +42,6 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
                   double frame_interval = 0.05) {
   const double h = diameter / c.cells_per_diameter;
   grid::Grid<2> g({int(2 / h + 0.5), int(6 / h + 0.5)}, Vec<2>(0, 0), Vec<2>(2, 6));
-  flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, nu);  // closed box, no-slip walls
-  flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
-
-  rigid::State<2> start;
-  start.position = Vec<2>(1, 4);
-  std::vector<particles::Particle<2>> disk;
-  disk.emplace_back(0, geometry::Sphere<2>{diameter / 2}, density_ratio, start, particles::Motion::Free, c.scheme);
   examples::InterfaceSettings<2> settings;
   settings.length = diameter;
   // (3-29) at the particle Reynolds number of the fall (~300; the correlation was fitted below
@@ -59,41 +53,43 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
   settings.xi_over_dx = c.xi_over_dx;
   settings.spm.gravity = settings.sim.gravity = Vec<2>(0, -gravity);
   settings.spm.penalty = c.penalty;
-  return examples::with_interface(c.interface, g, settings, [&](auto& coupling) {
-    coupling::Options options;
+  // a closed box, no-slip walls, fluid at rest
+  return examples::with_solver(c.interface, g, grid::BoundaryConditions<2>{}, nu, settings, [&](auto& solver) {
+    using Solver = std::decay_t<decltype(solver)>;
+    rigid::State<2> start;
+    start.position = Vec<2>(1, 4);
+    solver.add(particles::Particle<2>(0, geometry::Sphere<2>{diameter / 2}, density_ratio, start, particles::Motion::Free,
+                                      c.scheme));
+    coupling::Options& options = solver.options();
     options.method = c.method;
     options.velocity_scale = 10;         // cm/s, the order of the fall speed
     options.length_scale = diameter;
     options.converge_fluid = false;      // see coupling::Options: the particle converges first
 
     Result r;
-    Progress progress(c.end_time, 5.0);
-    long subiterations = 0;
     int frames = 0;
     double next_frame = 0;
-    auto record = [&] {
-      const auto& s = disk[0].state();
-      r.trajectory.push_back({flow.time(), s.position[0], s.position[1], s.velocity[0], s.velocity[1]});
-      r.peak_fall_speed = std::max(r.peak_fall_speed, -s.velocity[1]);
-      if (frame && flow.time() >= next_frame - 1e-12) {
-        frame(flow, frames++);
+    RunSettings<Solver> run;
+    run.end_time = c.end_time;
+    run.progress_seconds = 5;
+    // the disk's CFL number, at least that of 1 cm/s, and at most 1 ms
+    run.step = [&](const Solver& s) {
+      const double speed = std::max(1.0, double(s.particles()[0].state().velocity.norm()));
+      return std::min({c.cfl * h / speed, 1e-3, double(s.interface().max_time_step(s.flow()))});
+    };
+    run.stop = [&](const Solver& s) { return s.particles()[0].state().position[1] <= c.stop_height; };
+    run.observe = [&](const Solver& s) {
+      const auto& st = s.particles()[0].state();
+      r.trajectory.push_back({s.time(), st.position[0], st.position[1], st.velocity[0], st.velocity[1]});
+      r.peak_fall_speed = std::max(r.peak_fall_speed, -double(st.velocity[1]));
+      if (frame && s.time() >= next_frame - 1e-12) {
+        frame(s.flow(), frames++);
         next_frame += frame_interval;
       }
     };
-    record();
-    while (disk[0].state().position[1] > c.stop_height && flow.time() < c.end_time) {
-      const double speed = std::max(1.0, disk[0].state().velocity.norm());
-      const double dt = std::min({c.cfl * h / speed, 1e-3, double(coupling.max_time_step(flow))});
-      subiterations += coupling.step(flow, disk, dt, options);
-      const Vec<2> x = disk[0].state().position;
-      if (!(x[0] > 0 && x[0] < 2 && x[1] > 0 && x[1] < 6))  // NaN fails this too
-        fail("settling disk: the disk is outside the domain at t = {:.4g} s (at ({:.3g}, {:.3g})): the coupling diverged",
-             flow.time(), x[0], x[1]);
-      record();
-      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
-    }
-    r.mean_subiterations = double(subiterations) / double(flow.steps());
-    r.wall_seconds = progress.elapsed();
+    const RunSummary summary = dfsi::run(solver, run);
+    r.mean_subiterations = summary.mean_subiterations;
+    r.wall_seconds = summary.wall_seconds;
     return r;
   });
 }

@@ -123,7 +123,7 @@ int grids(int argc, char** argv) {
       if (checkpoint_minutes > 0) {
         c.checkpoint = io::results_dir() / "checkpoints" /
                        fmt::format("sphere_grids_re{:g}_dx{}_{}_box{:g}_{:g}_{:g}.checkpoint", re, c.cells_per_diameter,
-                                   examples::name(c.method), box.upstream, box.downstream, box.half_width);
+                                   examples::command_name(c.method), box.upstream, box.downstream, box.half_width);
         c.checkpoint_seconds = 60 * checkpoint_minutes;
       }
       const auto r = bluff_body::run<3>(c);

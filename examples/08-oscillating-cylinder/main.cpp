@@ -17,7 +17,7 @@ using namespace oscillating_cylinder;
 
 void write_history(const Case& c, const Result& r) {
   io::CsvWriter csv(io::results_dir() / "oscillating_cylinder" /
-                        fmt::format("oscillating_cylinder_{}_dx{}_cfl{:g}_xi{:g}.csv", examples::name(c.method),
+                        fmt::format("oscillating_cylinder_{}_dx{}_cfl{:g}_xi{:g}.csv", examples::command_name(c.method),
                                     c.cells_per_diameter, c.cfl, c.xi_over_dx),
                     {"t", "phase", "cd"});
   for (const auto& [t, phase, cd] : r.history) csv.row({t, phase, cd});
@@ -49,7 +49,7 @@ int study(int argc, char** argv) {
         c.method = examples::parse_interface(method);
         if (checkpoint_minutes > 0)
           c.checkpoint = io::results_dir() / "checkpoints" /
-                         fmt::format("oscillating_cylinder_{}_dx{}_cfl{:g}_cycles{}.checkpoint", examples::name(c.method),
+                         fmt::format("oscillating_cylinder_{}_dx{}_cfl{:g}_cycles{}.checkpoint", examples::command_name(c.method),
                                      c.cells_per_diameter, c.cfl, c.cycles);
         try {
           const Result r = run(c);

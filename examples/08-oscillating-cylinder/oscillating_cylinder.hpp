@@ -74,7 +74,7 @@ inline void measure(Result& r) {
 // What a checkpoint must match: everything of the case but the checkpoint's own settings.
 inline std::string checkpoint_key(const Case& c) {
   return fmt::format("oscillating cylinder, D/dx {}, CFL {:g}, {} cycles, {}, xi/dx {:g}, Green's columns {}", c.cells_per_diameter,
-                     c.cfl, c.cycles, examples::name(c.method), c.xi_over_dx, c.green_columns);
+                     c.cfl, c.cycles, examples::command_name(c.method), c.xi_over_dx, c.green_columns);
 }
 
 // The run from rest; on_step(t) is called after every step of this process (a run resumed from

@@ -185,6 +185,7 @@ class Solver {
   Flow& flow() { return flow_; }
   const Flow& flow() const { return flow_; }
   Interface& interface() { return interface_; }
+  const Interface& interface() const { return interface_; }
   Collision& collision() { return collision_; }
   std::vector<Particle>& particles() { return particles_; }
   const std::vector<Particle>& particles() const { return particles_; }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dfsi/dfsi.hpp"
+#include "dfsi/methods.hpp"
 #include "dfsi/run.hpp"
 #include "dfsi/solver.hpp"
 #include "dfsi/sim/sharp_interface.hpp"
@@ -141,23 +142,11 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   return 0;
 }
 
-// The bundles a scene can name: its interface form; the coupling it names is set at run time.
-struct OneProjectionPolicies : DefaultPolicies {};
-struct TwoProjectionPolicies : DefaultPolicies {
-  template <int d>
-  using interface = spm::TwoProjection<d>;
-};
-
-struct SharpInterfacePolicies : DefaultPolicies {
-  template <int d>
-  using interface = sim::SharpInterface<d>;
-};
-
 template <int dim>
 int run_dim(const Scene& s, const RunOptions& o) {
-  if (s.interface == "spm-1p") return run_scene<dim, OneProjectionPolicies>(s, o);
-  if (s.interface == "spm-2p") return run_scene<dim, TwoProjectionPolicies>(s, o);
-  return run_scene<dim, SharpInterfacePolicies>(s, o);
+  return methods::with_policies(methods::parse_interface(s.interface), [&](auto bundle) {
+    return run_scene<dim, typename decltype(bundle)::type>(s, o);
+  });
 }
 
 }  // namespace

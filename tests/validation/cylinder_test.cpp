@@ -93,7 +93,7 @@ TEST_CASE("SIM moving body: the Galilean check, and what keeps it stable", "[val
   c.pressure_ghost = dfsi::sim::PressureGhost::WallMomentum;
   c.cells_per_step = 0.25;
   const auto hybridised = moving_frame::run(c);
-  c.method = examples::Interface::SimFreshOnly;
+  c.method = examples::Interface::SimFresh;
   const auto fresh_only = moving_frame::run(c);
   fmt::print("moving frame D/dx 16: 0.5 cells a step, mean difference {:+.4f}, spurious RMS {:.4f} (extrapolated ghost: {}); "
              "0.25 cells a step, spurious RMS {:.4f} hybridised, {:.4f} fresh only\n",

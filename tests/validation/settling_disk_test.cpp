@@ -38,5 +38,5 @@ TEST_CASE("The settling disk with SPM 1P follows Bergmann et al. (2014) as close
 TEST_CASE("The settling disk diverges with explicit coupling", "[validation][settling-disk]") {
   settling_disk::Case c;
   c.method = dfsi::coupling::Method::Explicit;
-  CHECK_THROWS_WITH(settling_disk::run(c), Catch::Contains("outside the domain"));
+  CHECK_THROWS_WITH(settling_disk::run(c), Catch::Contains("diverged"));  // the CFL limit, before it leaves the box
 }

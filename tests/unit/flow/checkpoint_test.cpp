@@ -91,7 +91,7 @@ std::pair<rigid::State<2>, grid::VectorField<2>> falling_disk(examples::Interfac
 TEST_CASE("A free body's run restored from a checkpoint takes the steps of the run that never stopped", "[flow][checkpoint]") {
   for (const auto method : {examples::Interface::Spm1P, examples::Interface::Sim}) {
     INFO(examples::label(method));
-    const fs::path path = scratch(fmt::format("falling_disk_{}.checkpoint", examples::name(method)));
+    const fs::path path = scratch(fmt::format("falling_disk_{}.checkpoint", examples::command_name(method)));
     const auto [straight, u_straight] = falling_disk(method, 16, path, 8);
     const auto [resumed, u_resumed] = falling_disk(method, 16, {}, 0, path);
     CHECK(straight.velocity.norm() > 0.01);               // it fell
@@ -138,7 +138,7 @@ TEST_CASE("An oscillating-cylinder run that dies goes on from its checkpoint to 
     c.cycles = 1;
     c.method = method;
     const auto straight = oscillating_cylinder::run(c);
-    c.checkpoint = scratch(fmt::format("oscillating_{}.checkpoint", examples::name(method)));
+    c.checkpoint = scratch(fmt::format("oscillating_{}.checkpoint", examples::command_name(method)));
     fs::remove(c.checkpoint);
     c.checkpoint_seconds = 0;  // after every step
     struct Died {};
@@ -262,7 +262,7 @@ TEST_CASE("A bluff-body run that dies goes on from its checkpoint to the answer 
     c.end_time = 1.5;  // 24 steps at CFL 0.5, and a drift over the last 16
     const auto straight = bluff_body::run(c);
 
-    c.checkpoint = scratch(fmt::format("bluff_body_{}.checkpoint", examples::name(method)));
+    c.checkpoint = scratch(fmt::format("bluff_body_{}.checkpoint", examples::command_name(method)));
     fs::remove(c.checkpoint);
     c.checkpoint_seconds = 0;  // after every step
     struct Died {};
