@@ -3,7 +3,8 @@
 # Idempotent: apt skips what is installed, cmake reuses the build folder.
 # Usage: scripts/setup.sh [build-dir] [target ...]   (no targets: all of them)
 #   DFSI_WITH_PETSC=ON|OFF switches the PETSc backend (and its packages) on or off; unset, the
-#   build folder keeps what it had (OFF on a new one).
+#   build folder keeps what it had (OFF on a new one). DFSI_WERROR=ON makes warnings errors in
+#   dfsi's own targets (CI).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
@@ -27,6 +28,7 @@ fi
 
 options=(-DCMAKE_BUILD_TYPE=Release)
 [ -n "${DFSI_WITH_PETSC:-}" ] && options+=(-DDFSI_WITH_PETSC="$DFSI_WITH_PETSC")
+[ -n "${DFSI_WERROR:-}" ] && options+=(-DDFSI_WERROR="$DFSI_WERROR")
 mkdir -p "$build"
 cmake -S "$here" -B "$build" "${options[@]}" > "$build/configure.log" 2>&1 \
   || { cat "$build/configure.log"; exit 1; }
