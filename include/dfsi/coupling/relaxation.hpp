@@ -45,8 +45,7 @@ struct Options {
   // true: (4-27) for the fluid's velocity and pressure too. The default converges on the
   // particles' velocities alone (the fluid iterate is then whatever those sub-iterations
   // produced): with two projections the fluid converges like an alternating projection,
-  // slowly (measured: a factor 0.93 per sub-iteration on the settling disk, more than 100
-  // sub-iterations in a first step), while the particles converge in a few.
+  // slowly, while the particles converge in a few (docs/spm.md).
   bool converge_fluid = false;
 
   double nondimensional_step(double dt) const { return dt * velocity_scale / length_scale; }

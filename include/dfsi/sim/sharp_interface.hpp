@@ -4,12 +4,10 @@
 // through the ghost-fluid boundary (ghost_fluid.hpp) and the loads from the surface tractions.
 // The nodes and extrapolation rows are placed once a step, for the bodies where they will be at
 // its end (prescribed; free ones with their velocities held), and held through its
-// sub-iterations, whose passes
-// change only the walls' velocities: a body moving within the step would flip nodes between
-// fluid and ghost from one pass to the next, and the loads would jump, so that sub-iterations
-// could not converge (measured: no convergence in 100 at ρs/ρf = 10 for the disk in a
-// channel). The geometry is then explicit for a free body, second order in the step; its
-// velocity is not.
+// sub-iterations, whose passes change only the walls' velocities: a body moving within the step
+// would flip nodes between fluid and ghost from one pass to the next, and the loads would jump,
+// so that sub-iterations could not converge (docs/sim.md). The geometry is then explicit for a
+// free body, second order in the step; its velocity is not.
 // Each pass also starts from the accepted pressure (FractionalStep::restart_pressure()), so that
 // the sub-iterations solve for the bodies' velocities alone.
 #include <string>
