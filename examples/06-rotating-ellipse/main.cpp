@@ -8,9 +8,12 @@
 #include <cstdlib>
 #include <string>
 
+#include <limits>
+
+#include "dfsi/core/stopwatch.hpp"
 #include "dfsi/dfsi.hpp"
-#include "dfsi/spm/one_projection.hpp"
-#include "dfsi/spm/two_projection.hpp"
+#include "dfsi/methods.hpp"
+#include "dfsi/run.hpp"
 
 namespace {
 
@@ -22,49 +25,52 @@ struct Run {
   std::string failure;
 };
 
-template <class Form>
+template <class Policies>
 Run run_with(double density_ratio, rigid::Scheme scheme, coupling::Method method, int cells_per_unit, double end_time,
              io::CsvWriter* history, double label) {
+  using Form = typename Policies::template interface<2>;
+  using Solver = dfsi::Solver<2, Policies>;
   const double cfl = 0.2, h = 1.0 / cells_per_unit;
   grid::Grid<2> g({30 * cells_per_unit, 10 * cells_per_unit}, Vec<2>(0, 0), Vec<2>(30, 10));
   grid::BoundaryConditions<2> bc;
   const auto stream = grid::BoundaryCondition<2>::dirichlet([](const Vec<2>&, double) { return Vec<2>(1, 0); });
   bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<2>::zero_gradient()).set_axis(1, stream);
-  flow::FractionalStep<2> flow(g, bc, 2.5 / 100);  // Re = U a / ν with the major axis a = 2.5
-  flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
+  spm::Parameters<2> parameters;
+  parameters.interface_thickness = Form::thickness_factor * spm::interface_thickness(h, 2.5, 100.0, cfl);  // d: the major axis
+  Solver solver(g, bc, 2.5 / 100, parameters);  // Re = U a / ν with the major axis a = 2.5
+  solver.flow().set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
   rigid::State<2> s;
   s.position = Vec<2>(5, 5);
   s.orientation = rigid::Orientation<2>(M_PI / 4);
-  std::vector<particles::Particle<2>> ellipse;
-  ellipse.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(1.25, 0.35)}, density_ratio, s, particles::Motion::Rotating, scheme);
-  spm::Parameters<2> parameters;
-  parameters.interface_thickness = Form::thickness_factor * spm::interface_thickness(h, 2.5, 100.0, cfl);  // d: the major axis
-  Form coupling(g, parameters);
-  coupling::Options options;
+  solver.add(particles::Particle<2>(0, geometry::Ellipsoid<2>{Vec<2>(1.25, 0.35)}, density_ratio, s, particles::Motion::Rotating,
+                                    scheme));
+  coupling::Options& options = solver.options();
   options.method = method;
   options.converge_fluid = false;
   options.max_subiterations = 200;
+  RunSettings<Solver> settings;
+  settings.end_time = end_time;
+  settings.progress_seconds = 10;
+  settings.step = [dt = cfl * h](const Solver&) { return dt; };
+  settings.cfl_limit = std::numeric_limits<double>::infinity();  // the rotation's own test below
+  settings.observe = [&](const Solver& sv) {
+    if (sv.flow().steps() == 0) return;
+    const double theta = sv.particles()[0].state().orientation.angle();
+    const double omega = sv.particles()[0].state().angular_velocity[0];
+    if (!std::isfinite(theta) || std::abs(omega) > 100)
+      fail("rotating ellipse: the rotation diverged (ω = {:.3g}) at t = {:.4g}", omega, sv.time());
+    if (history && sv.flow().steps() % 5 == 0) history->row({label, sv.time(), theta, omega});
+  };
   Run r;
-  Progress progress(end_time, 10.0);
-  const double dt = cfl * h;
-  long subiterations = 0;
   try {
-    while (flow.time() < end_time - 1e-12) {
-      subiterations += coupling.step(flow, ellipse, dt, options);
-      const double theta = ellipse[0].state().orientation.angle();
-      const double omega = ellipse[0].state().angular_velocity[0];
-      if (!std::isfinite(theta) || std::abs(omega) > 100)
-        fail("rotating ellipse: the rotation diverged (ω = {:.3g}) at t = {:.4g}", omega, flow.time());
-      if (history && flow.steps() % 5 == 0) history->row({label, flow.time(), theta, omega});
-      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
-    }
+    ScopedTimer clock(r.wall_seconds);
+    dfsi::run(solver, settings);
   } catch (const dfsi::Error& e) {
-    r.failed_at = flow.time();
+    r.failed_at = solver.time();
     r.failure = e.what();
   }
-  r.final_angle = ellipse[0].state().orientation.angle();
-  r.mean_subiterations = flow.steps() ? double(subiterations) / double(flow.steps()) : 0;
-  r.wall_seconds = progress.elapsed();
+  r.final_angle = solver.particles()[0].state().orientation.angle();
+  r.mean_subiterations = solver.mean_subiterations();
   return r;
 }
 
@@ -72,8 +78,8 @@ bool one_projection = false;
 
 Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int cells_per_unit, double end_time,
         io::CsvWriter* history, double label) {
-  return one_projection ? run_with<spm::OneProjection<2>>(density_ratio, scheme, method, cells_per_unit, end_time, history, label)
-                        : run_with<spm::TwoProjection<2>>(density_ratio, scheme, method, cells_per_unit, end_time, history, label);
+  return one_projection ? run_with<methods::OneProjection>(density_ratio, scheme, method, cells_per_unit, end_time, history, label)
+                        : run_with<methods::TwoProjection>(density_ratio, scheme, method, cells_per_unit, end_time, history, label);
 }
 
 }  // namespace
