@@ -5,7 +5,7 @@
 // that stops the run with the step and keeps the outputs and checkpoint of the last good step,
 // and the progress line.
 //
-//   dfsi::RunSettings settings;
+//   dfsi::RunSettings<decltype(solver)> settings;
 //   settings.end_time = 0.3;
 //   settings.output = "results/disk";
 //   dfsi::run(solver, settings);
@@ -142,6 +142,7 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
     loads->set_digits(17);
     if (s.frame_interval > 0) vti.emplace(flow.grid());
   }
+  std::vector<double> row;  // one loads row, kept between steps
   const auto write = [&](bool with_loads) {
     if (s.observe) s.observe(solver);
     if (!writes) return;
@@ -150,7 +151,7 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
     if (with_loads)
       for (std::size_t n = 0; n < solver.particles().size(); ++n) {
         const auto& l = solver.interface().loads()[n];
-        std::vector<double> row{t, double(solver.particles()[n].id())};
+        row.assign({t, double(solver.particles()[n].id())});
         for (int d = 0; d < dim; ++d) row.push_back(double(l.force[d]));
         for (int i = 0; i < l.torque.size(); ++i) row.push_back(double(l.torque[i]));
         loads->row(row);
