@@ -31,6 +31,11 @@
 
 namespace dfsi {
 
+// Whether a run goes on from a checkpoint: never (it starts afresh and removes an old one), one
+// that must be there (dfsi-run --restart), or one if there is (a study that is run again until it
+// has finished).
+enum class Restart { Never, Required, IfFound };
+
 template <class Solver>
 struct RunSettings {
   double end_time = 1;
@@ -44,11 +49,22 @@ struct RunSettings {
   // frame_interval (0: none); nothing when empty.
   std::filesystem::path output;
   double frame_interval = 0;
-  // A checkpoint of the whole run in output/checkpoint every checkpoint_seconds of wall time,
-  // removed when the run ends; key names what it must be of (a restarted run may not differ).
+  // A checkpoint of the whole run every checkpoint_seconds of wall time, in `checkpoint` (empty:
+  // output/checkpoint; none if both are empty), removed when the run ends; key names what it must
+  // be of (a restarted run may not differ). A restart cuts the output's series back to its time.
   double checkpoint_seconds = 300;
+  std::filesystem::path checkpoint;
   std::string key;
-  bool restart = false;  // go on from output/checkpoint, the trajectory cut back to its time
+  Restart restart = Restart::Never;
+  // The caller's own state between steps (what its observe hook has gathered), kept in the
+  // checkpoint beside the solver's: set with keep(), from one visitor of either archive.
+  std::function<void(io::CheckpointWriter&)> save_also;
+  std::function<void(io::CheckpointReader&)> restore_also;
+  template <class Visit>
+  void keep(Visit visit) {
+    save_also = visit;
+    restore_also = visit;
+  }
   // FFTW's plans (linalg::export_fft_wisdom): empty, output/fftw_wisdom, read on a restart and
   // removed at the end; given, read if there and written, so that runs given it plan alike.
   std::filesystem::path fft_wisdom;
@@ -80,6 +96,11 @@ std::filesystem::path wisdom_file(const RunSettings<Solver>& s) {
   return s.fft_wisdom.empty() ? s.output / "fftw_wisdom" : s.fft_wisdom;
 }
 
+template <class Solver>
+std::filesystem::path checkpoint_file(const RunSettings<Solver>& s) {
+  return !s.checkpoint.empty() || s.output.empty() ? s.checkpoint : s.output / "checkpoint";
+}
+
 // loads.csv: each body's hydrodynamic force (with buoyancy) and torque of the last pass.
 template <int dim>
 std::vector<std::string> load_columns() {
@@ -96,7 +117,7 @@ std::vector<std::string> load_columns() {
 template <class Solver>
 void plan_as_before(const RunSettings<Solver>& s) {
   const auto wisdom = detail::wisdom_file(s);
-  if ((s.restart || !s.fft_wisdom.empty()) && !s.output.empty() && std::filesystem::exists(wisdom))
+  if ((s.restart != Restart::Never || !s.fft_wisdom.empty()) && !s.output.empty() && std::filesystem::exists(wisdom))
     linalg::import_fft_wisdom(wisdom);
 }
 
@@ -111,34 +132,47 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
   const auto wisdom = detail::wisdom_file(s);
   if (writes && !own_wisdom) linalg::export_fft_wisdom(wisdom);
 
-  io::CheckpointFile checkpoint(writes ? s.output / "checkpoint" : std::filesystem::path{}, s.checkpoint_seconds);
+  io::CheckpointFile checkpoint(detail::checkpoint_file(s), s.checkpoint_seconds);
   int frame = 0;
   double next_frame = 0;
   const auto visit = [&](auto& archive) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(archive)>, io::CheckpointWriter>)
-      linalg::export_fft_wisdom(wisdom);  // with every plan made so far
+    constexpr bool saving = std::is_same_v<std::decay_t<decltype(archive)>, io::CheckpointWriter>;
+    if constexpr (saving)
+      if (writes) linalg::export_fft_wisdom(wisdom);  // with every plan made so far
     archive.same("run.key", s.key);
     solver.checkpoint(archive);
     archive.value("run.frame", frame);
     archive.value("run.next_frame", next_frame);
+    if constexpr (saving) {
+      if (s.save_also) s.save_also(archive);
+    } else if (s.restore_also) {
+      s.restore_also(archive);
+    }
   };
-  if (s.restart) {
-    if (!writes || !std::filesystem::exists(checkpoint.path()))
+  bool restarted = false;
+  if (s.restart == Restart::Never) {
+    checkpoint.remove();  // of an earlier run: this one starts afresh
+  } else {
+    if (s.restart == Restart::Required && !(checkpoint.enabled() && std::filesystem::exists(checkpoint.path())))
       fail("restart: there is no checkpoint {} to go on from", checkpoint.path().string());
-    checkpoint.restore(visit);
-    for (const char* series : {"trajectory.csv", "loads.csv"}) detail::keep_rows_until(s.output / series, flow.time());
+    restarted = checkpoint.restore(visit);
+  }
+  if (restarted) {
+    if (flow.time() > s.end_time * (1 + 1e-12))
+      fail("restart: the checkpoint {} is at t = {:.6g}, after this run's end {:.6g}", checkpoint.path().string(), flow.time(),
+           s.end_time);
+    if (writes)
+      for (const char* series : {"trajectory.csv", "loads.csv"}) detail::keep_rows_until(s.output / series, flow.time());
     fmt::print("restarted from {} at t = {:.6g}, step {}\n", checkpoint.path().string(), flow.time(), flow.steps());
     std::fflush(stdout);
-  } else {
-    checkpoint.remove();  // of an earlier run: this one starts afresh
   }
 
   std::optional<diagnostics::TrajectoryWriter<dim>> trajectory;
   std::optional<io::CsvWriter> loads;
   std::optional<io::VtiWriter<dim>> vti;
   if (writes) {
-    trajectory.emplace(s.output / "trajectory.csv", s.restart);
-    loads.emplace(s.output / "loads.csv", detail::load_columns<dim>(), s.restart);
+    trajectory.emplace(s.output / "trajectory.csv", restarted);
+    loads.emplace(s.output / "loads.csv", detail::load_columns<dim>(), restarted);
     loads->set_digits(17);
     if (s.frame_interval > 0) vti.emplace(flow.grid());
   }
@@ -163,18 +197,19 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
       next_frame += s.frame_interval;
     }
   };
-  if (!s.restart) write(false);  // no loads before the first step
+  if (!restarted) write(false);  // no loads before the first step
 
   RunSummary summary;
   Progress progress(s.end_time, s.progress_seconds);
   progress.set_start_time(flow.time());
-  while (flow.time() < s.end_time - 1e-12 * std::max(1.0, std::abs(s.end_time))) {
+  for (bool last = !(flow.time() < s.end_time - 1e-12 * std::max(1.0, std::abs(s.end_time))); !last;) {
     if (s.stop && s.stop(solver)) {
       summary.stopped = true;
       break;
     }
-    const double rule = s.step ? s.step(solver) : solver.time_step(s.cfl);
-    const double dt = flow::step_to_end(std::min(rule, s.dt_max), s.end_time - flow.time());
+    const double rule = std::min(s.step ? s.step(solver) : solver.time_step(s.cfl), s.dt_max);
+    const double remaining = s.end_time - flow.time(), dt = flow::step_to_end(rule, remaining);
+    last = flow::reaches_end(dt, remaining);
     solver.step(dt);
     const double cfl = flow.cfl(dt);
     if (!(cfl <= s.cfl_limit))

@@ -19,9 +19,8 @@
 #include <limits>
 #include <type_traits>
 #include <utility>
-#include <vector>
-
 #include <functional>
+#include <vector>
 
 #include "dfsi/collision/none.hpp"
 #include "dfsi/coupling/relaxation.hpp"
@@ -181,6 +180,7 @@ class Solver {
   }
 
   double time() const { return flow_.time(); }
+  double last_step() const { return last_step_; }  // 0 before the first
   double mean_subiterations() const { return flow_.steps() ? double(subiterations_) / double(flow_.steps()) : 0; }
   Flow& flow() { return flow_; }
   const Flow& flow() const { return flow_; }

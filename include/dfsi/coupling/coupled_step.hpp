@@ -7,7 +7,7 @@
 //   3. body forces: gravity, and whatever the caller adds (a collision law, user forces);
 //   4. body solve and relaxation (4-25)/(4-26), then the rest of the method's pass;
 //   5. 2–4 again until the bodies' velocities change by less than ε Δt² (4-27), or once for
-//      explicit coupling; then accept.
+//      explicit coupling or when no body is free (nothing to couple); then accept.
 // The method supplies, by CRTP,
 //   void begin_coupled_step(Flow&, std::vector<Particle>&, Real dt)  phase 1: what the first pass needs
 //   void fluid_pass(Flow&, std::vector<Particle>&, Real dt)          phase 2: fills loads_
@@ -16,6 +16,7 @@
 //   void end_coupled_step()                                           after the step is accepted
 //   void checkpoint_method(Archive&, std::vector<Particle>&,         what it keeps from one step
 //                          const std::string& prefix)                to the next
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <type_traits>
@@ -72,10 +73,15 @@ class CoupledStep {
     const Real t_new = flow.time() + dt;
     flow.begin_step(dt);
     derived().begin_coupled_step(flow, particles, dt);  // 1
-    const int max_k = options.method == Method::Explicit ? 1 : options.max_subiterations;
+    // Without a free body nothing is coupled: one pass, unless the fluid itself is to converge.
+    const bool couples = options.converge_fluid || std::any_of(particles.begin(), particles.end(), [](const Particle& p) {
+                           return p.motion() == particles::Motion::Free;
+                         });
+    const bool one_pass = options.method == Method::Explicit || !couples;
+    const int max_k = one_pass ? 1 : options.max_subiterations;
     const Real tolerance = Real(options.velocity_tolerance(dt));
     int k = 0;
-    bool converged = options.method == Method::Explicit;
+    bool converged = one_pass;
     while (k < max_k && !(k > 1 && converged)) {
       if (k > 0 && options.converge_fluid) remember_iterate(flow);  // only the fluid test needs it
       derived().fluid_pass(flow, particles, dt);                    // 2

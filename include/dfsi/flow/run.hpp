@@ -57,8 +57,9 @@ RunSummary run(Solver& solver, const RunOptions& o,
   auto previous = solver.velocity();
   double next_check = solver.time() + o.steady_interval, last_check = solver.time();
   if (output) output(solver, summary.outputs++);
-  while (solver.time() < o.end_time - eps) {
-    const double step_dt = step_to_end(dt, o.end_time - solver.time());
+  for (bool last = !(solver.time() < o.end_time - eps); !last;) {
+    const double remaining = o.end_time - solver.time(), step_dt = step_to_end(dt, remaining);
+    last = reaches_end(step_dt, remaining);
     solver.step(step_dt);
     const double s = solver.speed_over_spacing();
     const double cfl = s * step_dt;

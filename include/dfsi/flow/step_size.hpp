@@ -23,12 +23,16 @@ inline double held_step(double previous, double target,
 // The step dt cut to land on the end `remaining` away without a sliver: where one step would
 // overshoot but two would not reach it, the two last steps share what is left, so none is under
 // half a step (a sliver's convergence test (4-27) can be beyond round-off, and variable-step BDF
-// loses accuracy at large step ratios). The comparisons allow for round-off, so that the same run
-// in other units takes the same steps.
+// loses accuracy at large step ratios). A step within round-off of what is left is kept as it is
+// (a fixed-step run keeps its one step size, and what was factored for it). The comparisons
+// allow for round-off, so that the same run in other units takes the same steps.
+namespace detail {
+constexpr double end_slack = 1e-9;
+}
+inline bool reaches_end(double dt, double remaining) { return remaining <= dt * (1 + detail::end_slack); }
 inline double step_to_end(double dt, double remaining) {
-  constexpr double slack = 1e-9;
-  if (remaining <= dt * (1 + slack)) return remaining;
-  if (remaining < 2 * dt * (1 - slack)) return remaining / 2;
+  if (reaches_end(dt, remaining)) return remaining >= dt * (1 - detail::end_slack) ? dt : remaining;
+  if (remaining < 2 * dt * (1 - detail::end_slack)) return remaining / 2;
   return dt;
 }
 

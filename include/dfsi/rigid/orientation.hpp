@@ -81,7 +81,9 @@ class Orientation<3, Real> {
   }
 
  private:
-  Eigen::Quaternion<Real> q_ = Eigen::Quaternion<Real>::Identity();
+  // The identity as (w, x, y, z): Quaternion::Identity() in a default member initializer is left
+  // undefined at link time by GCC 12 when first instantiated inside a generic lambda.
+  Eigen::Quaternion<Real> q_{Real(1), Real(0), Real(0), Real(0)};
 };
 
 }  // namespace dfsi::rigid

@@ -91,6 +91,10 @@ TEST_CASE("The last steps land on the end without a sliver", "[solver]") {
   CHECK(flow::step_to_end(0.1, 0.5) == 0.1);
   CHECK(flow::step_to_end(0.1, 0.08) == 0.08);           // within one step: the rest
   CHECK(flow::step_to_end(0.1, 0.12) == Approx(0.06));  // 0.1 would leave 0.02: two halves instead
+  CHECK(flow::step_to_end(0.1, 0.1 * (1 + 1e-13)) == 0.1);  // within round-off of one step: that step
+  CHECK(flow::step_to_end(0.1, 0.1 * (1 - 1e-13)) == 0.1);
+  CHECK(flow::reaches_end(0.1, 0.1 * (1 + 1e-13)));
+  CHECK_FALSE(flow::reaches_end(0.1, 0.1001));
   // a run of any length ends on it, and no step is under half the one asked for
   double t = 0, smallest = 1;
   while (t < 1.234 - 1e-12) {
