@@ -9,6 +9,7 @@
 
 #include "dfsi/dfsi.hpp"
 #include "dfsi/methods.hpp"
+#include "dfsi/run.hpp"
 
 namespace examples {
 

@@ -11,7 +11,7 @@ function(dfsi_test name label)
 endfunction()
 
 dfsi_test(dfsi_unit unit
-          unit/bdf/bdf_test.cpp unit/grid/boundary_test.cpp unit/linalg/linalg_test.cpp
+          unit/bdf/bdf_test.cpp unit/grid/boundary_test.cpp unit/grid/sampling_test.cpp unit/linalg/linalg_test.cpp
           unit/io/io_test.cpp unit/flow/flow_errors_test.cpp unit/flow/checkpoint_test.cpp
           unit/geometry/shapes_test.cpp unit/rigid/rigid_test.cpp unit/spm/spm_test.cpp
           unit/diagnostics/diagnostics_test.cpp unit/scene/scene_test.cpp unit/scene/units_test.cpp unit/coupling/relaxation_test.cpp
@@ -36,6 +36,15 @@ if(DFSI_WITH_PETSC)
 endif()
 
 add_subdirectory(packaging)
+
+# Every C++ source formatted as .clang-format says (clang-format is a package of scripts/setup.sh).
+find_program(DFSI_CLANG_FORMAT clang-format)
+if(DFSI_CLANG_FORMAT)
+  add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+  set_tests_properties(format PROPERTIES LABELS packaging)
+else()
+  message(STATUS "clang-format not found: no format test")
+endif()
 
 # dfsi-run killed with SIGKILL halfway and restarted ends with the uninterrupted trajectory
 add_test(NAME dfsi_run.restart_after_sigkill

@@ -43,15 +43,15 @@ struct Result {
 };
 
 // The loads of the body now, as coefficients on the frontal area (ρ = U = 1, D = 1).
-template <int dim, class Coupling>
-Result loads_now(const Coupling& coupling) {
+template <int dim, class Interface>
+Result loads_now(const Interface& interface) {
   Result r;
   const double area = dim == 2 ? 1.0 : M_PI / 4;
-  r.cd = 2 * coupling.loads()[0].force[0] / area;
-  r.cl = 2 * coupling.loads()[0].force[1] / area;
-  if constexpr (examples::is_sharp<Coupling>) {
-    r.cd_pressure = 2 * coupling.surface_loads()[0].pressure_force[0] / area;
-    r.cd_viscous = 2 * coupling.surface_loads()[0].viscous_force[0] / area;
+  r.cd = 2 * interface.loads()[0].force[0] / area;
+  r.cl = 2 * interface.loads()[0].force[1] / area;
+  if constexpr (examples::is_sharp<Interface>) {
+    r.cd_pressure = 2 * interface.surface_loads()[0].pressure_force[0] / area;
+    r.cd_viscous = 2 * interface.surface_loads()[0].viscous_force[0] / area;
   }
   return r;
 }
@@ -65,9 +65,9 @@ inline std::string checkpoint_key(int dim, const Case& c) {
                      c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
 }
 
-// The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time;
-// on_step(t, loads) sees the loads after every step (of this process: a run resumed from a
-// checkpoint shows it only the steps after), on_end(flow) the flow at the end.
+// The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time, in
+// fixed steps; on_step(t, loads) sees the loads after every step (of this process: a run resumed
+// from a checkpoint shows it only the steps after), on_end(flow) the flow at the end.
 template <int dim = 2, class OnStep = NoObserver, class OnEnd = NoObserver>
 Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   const double h = 1.0 / c.cells_per_diameter;
@@ -83,11 +83,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   const auto stream = grid::BoundaryCondition<dim>::dirichlet([U](const Vec<dim>&, double) { return U; });
   bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<dim>::convective_outflow());
   for (int d = 1; d < dim; ++d) bc.set_axis(d, stream);
-  flow::FractionalStep<dim> flow(g, bc, 1.0 / c.reynolds);
-  flow.set_initial([U](const Vec<dim>&) { return U; });
 
-  std::vector<particles::Particle<dim>> body;
-  body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, rigid::State<dim>{}, particles::Motion::Fixed);
   examples::InterfaceSettings<dim> settings;
   settings.reynolds = c.reynolds;
   settings.cfl = c.cfl;
@@ -95,41 +91,36 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   settings.calibrated = c.calibrated;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
-  return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
-    const double dt = std::min(c.cfl * h, double(coupling.max_time_step(flow)));  // U = 1
+  return examples::with_solver(c.method, g, bc, 1.0 / c.reynolds, settings, [&](auto& solver) {
+    using Solver = std::decay_t<decltype(solver)>;
+    solver.flow().set_initial([U](const Vec<dim>&) { return U; });
+    solver.add(particles::Particle<dim>(0, geometry::Sphere<dim>{0.5}, 1.0, rigid::State<dim>{}, particles::Motion::Fixed));
+    const double dt = std::min(c.cfl * h, double(solver.interface().max_time_step(solver.flow())));  // U = 1
     const long steps = long(c.end_time / dt + 0.5), steps_a_unit = long(1 / dt + 0.5);
     std::vector<double> cd_history;  // after each step, for the drift
-    io::CheckpointFile file(c.checkpoint, c.checkpoint_seconds);
-    // The fixed body's coupling keeps nothing from step to step; the flow and this loop's
-    // record are the state.
-    const auto visit = [&](auto& archive) {
-      archive.same("run.case", checkpoint_key(dim, c));
-      flow.checkpoint(archive);
-      io::checkpoint_vector(archive, "run.cd", cd_history);
-    };
-    if (file.restore(visit)) {
-      if (flow.steps() >= steps)
-        fail("bluff body: the checkpoint {} is at t = {:g}, not before this run's end {:g}", c.checkpoint.string(), flow.time(),
-             c.end_time);
-      fmt::print(stderr, "resumed from {} at t = {:g}, step {}\n", c.checkpoint.string(), flow.time(), flow.steps());
-    }
-    Progress progress(c.end_time, 5.0);
-    progress.set_start_time(flow.time());
-    for (long n = flow.steps(); n < steps; ++n) {
-      coupling.step(flow, body, dt);
-      const Result now = loads_now<dim>(coupling);
+
+    RunSettings<Solver> run;
+    run.end_time = double(steps) * dt;
+    run.step = [dt](const Solver&) { return dt; };
+    run.progress_seconds = 5;
+    run.checkpoint = c.checkpoint;
+    run.checkpoint_seconds = c.checkpoint_seconds;
+    run.key = checkpoint_key(dim, c);
+    run.restart = Restart::IfFound;
+    run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.cd", cd_history); });
+    run.observe = [&](const Solver& s) {
+      if (s.flow().steps() == 0) return;  // the start: no loads yet
+      const Result now = loads_now<dim>(s.interface());
       cd_history.push_back(now.cd);
-      on_step(flow.time(), now);
-      progress.update(flow.steps(), flow.time(), dt, examples::cfl_or_stop(flow, dt), flow.last_iterations());
-      if (n + 1 < steps) file.save_if_due(visit, progress.elapsed());
-    }
-    on_end(flow);
-    Result r = loads_now<dim>(coupling);
-    if constexpr (!examples::is_sharp<decltype(coupling)>) r.xi_over_dx = coupling.interface_thickness() / h;
+      on_step(s.time(), now);
+    };
+    const RunSummary summary = dfsi::run(solver, run);
+    on_end(solver.flow());
+    Result r = loads_now<dim>(solver.interface());
+    if constexpr (!examples::is_sharp<typename Solver::Interface>) r.xi_over_dx = solver.interface().interface_thickness() / h;
     if (long(cd_history.size()) > steps_a_unit) r.drift = r.cd - cd_history[cd_history.size() - 1 - steps_a_unit];
-    r.wall_seconds = file.earlier_seconds() + progress.elapsed();
+    r.wall_seconds = summary.wall_seconds;
     r.steps = steps;
-    file.remove();
     return r;
   });
 }
@@ -154,11 +145,6 @@ inline double johnson_patel_cd(double reynolds) {
   for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_cd.csv"))
     if (row[0] == reynolds) return row[1];
   return 0;
-}
-
-// (3-28): the empirical sphere drag the thesis compares with.
-inline double sphere_cd_correlation(double re) {
-  return 24 / re * std::pow(1 + 0.27 * re, 0.43) + 0.47 * (1 - std::exp(-0.04 * std::pow(re, 0.38)));
 }
 
 // C_D of Dennis & Chang (1970) at Re 20 or 40, from the table beside this file; NaN at other Re.

@@ -16,15 +16,15 @@
 
 #include "bluff_body.hpp"
 #include "moving_frame.hpp"
-#include "reference_curve.hpp"
+#include "dfsi/io/reference_curve.hpp"
 
 namespace {
 
 using namespace dfsi;
 
 // Koumoutsakos & Leonard's curves for Re 1000 beside this file, in their time T = U t / R.
-examples::ReferenceCurve koumoutsakos_leonard(const char* part) {
-  return examples::ReferenceCurve(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder" /
+dfsi::io::ReferenceCurve koumoutsakos_leonard(const char* part) {
+  return dfsi::io::ReferenceCurve(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder" /
                                   fmt::format("kl1995_cylinder_cd{}_Re1000.dat", part));
 }
 

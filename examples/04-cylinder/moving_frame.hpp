@@ -34,41 +34,47 @@ struct Result {
   double fixed_at_end() const { return fixed.empty() ? NAN : fixed.back(); }
 };
 
-// One run: the body moving (true) or fixed in the moving stream; C_D after every step.
+// One run: the body moving (true) or fixed in the moving stream; C_D after every step, up to the
+// step where the run blew up, if it did.
 inline std::vector<double> drag_history(const Case& c, bool moving, double& seconds) {
   const double V = 1, h = 1.0 / c.cells_per_diameter;
   grid::Grid<2> g({8 * c.cells_per_diameter, 4 * c.cells_per_diameter}, Vec<2>(0, 0), Vec<2>(8, 4));
   grid::BoundaryConditions<2> bc;
   bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
-  flow::FractionalStep<2> flow(g, bc, V / c.reynolds);
-  flow.set_initial([&](const Vec<2>&) { return moving ? Vec<2>(0, 0) : Vec<2>(-V, 0); });
-  std::vector<particles::Particle<2>> body;
-  rigid::State<2> start;
-  start.position = Vec<2>(2, 2);
-  if (moving)
-    body.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, [start, V](double t) {
-      auto s = start;
-      s.position[0] += V * t;
-      s.velocity = Vec<2>(V, 0);
-      return s;
-    });
-  else
-    body.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, start, particles::Motion::Fixed);
   examples::InterfaceSettings<2> settings;
   settings.reynolds = c.reynolds;
   settings.cfl = c.cells_per_step;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
-  return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
+  return examples::with_solver(c.method, g, bc, V / c.reynolds, settings, [&](auto& solver) {
+    using Solver = std::decay_t<decltype(solver)>;
+    solver.flow().set_initial([&](const Vec<2>&) { return moving ? Vec<2>(0, 0) : Vec<2>(-V, 0); });
+    rigid::State<2> start;
+    start.position = Vec<2>(2, 2);
+    if (moving)
+      solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, 1.0, [start, V](double t) {
+        auto s = start;
+        s.position[0] += V * t;
+        s.velocity = Vec<2>(V, 0);
+        return s;
+      }));
+    else
+      solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, 1.0, start, particles::Motion::Fixed));
     const double dt = c.cells_per_step * h / V;
-    const long steps = long(c.end_time / dt + 0.5);
     std::vector<double> cd;
-    Progress progress(c.end_time, 1e9);
-    for (long n = 0; n < steps && (cd.empty() || std::abs(cd.back()) < 1e6); ++n) {  // stops when blown up
-      coupling.step(flow, body, dt);
-      cd.push_back(-2 * coupling.loads()[0].force[0]);  // the drag opposes the motion relative to the fluid: −x
+    RunSettings<Solver> run;
+    run.end_time = double(long(c.end_time / dt + 0.5)) * dt;
+    run.step = [dt](const Solver&) { return dt; };
+    run.progress_seconds = 1e9;
+    run.observe = [&](const Solver& s) {
+      // the drag opposes the motion relative to the fluid: −x
+      if (s.flow().steps() > 0) cd.push_back(-2 * s.interface().loads()[0].force[0]);
+    };
+    try {
+      seconds += dfsi::run(solver, run).wall_seconds;
+    } catch (const dfsi::Error&) {
+      if (cd.empty()) throw;  // not a blow-up: it never ran
     }
-    seconds += progress.elapsed();
     return cd;
   });
 }
@@ -78,7 +84,7 @@ inline Result run(const Case& c) {
   r.moving = drag_history(c, true, r.wall_seconds);
   r.fixed = drag_history(c, false, r.wall_seconds);
   const std::size_t n = r.fixed.size(), first = n / 4;
-  if (r.moving.size() < n || !(std::abs(r.moving.back()) < 1e6)) {  // the moving run blew up
+  if (r.moving.size() < n) {  // the moving run blew up
     r.mean_difference = r.spurious_rms = r.largest_difference = INFINITY;
     return r;
   }

@@ -5,7 +5,7 @@
 //                 [SIM's hybrid blend C_H = 0.25; 0 the thesis's]
 //          sphere study [end time = 30]     Re 10, 50, 100 × D/dx 5, 6, 8 × SPM 2P, 1P, as CSV
 //          sphere wake [Re list = 50,100,200] [cells per diameter = 8] [methods = 2p,1p,sim] [end time = 25]
-//                 the steady wake (wake.hpp) and C_D against Johnson & Patel (Table 3-2), as CSV
+//                 the steady wake (dfsi/diagnostics/sphere_wake.hpp) and C_D against Johnson & Patel (Table 3-2), as CSV
 //          sphere grids <Re: 3|150> [cells per diameter list = 4,6,8] [methods = 2p,1p,sim] [end time = 20]
 //                 [checkpoint minutes = 0: none] [box = upstream,downstream,half width in D; the thesis's]
 //                 C_D over grids in the thesis's boxes of Figures 3-8 and 3-9 (or another box, to see
@@ -19,8 +19,9 @@
 #include <vector>
 
 #include "../04-cylinder/bluff_body.hpp"
+#include "dfsi/diagnostics/drag_law.hpp"
 #include "command_line.hpp"
-#include "wake.hpp"
+#include "dfsi/diagnostics/sphere_wake.hpp"
 
 namespace {
 
@@ -28,7 +29,7 @@ using namespace dfsi;
 
 bluff_body::Result drag(bluff_body::Case c) {
   const auto r = bluff_body::run<3>(c);
-  const double re = c.reynolds, correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
+  const double re = c.reynolds, correlation = diagnostics::sphere_drag_coefficient(re), jp = bluff_body::johnson_patel_cd(re);
   fmt::print("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, c.cells_per_diameter, c.cfl,
              examples::label(examples::Method{c.method, c.calibrated, c.xi_over_dx}));
   if (c.method == examples::Interface::Sim) fmt::print(" (hybrid blend C_H {:g})", c.hybrid_cells_a_step);
@@ -65,9 +66,9 @@ int wake(int argc, char** argv) {
     for (const auto& method_text : methods) {
       const double re = std::stod(re_text);
       const auto method = examples::parse_interface(method_text);
-      sphere_wake::Wake w;
+      diagnostics::SphereWake w;
       const auto r = bluff_body::run<3>(bluff_body::sphere_case(re, cells, 0.4, method, end_time), bluff_body::NoObserver{},
-                                        [&](const auto& flow) { w = sphere_wake::measure(flow.velocity(), flow.grid(), Vec<3>::Zero()); });
+                                        [&](const auto& flow) { w = diagnostics::measure_sphere_wake(flow.velocity(), flow.grid(), Vec<3>::Zero()); });
       const auto ref = reference.count(re) ? reference[re] : std::vector<double>(4, NAN);
       const double jp = bluff_body::johnson_patel_cd(re);
       fmt::print("sphere wake Re {:g}, D/dx = {}, {}: vortex centre ({:.2f}, {:.2f}) [J&P ({:.2f}, {:.2f})], separation {:.1f}° "
@@ -127,7 +128,7 @@ int grids(int argc, char** argv) {
         c.checkpoint_seconds = 60 * checkpoint_minutes;
       }
       const auto r = bluff_body::run<3>(c);
-      const double correlation = bluff_body::sphere_cd_correlation(re), jp = bluff_body::johnson_patel_cd(re);
+      const double correlation = diagnostics::sphere_drag_coefficient(re), jp = bluff_body::johnson_patel_cd(re);
       fmt::print("sphere grids Re {:g}, D/dx = {}, box {:g} + {:g} × {:g}, {}: C_D = {:.4f} (pressure {:.4f}, viscous {:.4f}), drift {:+.1e}; "
                  "(3-28) {:.4f} ({:+.1f}%); {:.0f} s\n",
                  re, c.cells_per_diameter, box.upstream, box.downstream, 2 * box.half_width, examples::label(c.method), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
@@ -164,7 +165,7 @@ int reynolds_study(int argc, char** argv) {
         c.downstream = box.downstream;
         c.half_height = box.half_width;
         const auto r = drag(c);
-        const double jp = bluff_body::johnson_patel_cd(re), reference = jp > 0 ? jp : bluff_body::sphere_cd_correlation(re);
+        const double jp = bluff_body::johnson_patel_cd(re), reference = jp > 0 ? jp : diagnostics::sphere_drag_coefficient(re);
         const auto number = [](double x) { return fmt::format("{:.6g}", x); };
         csv.row(std::vector<std::string>{number(re), cells_text, examples::name(method), number(r.xi_over_dx), number(r.cd),
                                          number(r.cd_pressure), number(r.cd_viscous), number(r.drift), number(reference),
@@ -190,7 +191,7 @@ int main(int argc, char** argv) try {
       for (int cells : {5, 6, 8})
         for (bool one : {false, true}) {
           const auto r = drag(re, cells, 0.4, {one ? examples::Interface::Spm1P : examples::Interface::Spm2P}, end_time);
-          csv.row({re, double(cells), one ? 1.0 : 2.0, r.cd, bluff_body::sphere_cd_correlation(re), bluff_body::johnson_patel_cd(re),
+          csv.row({re, double(cells), one ? 1.0 : 2.0, r.cd, diagnostics::sphere_drag_coefficient(re), bluff_body::johnson_patel_cd(re),
                    r.xi_over_dx, r.wall_seconds});
         }
     fmt::print("CSV in {}\n", csv.path().string());

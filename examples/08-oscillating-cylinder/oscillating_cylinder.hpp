@@ -77,49 +77,43 @@ inline std::string checkpoint_key(const Case& c) {
                      c.cfl, c.cycles, examples::command_name(c.method), c.xi_over_dx, c.green_columns);
 }
 
-// The run from rest; on_step(t) is called after every step of this process (a run resumed from
-// a checkpoint calls it for the steps after it only).
+// The run from rest, in fixed steps; on_step(t) is called after every step of this process (a run
+// resumed from a checkpoint calls it for the steps after it only).
 template <class OnStep = examples::NoObserver>
 Result run(const Case& c, OnStep&& on_step = {}) {
   const double h = 1.0 / c.cells_per_diameter;
   grid::Grid<2> g({20 * c.cells_per_diameter, 20 * c.cells_per_diameter}, Vec<2>(0, 0), Vec<2>(20, 20));
-  flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, U * 1.0 / 100);
-  flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
-  std::vector<particles::Particle<2>> body;
-  rigid::State<2> centre;
-  centre.position = Vec<2>(10, 10);
-  body.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, particles::inline_oscillation(centre, 0, U, f));
   examples::InterfaceSettings<2> settings;
   settings.reynolds = 100;
   settings.cfl = c.cfl;
   settings.xi_over_dx = c.xi_over_dx;
   settings.sim.ghost.solver.green_columns = c.green_columns;
-  return examples::with_interface(c.method, g, settings, [&](auto& coupling) {
+  // a closed box, the fluid at rest
+  return examples::with_solver(c.method, g, grid::BoundaryConditions<2>{}, U * 1.0 / 100, settings, [&](auto& solver) {
+    using Solver = std::decay_t<decltype(solver)>;
+    rigid::State<2> centre;
+    centre.position = Vec<2>(10, 10);
+    solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, 1.0, particles::inline_oscillation(centre, 0, U, f)));
     const double dt = c.cfl * h / U;
     const long steps = long((c.cycles + 0.25) * period / dt + 0.5);  // ends with a full cycle in Dütsch's phase
     // Dütsch's phase: t/T = 0 when the cylinder passes x0 moving at −U, i.e. f t − 1/4 here.
     const double t_last = (c.cycles - 0.75) * period;  // start of the last full cycle in Dütsch's phase
     Result r;
-    io::CheckpointFile file(c.checkpoint, c.checkpoint_seconds);
-    const auto visit = [&](auto& archive) {
-      archive.same("run.case", checkpoint_key(c));
-      flow.checkpoint(archive);
-      coupling.checkpoint(archive, body);
-      io::checkpoint_vector(archive, "run.history", r.history);
+    RunSettings<Solver> run;
+    run.end_time = double(steps) * dt;
+    run.step = [dt](const Solver&) { return dt; };
+    run.progress_seconds = 10;
+    run.checkpoint = c.checkpoint;
+    run.checkpoint_seconds = c.checkpoint_seconds;
+    run.key = checkpoint_key(c);
+    run.restart = Restart::IfFound;
+    run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.history", r.history); });
+    run.observe = [&](const Solver& s) {
+      if (s.flow().steps() == 0) return;  // the start: no loads yet
+      r.history.push_back({s.time(), (s.time() - t_last) / period, 2 * s.interface().loads()[0].force[0]});
+      on_step(s.time());
     };
-    if (file.restore(visit))
-      fmt::print(stderr, "resumed from {} at t = {:g}, step {}\n", c.checkpoint.string(), flow.time(), flow.steps());
-    Progress progress((c.cycles + 0.25) * period, 10.0);
-    progress.set_start_time(flow.time());
-    for (long n = flow.steps(); n < steps; ++n) {
-      coupling.step(flow, body, dt);
-      r.history.push_back({flow.time(), (flow.time() - t_last) / period, 2 * coupling.loads()[0].force[0]});
-      on_step(flow.time());
-      progress.update(flow.steps(), flow.time(), dt, examples::cfl_or_stop(flow, dt), flow.last_iterations());
-      if (n + 1 < steps) file.save_if_due(visit, progress.elapsed());
-    }
-    r.wall_seconds = file.earlier_seconds() + progress.elapsed();
-    file.remove();
+    r.wall_seconds = dfsi::run(solver, run).wall_seconds;
     measure(r);
     return r;
   });

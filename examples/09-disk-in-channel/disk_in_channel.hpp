@@ -49,13 +49,6 @@ inline Run run(double density_ratio, coupling::Method method, Form form, int cel
   const auto stream = grid::BoundaryCondition<2>::dirichlet([](const Vec<2>&, double) { return Vec<2>(1, 0); });
   grid::BoundaryConditions<2> bc;
   bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<2>::convective_outflow()).set_axis(1, stream);
-  flow::FractionalStep<2> flow(g, bc, 1.0 / reynolds);
-  flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });  // the stream everywhere, the disk at rest
-
-  rigid::State<2> s;
-  s.position = Vec<2>(6, 6);
-  std::vector<particles::Particle<2>> disk;
-  disk.emplace_back(0, geometry::Sphere<2>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
   examples::InterfaceSettings<2> settings;
   settings.reynolds = reynolds;
   settings.cfl = cfl;
@@ -64,34 +57,42 @@ inline Run run(double density_ratio, coupling::Method method, Form form, int cel
                          : form == Form::SharpInterface ? examples::Interface::Sim
                                                         : examples::Interface::Spm1P;
   Run r;
-  examples::with_interface(interface, g, settings, [&](auto& coupling) {
-    coupling::Options options;
+  examples::with_solver(interface, g, bc, 1.0 / reynolds, settings, [&](auto& solver) {
+    using Solver = std::decay_t<decltype(solver)>;
+    solver.flow().set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });  // the stream everywhere, the disk at rest
+    rigid::State<2> start;
+    start.position = Vec<2>(6, 6);
+    solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, density_ratio, start, particles::Motion::Free,
+                                      rigid::Scheme::Bdf3));
+    coupling::Options& options = solver.options();
     options.method = method;
     options.converge_fluid = false;
     options.max_subiterations = 100;
 
-    Progress progress(end_time, 10.0);
-    long subiterations = 0;
-    try {
-      while (flow.time() < end_time - 1e-12) {
-        const double dt = cfl / std::max(1.0 / h, flow.speed_over_spacing());
-        subiterations += coupling.step(flow, disk, dt, options);
-        const auto& state = disk[0].state();
-        // the disk is carried up to the stream's speed: anything far beyond it is the coupling's
-        if (!std::isfinite(state.velocity.norm()) || state.velocity.norm() > 3 || std::abs(state.angular_velocity[0]) > 20)
-          fail("disk in channel: the particle velocity diverged (|V| = {:.3g}, ω = {:.3g}) at t = {:.4g}",
-               state.velocity.norm(), state.angular_velocity[0], flow.time());
-        progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
+    RunSettings<Solver> run;
+    run.end_time = end_time;
+    run.progress_seconds = 10;
+    run.step = [h](const Solver& s) { return cfl / std::max(1.0 / h, s.flow().speed_over_spacing()); };
+    run.observe = [](const Solver& s) {
+      const auto& state = s.particles()[0].state();
+      // the disk is carried up to the stream's speed: anything far beyond it is the coupling's
+      if (!std::isfinite(state.velocity.norm()) || state.velocity.norm() > 3 || std::abs(state.angular_velocity[0]) > 20)
+        fail("disk in channel: the particle velocity diverged (|V| = {:.3g}, ω = {:.3g}) at t = {:.4g}",
+             state.velocity.norm(), state.angular_velocity[0], s.time());
+    };
+    {
+      ScopedTimer timer(r.wall_seconds);
+      try {
+        dfsi::run(solver, run);
+      } catch (const dfsi::Error& e) {
+        r.stable = false;
+        r.failed_at = solver.time();
+        r.failure = e.what();
       }
-    } catch (const dfsi::Error& e) {
-      r.stable = false;
-      r.failed_at = flow.time();
-      r.failure = e.what();
     }
-    r.mean_subiterations = flow.steps() ? double(subiterations) / double(flow.steps()) : 0;
-    r.wall_seconds = progress.elapsed();
+    r.mean_subiterations = solver.mean_subiterations();
+    r.final_velocity = solver.particles()[0].state().velocity[0];
   });
-  r.final_velocity = disk[0].state().velocity[0];
   return r;
 }
 

@@ -9,16 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "dfsi/diagnostics/drag_law.hpp"
 #include "interface_method.hpp"
 
 namespace settling_sphere {
 
 using namespace dfsi;
 constexpr double reynolds = 30, density_ratio = 10;
-
-inline double drag_law(double re) {  // (3-28)
-  return 24 / re * std::pow(1 + 0.27 * re, 0.43) + 0.47 * (1 - std::exp(-0.04 * std::pow(re, 0.38)));
-}
 
 struct Case {
   int cells_per_diameter = 6;
@@ -59,15 +56,9 @@ inline std::string checkpoint_key(const Case& c) {
 // a checkpoint calls it for the steps after it only).
 template <class OnStep = examples::NoObserver>
 Result run(const Case& c, OnStep&& on_step = {}) {
-  const double h = 1.0 / c.cells_per_diameter, gravity = 0.75 * drag_law(reynolds) / (density_ratio - 1);
+  const double h = 1.0 / c.cells_per_diameter, gravity = 0.75 * diagnostics::sphere_drag_coefficient(reynolds) / (density_ratio - 1);
   grid::Grid<3> g({int(c.width * c.cells_per_diameter), int(c.width * c.cells_per_diameter), int(c.height * c.cells_per_diameter)},
                   Vec<3>(0, 0, 0), Vec<3>(c.width, c.width, c.height));
-  flow::FractionalStep<3> flow(g, grid::BoundaryConditions<3>{}, 1.0 / reynolds);  // six walls
-  flow.set_initial([](const Vec<3>&) { return Vec<3>(0, 0, 0); });
-  rigid::State<3> s;
-  s.position = Vec<3>(c.width / 2, c.width / 2, c.height - 8);  // 8 diameters below the lid, as in the thesis
-  std::vector<particles::Particle<3>> sphere;
-  sphere.emplace_back(0, geometry::Sphere<3>{0.5}, density_ratio, s, particles::Motion::Free, rigid::Scheme::Bdf3);
   examples::InterfaceSettings<3> settings;
   settings.reynolds = reynolds;
   settings.cfl = c.cfl;
@@ -75,48 +66,48 @@ Result run(const Case& c, OnStep&& on_step = {}) {
   settings.xi_over_dx = c.xi_over_dx;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   settings.spm.gravity = settings.sim.gravity = Vec<3>(0, 0, -gravity);
-  return examples::with_interface(c.interface, g, settings, [&](auto& coupling) {
-    coupling::Options options;
+  // six walls, the fluid at rest
+  return examples::with_solver(c.interface, g, grid::BoundaryConditions<3>{}, 1.0 / reynolds, settings, [&](auto& solver) {
+    using Solver = std::decay_t<decltype(solver)>;
+    rigid::State<3> start;
+    start.position = Vec<3>(c.width / 2, c.width / 2, c.height - 8);  // 8 diameters below the lid, as in the thesis
+    solver.add(particles::Particle<3>(0, geometry::Sphere<3>{0.5}, density_ratio, start, particles::Motion::Free,
+                                      rigid::Scheme::Bdf3));
+    coupling::Options& options = solver.options();
     options.method = c.coupling;
     options.converge_fluid = false;
 
     Result r;
-    r.history = {{0, s.position[2], 0}};
-    long subiterations = 0;
-    double dt = 0;
-    io::CheckpointFile file(c.checkpoint, c.checkpoint_seconds);
-    const auto visit = [&](auto& archive) {
-      archive.same("run.case", checkpoint_key(c));
-      flow.checkpoint(archive);
-      coupling.checkpoint(archive, sphere);
-      archive.value("run.subiterations", subiterations);
-      archive.value("run.step", dt);  // held_step holds it
-      io::checkpoint_vector(archive, "run.history", r.history);
-    };
-    if (file.restore(visit))
-      fmt::print(stderr, "resumed from {} at t = {:g}, step {}\n", c.checkpoint.string(), flow.time(), flow.steps());
     std::optional<io::CsvWriter> csv;
-    if (!c.csv.empty()) {
-      csv.emplace(c.csv, std::vector<std::string>{"t", "z", "fall_speed"});
-      for (const auto& [t, z, w] : r.history) csv->row({t, z, w});
-    }
-    Progress progress(c.end_time, 10.0);
-    progress.set_start_time(flow.time());
-    while (flow.time() < c.end_time - 1e-12 && sphere[0].state().position[2] > 4) {  // stop 4 d above the floor
-      dt = flow::held_step(dt, std::min(c.cfl / std::max(1.0 / h, flow.speed_over_spacing()),  // SIM's columns are per Δt
-                                        double(coupling.max_time_step(flow))));
-      subiterations += coupling.step(flow, sphere, dt, options);
-      const auto& st = sphere[0].state();
-      const Sample& now = r.history.emplace_back(Sample{flow.time(), st.position[2], -st.velocity[2]});
-      if (csv) csv->row({now.t, now.z, now.w});
-      on_step(flow.time());
-      progress.update(flow.steps(), flow.time(), dt, flow.cfl(dt), int(subiterations / flow.steps()));
-      file.save_if_due(visit, progress.elapsed());
-    }
-    r.steps = flow.steps();
-    r.subiterations_a_step = double(subiterations) / std::max(1L, r.steps);
-    r.wall_seconds = file.earlier_seconds() + progress.elapsed();
-    file.remove();
+    RunSettings<Solver> run;
+    run.end_time = c.end_time;
+    run.progress_seconds = 10;
+    // the CFL number of the fluid, at least that of U = 1, held while it may (SIM's columns are per Δt)
+    run.step = [h, &c](const Solver& s) {
+      return flow::held_step(s.last_step(), std::min(c.cfl / std::max(1.0 / h, s.flow().speed_over_spacing()),
+                                                     double(s.interface().max_time_step(s.flow()))));
+    };
+    run.stop = [](const Solver& s) { return s.particles()[0].state().position[2] <= 4; };  // 4 d above the floor
+    run.checkpoint = c.checkpoint;
+    run.checkpoint_seconds = c.checkpoint_seconds;
+    run.key = checkpoint_key(c);
+    run.restart = Restart::IfFound;
+    run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.history", r.history); });
+    run.observe = [&](const Solver& s) {
+      const auto& st = s.particles()[0].state();
+      const Sample& now = r.history.emplace_back(Sample{s.time(), st.position[2], -st.velocity[2]});
+      if (!c.csv.empty() && !csv) {  // the rows of a resumed run's checkpoint are written again
+        csv.emplace(c.csv, std::vector<std::string>{"t", "z", "fall_speed"});
+        for (const auto& [t, z, w] : r.history) csv->row({t, z, w});
+      } else if (csv) {
+        csv->row({now.t, now.z, now.w});
+      }
+      if (s.flow().steps() > 0) on_step(s.time());
+    };
+    const RunSummary summary = dfsi::run(solver, run);
+    r.steps = summary.steps;
+    r.subiterations_a_step = summary.mean_subiterations;
+    r.wall_seconds = summary.wall_seconds;
     return r;
   });
 }

@@ -7,7 +7,7 @@
 #include "dfsi/diagnostics/periodic_array.hpp"
 #include "dfsi/diagnostics/trajectory.hpp"
 #include "dfsi/grid/grid.hpp"
-#include "07-sphere/wake.hpp"
+#include "dfsi/diagnostics/sphere_wake.hpp"
 
 using namespace dfsi;
 
@@ -65,7 +65,7 @@ TEST_CASE("The sphere wake's separation angle is where the wall shear changes si
     const Vec<3> v = (k * (separation - theta) * delta + c * delta * delta) * tangent;
     for (int d = 0; d < 3; ++d) u[std::size_t(d)](i, j, l) = v[d];
   });
-  const auto w = sphere_wake::measure(u, g, Vec<3>::Zero());
+  const auto w = dfsi::diagnostics::measure_sphere_wake(u, g, Vec<3>::Zero());
   CHECK(w.separation_angle == Approx(120).margin(1.5));
   CHECK(w.length == 0);  // no reversed flow on the axis
 }
