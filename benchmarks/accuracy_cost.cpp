@@ -82,8 +82,14 @@ Row columns_row(int cells, bool green, int rep) {
   c.method = Interface::Sim;
   c.green_columns = green;
   const auto r = oscillating_cylinder::run(c);
-  return {"columns", green ? "SIM Green's columns" : "SIM solved columns", "prescribed", cells, rep, r.max_deviation,
-          r.wall_seconds, 1};
+  return {"columns",
+          green ? "SIM Green's columns" : "SIM solved columns",
+          "prescribed",
+          cells,
+          rep,
+          r.max_deviation,
+          r.wall_seconds,
+          1};
 }
 
 disk_in_channel::Form channel_form(Interface form) {
@@ -96,7 +102,7 @@ disk_in_channel::Form channel_form(Interface form) {
 
 Row heavy_disk_row(Interface form, double reference_velocity, int rep) {
   const auto r = disk_in_channel::run(20, coupling::Method::Aitken, channel_form(form), 16, 3);
-  Row row{"heavy disk", examples::label(form), "aitken", 16, rep, std::abs(r.final_velocity - reference_velocity),
+  Row row{"heavy disk",   examples::label(form), "aitken", 16, rep, std::abs(r.final_velocity - reference_velocity),
           r.wall_seconds, r.mean_subiterations};
   if (!r.stable) row.status = "diverged";
   return row;
@@ -143,15 +149,14 @@ int main(int argc, char** argv) try {
       else if (study == "oscillating")
         for (int cells : {16, 24}) record(oscillating_row(cells, form.interface, rep));
       else if (study == "couplings")
-        for (auto m : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken,
-                       coupling::Method::QuasiNewton})
+        for (auto m :
+             {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken, coupling::Method::QuasiNewton})
           record(settling_disk_row(study, 16, form, m, rep));
       else if (study == "efficiency") {
         record(sphere_row("fixed sphere", 5, form, 20, rep));
         record(heavy_disk_row(form.interface, heavy_reference, rep));
         record(settling_disk_row("settling disk", 16, form, coupling::Method::Aitken, rep));
-      } else
-        fail("accuracy_cost: the study is disk, sphere, oscillating, couplings, efficiency or columns, not '{}'", study);
+      } else fail("accuracy_cost: the study is disk, sphere, oscillating, couplings, efficiency or columns, not '{}'", study);
     }
   fmt::print("CSV in {}\n", path.string());
   return 0;

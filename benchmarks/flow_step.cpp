@@ -94,17 +94,19 @@ void measure(int n, const std::string& csv_path) {
   const double fftw_pair = fftw_pair_seconds<dim>(n);
   const double count = double(g.cell_count());
   const double rss = peak_rss_mb();
-  const char* columns = "dim,n,cells,backend,steps_timed,median_step_s,ns_per_cell,pressure_solve_s,pressure_share,"
-                        "helmholtz_share,fftw_pair_s,pressure_over_fftw_pair,setup_s,peak_rss_mb";
+  const char* columns =
+      "dim,n,cells,backend,steps_timed,median_step_s,ns_per_cell,pressure_solve_s,pressure_share,"
+      "helmholtz_share,fftw_pair_s,pressure_over_fftw_pair,setup_s,peak_rss_mb";
   const bool fresh = !std::filesystem::exists(csv_path);
   std::FILE* f = std::fopen(csv_path.c_str(), "a");
   if (!f) fail("flow_step: cannot open {}", csv_path);
   if (fresh) fmt::print(f, "{}\n", columns);
-  fmt::print(f, "{},{},{},{},{},{:.6e},{:.2f},{:.6e},{:.3f},{:.3f},{:.6e},{:.2f},{:.3f},{:.1f}\n", dim, n, count,
-             Backend::name, step_times.size(), step, 1e9 * step / count, poisson, poisson / step, helmholtz / step,
-             fftw_pair, poisson / fftw_pair, setup, rss);
+  fmt::print(f, "{},{},{},{},{},{:.6e},{:.2f},{:.6e},{:.3f},{:.3f},{:.6e},{:.2f},{:.3f},{:.1f}\n", dim, n, count, Backend::name,
+             step_times.size(), step, 1e9 * step / count, poisson, poisson / step, helmholtz / step, fftw_pair,
+             poisson / fftw_pair, setup, rss);
   std::fclose(f);
-  fmt::print(stderr, "{}D {:5d}^{} {:14s} step {:9.3f} ms  {:7.1f} ns/cell  pressure {:5.1f}% ({:.2f}x FFTW pair)  "
+  fmt::print(stderr,
+             "{}D {:5d}^{} {:14s} step {:9.3f} ms  {:7.1f} ns/cell  pressure {:5.1f}% ({:.2f}x FFTW pair)  "
              "helmholtz {:5.1f}%  setup {:.2f} s  peak {:.0f} MB\n",
              dim, n, dim, Backend::name, 1e3 * step, 1e9 * step / count, 100 * poisson / step, poisson / fftw_pair,
              100 * helmholtz / step, setup, rss);

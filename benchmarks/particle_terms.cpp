@@ -51,7 +51,8 @@ Timing measure_step(int n, int count, bool split) {
   Form spm(g, parameters);
   Timing timing;
   for (const auto& p : particles)
-    timing.covered += grid::cells_near(g, p.state().position, p.world_half_extent(), spm::band_width(parameters.interface_thickness)).count();
+    timing.covered +=
+        grid::cells_near(g, p.state().position, p.world_half_extent(), spm::band_width(parameters.interface_thickness)).count();
   for (int warm = 0; warm < 3; ++warm) spm.step(flow, particles, dt);
   std::vector<double> steps, terms, iterations;
   const auto begin = bench::Clock::now();
@@ -74,12 +75,13 @@ void measure(const char* form, int n, std::FILE* csv, bool split = true) {
   for (int count : {1, 4, 16, 64, 256}) {
     const Timing t = measure_step<Form>(n, count, split);
     const double per_cell = 1e9 * t.particle_terms / double(t.covered);
-    fmt::print(csv, "{},{},{},{},{:.6e},{:.6e},{:.2f},{:g}\n", form, n, count, t.covered, t.step, t.particle_terms,
-               per_cell, t.solver_iterations);
-    fmt::print("SPM {} {}²: {:3d} particles cover {:6d} cells ({:4.1f}% of the grid): particle terms {:.3f} ms "
-               "({:.1f} ns per covered cell) of a {:.3f} ms step; {:g} momentum-solve iterations\n",
-               form, n, count, t.covered, 100.0 * double(t.covered) / (double(n) * n), 1e3 * t.particle_terms,
-               per_cell, 1e3 * t.step, t.solver_iterations);
+    fmt::print(csv, "{},{},{},{},{:.6e},{:.6e},{:.2f},{:g}\n", form, n, count, t.covered, t.step, t.particle_terms, per_cell,
+               t.solver_iterations);
+    fmt::print(
+        "SPM {} {}²: {:3d} particles cover {:6d} cells ({:4.1f}% of the grid): particle terms {:.3f} ms "
+        "({:.1f} ns per covered cell) of a {:.3f} ms step; {:g} momentum-solve iterations\n",
+        form, n, count, t.covered, 100.0 * double(t.covered) / (double(n) * n), 1e3 * t.particle_terms, per_cell, 1e3 * t.step,
+        t.solver_iterations);
   }
 }
 

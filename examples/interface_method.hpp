@@ -29,7 +29,10 @@ inline bool is_sim(Interface m) { return dfsi::methods::is_sharp(m); }
 inline Interface parse_interface(const std::string& text) {
   for (Interface m : {Interface::Spm2P, Interface::Spm1P, Interface::Sim, Interface::SimFresh})
     if (text == command_name(m)) return m;
-  dfsi::fail("the interface method is 2p, 1p, sim or sim-fresh (SPM with -cal: the calibrated thickness; -xi0.25: ξ = 0.25 Δx), not '{}'", text);
+  dfsi::fail(
+      "the interface method is 2p, 1p, sim or sim-fresh (SPM with -cal: the calibrated thickness; -xi0.25: ξ = 0.25 Δx), not "
+      "'{}'",
+      text);
 }
 
 // A method as the examples' command lines name it: the interface method, and for SPM whether ξ
@@ -41,7 +44,8 @@ struct Method {
   double xi_over_dx = 0;  // > 0: ξ/Δx fixed
 };
 inline std::string name(const Method& m) {
-  return std::string(command_name(m.interface)) + (m.calibrated ? "-cal" : "") + (m.xi_over_dx > 0 ? fmt::format("-xi{:g}", m.xi_over_dx) : "");
+  return std::string(command_name(m.interface)) + (m.calibrated ? "-cal" : "") +
+         (m.xi_over_dx > 0 ? fmt::format("-xi{:g}", m.xi_over_dx) : "");
 }
 inline std::string label(const Method& m) {
   return std::string(label(m.interface)) + (m.calibrated ? " calibrated" : "") +
@@ -82,12 +86,12 @@ struct NoObserver {
 // What an example sets for either family; the interface thickness is filled in per SPM form.
 template <int dim>
 struct InterfaceSettings {
-  double length = 1;      // the body's diameter: the length scale of (3-29)
-  double reynolds = 0;    // of (3-29), which needs it > 0, and of the calibrated thickness (0: Stokes flow)
-  double cfl = 0.5;       // of (3-29)
-  double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
-  double xi_over_dx = 0;        // ξ in cells instead, if > 0
-  bool calibrated = false;      // the form's calibrated thickness instead (spm/indicator.hpp)
+  double length = 1;               // the body's diameter: the length scale of (3-29)
+  double reynolds = 0;             // of (3-29), which needs it > 0, and of the calibrated thickness (0: Stokes flow)
+  double cfl = 0.5;                // of (3-29)
+  double thickness_factor = 0;     // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
+  double xi_over_dx = 0;           // ξ in cells instead, if > 0
+  bool calibrated = false;         // the form's calibrated thickness instead (spm/indicator.hpp)
   dfsi::spm::Parameters<dim> spm;  // density, gravity, penalty, …
   dfsi::sim::Parameters<dim> sim;  // density, gravity, ghost options; hybridisation is set by the method
 };
@@ -115,11 +119,10 @@ auto interface_parameters(Interface m, const dfsi::grid::Grid<dim>& g, const Int
     const double h = g.min_spacing();
     auto parameters = s.spm;
     parameters.reynolds = s.reynolds;  // the calibrated thickness's; (3-29) is given its own below
-    parameters.interface_thickness =
-        s.calibrated     ? 0.0
-        : s.xi_over_dx > 0 ? s.xi_over_dx * h
-                         : (s.thickness_factor > 0 ? s.thickness_factor : Form::thickness_factor) *
-                               dfsi::spm::interface_thickness(h, s.length, s.reynolds, s.cfl);
+    parameters.interface_thickness = s.calibrated       ? 0.0
+                                     : s.xi_over_dx > 0 ? s.xi_over_dx * h
+                                                        : (s.thickness_factor > 0 ? s.thickness_factor : Form::thickness_factor) *
+                                                              dfsi::spm::interface_thickness(h, s.length, s.reynolds, s.cfl);
     return parameters;
   }
 }

@@ -13,7 +13,7 @@ targets=("$@")
 packages=(build-essential cmake pkg-config
           libeigen3-dev libfmt-dev catch2 libfftw3-dev
           libsuitesparse-dev libopenblas-dev libtomlplusplus-dev
-          python3-matplotlib python3-numpy)
+          python3-matplotlib python3-numpy clang-format)
 [ "${DFSI_WITH_PETSC:-OFF}" = ON ] && packages+=(petsc-dev libopenmpi-dev)
 
 missing=()

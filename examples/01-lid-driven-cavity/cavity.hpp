@@ -28,7 +28,7 @@ inline std::filesystem::path reference_dir() { return std::filesystem::path(DFSI
 
 inline Solver make_solver(int n, double reynolds) {
   grid::Grid<2> g({n, n}, Vec<2>(0, 0), Vec<2>(1, 1));
-  grid::BoundaryConditions<2> bc;  // no-slip everywhere …
+  grid::BoundaryConditions<2> bc;                                       // no-slip everywhere …
   bc.set(1, 1, grid::BoundaryCondition<2>::moving_wall(Vec<2>(1, 0)));  // … but the lid
   Solver s(g, bc, 1.0 / reynolds);
   s.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
@@ -58,8 +58,8 @@ inline double sample(const Solver& s, int comp, const Vec<2>& x) {
     w[d] = (x[d] - a) / (b - a);
   }
   const int i = idx[0], j = idx[1];
-  return (1 - w[0]) * (1 - w[1]) * value(i, j) + w[0] * (1 - w[1]) * value(i + 1, j) +
-         (1 - w[0]) * w[1] * value(i, j + 1) + w[0] * w[1] * value(i + 1, j + 1);
+  return (1 - w[0]) * (1 - w[1]) * value(i, j) + w[0] * (1 - w[1]) * value(i + 1, j) + (1 - w[0]) * w[1] * value(i, j + 1) +
+         w[0] * w[1] * value(i + 1, j + 1);
 }
 
 inline Comparison compare(const Solver& s, double reynolds) {
@@ -85,8 +85,8 @@ inline Comparison compare(const Solver& s, double reynolds) {
 
 // Runs until the velocity changes by less than `tolerance` per unit time (or until t_max).
 inline flow::RunSummary run_to_steady(Solver& s, double cfl, double t_max, double tolerance,
-                                      const std::function<void(const Solver&, int)>& output = {},
-                                      double output_interval = 0, bool quiet = true) {
+                                      const std::function<void(const Solver&, int)>& output = {}, double output_interval = 0,
+                                      bool quiet = true) {
   flow::RunOptions o;
   o.end_time = t_max;
   o.cfl = cfl;

@@ -30,9 +30,10 @@ int main(int argc, char** argv) try {
       profile.row({t, cavity::sample(solver, 0, dfsi::Vec<2>(0.5, t)), cavity::sample(solver, 1, dfsi::Vec<2>(t, 0.5))});
     }
   }
-  fmt::print("cavity Re {:g} on {}²: t = {:.1f} after {} steps; largest deviation from Ghia et al. "
-             "(1982): u {:.4f}, v {:.4f} (of the lid velocity); output in {}\n",
-             reynolds, n, solver.time(), solver.steps(), c.max_u_deviation, c.max_v_deviation, out.string());
+  fmt::print(
+      "cavity Re {:g} on {}²: t = {:.1f} after {} steps; largest deviation from Ghia et al. "
+      "(1982): u {:.4f}, v {:.4f} (of the lid velocity); output in {}\n",
+      reynolds, n, solver.time(), solver.steps(), c.max_u_deviation, c.max_v_deviation, out.string());
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());

@@ -4,8 +4,8 @@
 //   usage: channel [cells across] [length]
 #include <cstdlib>
 
-#include "dfsi/diagnostics/mass.hpp"
 #include "channel.hpp"
+#include "dfsi/diagnostics/mass.hpp"
 
 int main(int argc, char** argv) try {
   const int ny = argc > 1 ? std::atoi(argv[1]) : 32;
@@ -31,9 +31,11 @@ int main(int argc, char** argv) try {
     csv.row({(j + 0.5) / ny, solver.velocity(0)(i, j), developed[j]});
     deviation = std::max(deviation, std::abs(solver.velocity(0)(i, j) - developed[j]));
   }
-  fmt::print("channel {}×{}: t = {:.1f}, outlet profile within {:.2e} of developed Poiseuille flow, "
-             "net boundary flux {:.1e}, max |div U| {:.1e}\n",
-             solver.grid().cells(0), ny, solver.time(), deviation, dfsi::diagnostics::boundary_outflux(solver), dfsi::diagnostics::max_divergence(solver));
+  fmt::print(
+      "channel {}×{}: t = {:.1f}, outlet profile within {:.2e} of developed Poiseuille flow, "
+      "net boundary flux {:.1e}, max |div U| {:.1e}\n",
+      solver.grid().cells(0), ny, solver.time(), deviation, dfsi::diagnostics::boundary_outflux(solver),
+      dfsi::diagnostics::max_divergence(solver));
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());

@@ -30,12 +30,9 @@ template <>
 struct TaylorGreen<3> {
   static constexpr double nu = 1.0 / 1600;
   static Vec<3> velocity(const Vec<3>& x, double) {
-    return Vec<3>(std::sin(x[0]) * std::cos(x[1]) * std::cos(x[2]),
-                  -std::cos(x[0]) * std::sin(x[1]) * std::cos(x[2]), 0);
+    return Vec<3>(std::sin(x[0]) * std::cos(x[1]) * std::cos(x[2]), -std::cos(x[0]) * std::sin(x[1]) * std::cos(x[2]), 0);
   }
-  static double pressure(const Vec<3>& x) {
-    return (std::cos(2 * x[0]) + std::cos(2 * x[1])) * (std::cos(2 * x[2]) + 2) / 16;
-  }
+  static double pressure(const Vec<3>& x) { return (std::cos(2 * x[0]) + std::cos(2 * x[1])) * (std::cos(2 * x[2]) + 2) / 16; }
 };
 
 template <int dim>
@@ -79,12 +76,13 @@ void run(int n, double end_time) {
     double error = 0;
     for (int c = 0; c < dim; ++c)
       for_each_cell(g.box(), [&](int i, int j, int k) {
-        error = std::max(error, std::abs(s.velocity(c)(i, j, k) - TaylorGreen<dim>::velocity(g.cell_centre(i, j, k), s.time())[c]));
+        error =
+            std::max(error, std::abs(s.velocity(c)(i, j, k) - TaylorGreen<dim>::velocity(g.cell_centre(i, j, k), s.time())[c]));
       });
     fmt::print("Taylor-Green 2D, Re 100, {}²: max velocity error at t = {:.2f}: {:.3e}\n", n, s.time(), error);
   } else {
-    fmt::print("Taylor-Green 3D, Re 1600, {}³: kinetic energy {:.5f} at t = {:.2f} (0.125 at t = 0); CSV in {}\n",
-               n, kinetic_energy(s), s.time(), out.string());
+    fmt::print("Taylor-Green 3D, Re 1600, {}³: kinetic energy {:.5f} at t = {:.2f} (0.125 at t = 0); CSV in {}\n", n,
+               kinetic_energy(s), s.time(), out.string());
   }
 }
 

@@ -22,10 +22,10 @@ struct Case {
   double reynolds = 20;
   int cells_per_diameter = 16;
   double cfl = 0.5;
-  double xi_over_dx = 0;  // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
+  double xi_over_dx = 0;    // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
   bool calibrated = false;  // SPM: the form's calibrated thickness instead (spm/indicator.hpp)
   Interface method = Interface::Spm2P;
-  sim::PressureGhost pressure_ghost = sim::PressureGhost::ByMotion;  // SIM
+  sim::PressureGhost pressure_ghost = sim::PressureGhost::ByMotion;                // SIM
   double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // SIM; 0: the thesis's blend
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
@@ -38,7 +38,7 @@ struct Case {
 struct Result {
   double cd = 0, cl = 0, xi_over_dx = 0, wall_seconds = 0;
   double cd_pressure = NAN, cd_viscous = NAN;  // SIM's parts of C_D; SPM's volume integral has none
-  double drift = NAN;  // the change of C_D over the last unit of time: how far from steady the run ended
+  double drift = NAN;                          // the change of C_D over the last unit of time: how far from steady the run ended
   long steps = 0;
 };
 
@@ -60,9 +60,11 @@ using examples::NoObserver;
 
 // What a checkpoint must match: everything of the case but its end, which a restarted run may move.
 inline std::string checkpoint_key(int dim, const Case& c) {
-  return fmt::format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, xi/dx {:g}, {}{}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}",
-                     dim, c.reynolds, c.cells_per_diameter, c.cfl, c.xi_over_dx, examples::command_name(c.method), c.calibrated ? " calibrated" : "", int(c.pressure_ghost),
-                     c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
+  return fmt::
+      format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, xi/dx {:g}, {}{}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}", dim,
+             c.reynolds, c.cells_per_diameter, c.cfl, c.xi_over_dx, examples::command_name(c.method),
+             c.calibrated ? " calibrated" : "", int(c.pressure_ghost), c.hybrid_cells_a_step, c.upstream, c.downstream,
+             c.half_height);
 }
 
 // The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time, in
@@ -142,14 +144,16 @@ inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, Int
 // Johnson & Patel's (1999) sphere C_D at Re, from the table in examples/07-sphere; 0 where
 // they give none.
 inline double johnson_patel_cd(double reynolds) {
-  for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_cd.csv"))
+  for (const auto& row :
+       io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_cd.csv"))
     if (row[0] == reynolds) return row[1];
   return 0;
 }
 
 // C_D of Dennis & Chang (1970) at Re 20 or 40, from the table beside this file; NaN at other Re.
 inline double reference_cd(double reynolds) {
-  for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder/cylinder_drag_references.csv"))
+  for (const auto& row :
+       io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder/cylinder_drag_references.csv"))
     if (row[0] == reynolds) return row[1];
   return NAN;
 }

@@ -15,8 +15,8 @@
 #include <string>
 
 #include "bluff_body.hpp"
-#include "moving_frame.hpp"
 #include "dfsi/io/reference_curve.hpp"
+#include "moving_frame.hpp"
 
 namespace {
 
@@ -59,7 +59,8 @@ int impulsive(int argc, char** argv) {
   c.half_height = 6;
   const auto total = koumoutsakos_leonard(""), pressure = koumoutsakos_leonard("_pressure"),
              friction = koumoutsakos_leonard("_friction");
-  io::CsvWriter csv(io::results_dir() / fmt::format("impulsive_cylinder_{}_{}.csv", examples::command_name(c.method), c.cells_per_diameter),
+  io::CsvWriter csv(io::results_dir() /
+                        fmt::format("impulsive_cylinder_{}_{}.csv", examples::command_name(c.method), c.cells_per_diameter),
                     {"T", "cd", "cd_pressure", "cd_friction", "cd_kl", "cd_pressure_kl", "cd_friction_kl"});
   Deviation d_total, d_pressure, d_friction;
   const auto r = bluff_body::run(c, [&](double t, const bluff_body::Result& now) {
@@ -71,10 +72,11 @@ int impulsive(int argc, char** argv) {
     d_pressure.add(now.cd_pressure, pressure(T));
     d_friction.add(now.cd_viscous, friction(T));
   });
-  fmt::print("impulsive cylinder Re 1000, D/dx = {}, CFL {:g}, {}: C_D(T = {:g}) = {:.4f} (K&L {:.4f}); from T = 1, |C_D - K&L| "
-             "largest {:.4f}, RMS {:.4f}",
-             c.cells_per_diameter, c.cfl, examples::command_name(c.method), end_T, r.cd, total(end_T), d_total.largest,
-             d_total.root_mean_square());
+  fmt::print(
+      "impulsive cylinder Re 1000, D/dx = {}, CFL {:g}, {}: C_D(T = {:g}) = {:.4f} (K&L {:.4f}); from T = 1, |C_D - K&L| "
+      "largest {:.4f}, RMS {:.4f}",
+      c.cells_per_diameter, c.cfl, examples::command_name(c.method), end_T, r.cd, total(end_T), d_total.largest,
+      d_total.root_mean_square());
   if (d_pressure.points > 0)
     fmt::print("; pressure part largest {:.4f}, RMS {:.4f}; friction part largest {:.4f}, RMS {:.4f}", d_pressure.largest,
                d_pressure.root_mean_square(), d_friction.largest, d_friction.root_mean_square());
@@ -85,19 +87,21 @@ int impulsive(int argc, char** argv) {
 void print(const moving_frame::Case& c, const moving_frame::Result& r) {
   const std::string variant = c.method == examples::Interface::Sim
                                   ? fmt::format(", {}, hybrid C_H {:g}", sim::name(c.pressure_ghost), c.hybrid_cells_a_step)
-                                  : c.method == examples::Interface::SimFresh ? fmt::format(", {}", sim::name(c.pressure_ghost)) : "";
-  fmt::print("moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
-             "largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
-             c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::command_name(c.method), variant, r.mean_difference,
-             r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
+                              : c.method == examples::Interface::SimFresh ? fmt::format(", {}", sim::name(c.pressure_ghost))
+                                                                          : "";
+  fmt::print(
+      "moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
+      "largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
+      c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::command_name(c.method), variant, r.mean_difference,
+      r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
 }
 
 int moving(int argc, char** argv) {
   moving_frame::Case c;
   if (argc > 2 && std::string(argv[2]) == "sweep") {
     io::CsvWriter csv(io::results_dir() / "moving_frame.csv",
-                      {"cells_per_diameter", "cells_per_step", "method", "pressure_ghost", "hybrid_cells_a_step", "mean_difference",
-                       "spurious_rms", "largest_difference", "fixed_cd_end", "wall_seconds"});
+                      {"cells_per_diameter", "cells_per_step", "method", "pressure_ghost", "hybrid_cells_a_step",
+                       "mean_difference", "spurious_rms", "largest_difference", "fixed_cd_end", "wall_seconds"});
     using examples::Interface;
     using Ghost = sim::PressureGhost;
     const double thesis = 0, spatial = INFINITY, bounded = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;

@@ -25,8 +25,8 @@ struct Case {
 
 struct Result {
   std::vector<double> moving, fixed;  // C_D after each step
-  double mean_difference = 0;  // of moving − fixed over the last three quarters of the run
-  double spurious_rms = 0;     // RMS of moving − fixed about that mean
+  double mean_difference = 0;         // of moving − fixed over the last three quarters of the run
+  double spurious_rms = 0;            // RMS of moving − fixed about that mean
   double largest_difference = 0;
   double wall_seconds = 0;
   // false when the moving run blew up (the difference exceeds any drag of an impulsive start)
@@ -58,8 +58,7 @@ inline std::vector<double> drag_history(const Case& c, bool moving, double& seco
         s.velocity = Vec<2>(V, 0);
         return s;
       }));
-    else
-      solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, 1.0, start, particles::Motion::Fixed));
+    else solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, 1.0, start, particles::Motion::Fixed));
     const double dt = c.cells_per_step * h / V;
     std::vector<double> cd;
     RunSettings<Solver> run;

@@ -1,6 +1,7 @@
 // The settling disk of Glowinski et al. (2001): writes VTI frames, the trajectory as CSV, and
 // prints the largest deviation of its height from Bergmann et al. (2014).
-//   usage: settling_disk [cells per diameter = 16] [aitken|quasi-newton|constant|explicit] [output folder] [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>] [1P penalty η = 1]
+//   usage: settling_disk [cells per diameter = 16] [aitken|quasi-newton|constant|explicit] [output folder]
+//   [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>] [1P penalty η = 1]
 //                        [ξ as a multiple of (3-29); default 1 for 2P, 1.3 for 1P] [CFL of the disk = 0.5]
 #include <cstdlib>
 #include <cstring>
@@ -32,12 +33,13 @@ int main(int argc, char** argv) try {
     for (const auto& s : r.trajectory) csv.row({s.t, s.x, s.y, s.vx, s.vy});
   }
   const auto d = settling_disk::compare(r);
-  fmt::print("settling disk, {}, d/dx = {}: reached y = {:.3f} at t = {:.4f} s; peak fall speed {:.2f} cm/s "
-             "(Re = {:.0f}); {:.1f} sub-iterations per step; largest |y - y_Bergmann| = {:.4f} cm at t = {:.3f} s "
-             "over {} reference points; {:.0f} s; output in {}\n",
-             examples::label(method), c.cells_per_diameter, r.trajectory.back().y, r.trajectory.back().t, r.peak_fall_speed,
-             r.peak_fall_speed * settling_disk::diameter / settling_disk::nu, r.mean_subiterations, d.max_dy, d.at,
-             d.points, r.wall_seconds, out.string());
+  fmt::print(
+      "settling disk, {}, d/dx = {}: reached y = {:.3f} at t = {:.4f} s; peak fall speed {:.2f} cm/s "
+      "(Re = {:.0f}); {:.1f} sub-iterations per step; largest |y - y_Bergmann| = {:.4f} cm at t = {:.3f} s "
+      "over {} reference points; {:.0f} s; output in {}\n",
+      examples::label(method), c.cells_per_diameter, r.trajectory.back().y, r.trajectory.back().t, r.peak_fall_speed,
+      r.peak_fall_speed * settling_disk::diameter / settling_disk::nu, r.mean_subiterations, d.max_dy, d.at, d.points,
+      r.wall_seconds, out.string());
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());

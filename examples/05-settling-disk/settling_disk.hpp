@@ -21,10 +21,10 @@ struct Case {
   double stop_height = 0.3;  // no collision model yet: stop before the disk touches the bottom
   double end_time = 0.5;
   examples::Interface interface = examples::Interface::Spm2P;
-  double penalty = 1;  // η of spm::Parameters (one projection)
+  double penalty = 1;           // η of spm::Parameters (one projection)
   double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
-  bool calibrated = false;       // the form's calibrated thickness instead of (3-29)
-  double xi_over_dx = 0;         // > 0: ξ/Δx fixed instead
+  bool calibrated = false;      // the form's calibrated thickness instead of (3-29)
+  double xi_over_dx = 0;        // > 0: ξ/Δx fixed instead
 };
 
 struct Sample {
@@ -58,13 +58,13 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
     using Solver = std::decay_t<decltype(solver)>;
     rigid::State<2> start;
     start.position = Vec<2>(1, 4);
-    solver.add(particles::Particle<2>(0, geometry::Sphere<2>{diameter / 2}, density_ratio, start, particles::Motion::Free,
-                                      c.scheme));
+    solver.add(
+        particles::Particle<2>(0, geometry::Sphere<2>{diameter / 2}, density_ratio, start, particles::Motion::Free, c.scheme));
     coupling::Options& options = solver.options();
     options.method = c.method;
-    options.velocity_scale = 10;         // cm/s, the order of the fall speed
+    options.velocity_scale = 10;  // cm/s, the order of the fall speed
     options.length_scale = diameter;
-    options.converge_fluid = false;      // see coupling::Options: the particle converges first
+    options.converge_fluid = false;  // see coupling::Options: the particle converges first
 
     Result r;
     int frames = 0;

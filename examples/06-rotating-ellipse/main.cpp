@@ -78,8 +78,9 @@ bool one_projection = false;
 
 Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int cells_per_unit, double end_time,
         io::CsvWriter* history, double label) {
-  return one_projection ? run_with<methods::OneProjection>(density_ratio, scheme, method, cells_per_unit, end_time, history, label)
-                        : run_with<methods::TwoProjection>(density_ratio, scheme, method, cells_per_unit, end_time, history, label);
+  return one_projection
+             ? run_with<methods::OneProjection>(density_ratio, scheme, method, cells_per_unit, end_time, history, label)
+             : run_with<methods::TwoProjection>(density_ratio, scheme, method, cells_per_unit, end_time, history, label);
 }
 
 }  // namespace
@@ -112,7 +113,8 @@ int main(int argc, char** argv) try {
     for (double gamma : {1e-6, 0.1, 1.0, 10.0, 100.0})
       report(1, gamma, rigid::Scheme::Bdf3, method, run(gamma, rigid::Scheme::Bdf3, method, cells, end_time, &history, label++));
   if (study == "relaxation" || study == "all")
-    for (auto m : {coupling::Method::QuasiNewton, coupling::Method::Aitken, coupling::Method::Constant, coupling::Method::Explicit})
+    for (auto m :
+         {coupling::Method::QuasiNewton, coupling::Method::Aitken, coupling::Method::Constant, coupling::Method::Explicit})
       report(2, 1.0, rigid::Scheme::Bdf3, m, run(1.0, rigid::Scheme::Bdf3, m, cells, end_time, &history, label++));
   fmt::print("CSV in {}\n", out.string());
   return 0;

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "../04-cylinder/bluff_body.hpp"
-#include "dfsi/diagnostics/drag_law.hpp"
 #include "command_line.hpp"
+#include "dfsi/diagnostics/drag_law.hpp"
 #include "dfsi/diagnostics/sphere_wake.hpp"
 
 namespace {
@@ -56,7 +56,8 @@ int wake(int argc, char** argv) {
   const auto methods = examples::split(argc > 4 ? argv[4] : "2p,1p,sim");
   const double end_time = argc > 5 ? std::atof(argv[5]) : 25;
   std::map<double, std::vector<double>> reference;  // Re → x_c, r_c, separation angle, length
-  for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_wake.csv"))
+  for (const auto& row :
+       io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_wake.csv"))
     reference[row[0]] = {row[1], row[2], row[3], row[4]};
   io::CsvWriter csv(io::results_dir() / "sphere_wake.csv",
                     {"reynolds", "cells_per_diameter", "method", "cd", "cd_johnson_patel", "centre_x", "centre_x_jp", "centre_r",
@@ -68,15 +69,18 @@ int wake(int argc, char** argv) {
       const auto method = examples::parse_interface(method_text);
       diagnostics::SphereWake w;
       const auto r = bluff_body::run<3>(bluff_body::sphere_case(re, cells, 0.4, method, end_time), bluff_body::NoObserver{},
-                                        [&](const auto& flow) { w = diagnostics::measure_sphere_wake(flow.velocity(), flow.grid(), Vec<3>::Zero()); });
+                                        [&](const auto& flow) {
+                                          w = diagnostics::measure_sphere_wake(flow.velocity(), flow.grid(), Vec<3>::Zero());
+                                        });
       const auto ref = reference.count(re) ? reference[re] : std::vector<double>(4, NAN);
       const double jp = bluff_body::johnson_patel_cd(re);
-      fmt::print("sphere wake Re {:g}, D/dx = {}, {}: vortex centre ({:.2f}, {:.2f}) [J&P ({:.2f}, {:.2f})], separation {:.1f}° "
-                 "[{:g}°], length {:.2f} [{:.2f}]; C_D {:.4f} [{:.4f}, {:+.1f}%]; {:.0f} s\n",
-                 re, cells, examples::label(method), w.centre_x, w.centre_r, ref[0], ref[1], w.separation_angle, ref[2], w.length,
-                 ref[3], r.cd, jp, jp > 0 ? 100 * (r.cd / jp - 1) : NAN, r.wall_seconds);
-      csv.row({re, double(cells), double(int(method)), r.cd, jp, w.centre_x, ref[0], w.centre_r, ref[1], w.separation_angle, ref[2],
-               w.length, ref[3], r.wall_seconds});
+      fmt::print(
+          "sphere wake Re {:g}, D/dx = {}, {}: vortex centre ({:.2f}, {:.2f}) [J&P ({:.2f}, {:.2f})], separation {:.1f}° "
+          "[{:g}°], length {:.2f} [{:.2f}]; C_D {:.4f} [{:.4f}, {:+.1f}%]; {:.0f} s\n",
+          re, cells, examples::label(method), w.centre_x, w.centre_r, ref[0], ref[1], w.separation_angle, ref[2], w.length,
+          ref[3], r.cd, jp, jp > 0 ? 100 * (r.cd / jp - 1) : NAN, r.wall_seconds);
+      csv.row({re, double(cells), double(int(method)), r.cd, jp, w.centre_x, ref[0], w.centre_r, ref[1], w.separation_angle,
+               ref[2], w.length, ref[3], r.wall_seconds});
     }
   fmt::print("CSV in {} (appended; method 0 2P, 1 1P, 2 SIM, 3 SIM fresh only)\n", csv.path().string());
   return 0;
@@ -102,8 +106,9 @@ Box box_from(const std::string& text) {
 // unit of time: how far from steady the run ended.
 int grids(int argc, char** argv) {
   if (argc < 3)
-    dfsi::fail("usage: sphere grids <Re: 3|150> [cells per diameter list] [methods] [end time] [checkpoint minutes] "
-               "[box = upstream,downstream,half width]");
+    dfsi::fail(
+        "usage: sphere grids <Re: 3|150> [cells per diameter list] [methods] [end time] [checkpoint minutes] "
+        "[box = upstream,downstream,half width]");
   const double re = std::atof(argv[2]);
   if (re != 3 && re != 150) dfsi::fail("sphere grids: the thesis's boxes are for Re 3 and 150, not {}", argv[2]);
   const auto cells_list = examples::split(argc > 3 ? argv[3] : "4,6,8");
@@ -129,12 +134,14 @@ int grids(int argc, char** argv) {
       }
       const auto r = bluff_body::run<3>(c);
       const double correlation = diagnostics::sphere_drag_coefficient(re), jp = bluff_body::johnson_patel_cd(re);
-      fmt::print("sphere grids Re {:g}, D/dx = {}, box {:g} + {:g} × {:g}, {}: C_D = {:.4f} (pressure {:.4f}, viscous {:.4f}), drift {:+.1e}; "
-                 "(3-28) {:.4f} ({:+.1f}%); {:.0f} s\n",
-                 re, c.cells_per_diameter, box.upstream, box.downstream, 2 * box.half_width, examples::label(c.method), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
-                 correlation, 100 * (r.cd / correlation - 1), r.wall_seconds);
-      csv.row({re, double(c.cells_per_diameter), double(int(c.method)), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
-               correlation, jp > 0 ? jp : NAN, r.wall_seconds, box.upstream, box.downstream, box.half_width});
+      fmt::print(
+          "sphere grids Re {:g}, D/dx = {}, box {:g} + {:g} × {:g}, {}: C_D = {:.4f} (pressure {:.4f}, viscous {:.4f}), drift "
+          "{:+.1e}; "
+          "(3-28) {:.4f} ({:+.1f}%); {:.0f} s\n",
+          re, c.cells_per_diameter, box.upstream, box.downstream, 2 * box.half_width, examples::label(c.method), r.cd,
+          r.cd_pressure, r.cd_viscous, r.drift, correlation, 100 * (r.cd / correlation - 1), r.wall_seconds);
+      csv.row({re, double(c.cells_per_diameter), double(int(c.method)), r.cd, r.cd_pressure, r.cd_viscous, r.drift, correlation,
+               jp > 0 ? jp : NAN, r.wall_seconds, box.upstream, box.downstream, box.half_width});
     }
   fmt::print("CSV in {} (appended; method 0 2P, 1 1P, 2 SIM, 3 SIM fresh only)\n", csv.path().string());
   return 0;
@@ -172,7 +179,8 @@ int reynolds_study(int argc, char** argv) {
                                          number(r.cd / reference - 1), std::to_string(r.steps), number(r.wall_seconds),
                                          number(box.upstream), number(box.downstream), number(box.half_width)});
       }
-  fmt::print("CSV in {} (appended; the reference is Johnson & Patel where they give C_D, (3-28) elsewhere)\n", csv.path().string());
+  fmt::print("CSV in {} (appended; the reference is Johnson & Patel where they give C_D, (3-28) elsewhere)\n",
+             csv.path().string());
   return 0;
 }
 
@@ -185,14 +193,14 @@ int main(int argc, char** argv) try {
   if (argc > 1 && std::string(argv[1]) == "study") {
     const double end_time = argc > 2 ? std::atof(argv[2]) : 30;
     io::CsvWriter csv(io::results_dir() / "sphere_study.csv",
-                      {"reynolds", "cells_per_diameter", "projections", "cd", "cd_correlation", "cd_johnson_patel",
-                       "xi_over_dx", "wall_seconds"});
+                      {"reynolds", "cells_per_diameter", "projections", "cd", "cd_correlation", "cd_johnson_patel", "xi_over_dx",
+                       "wall_seconds"});
     for (double re : {10.0, 50.0, 100.0})
       for (int cells : {5, 6, 8})
         for (bool one : {false, true}) {
           const auto r = drag(re, cells, 0.4, {one ? examples::Interface::Spm1P : examples::Interface::Spm2P}, end_time);
-          csv.row({re, double(cells), one ? 1.0 : 2.0, r.cd, diagnostics::sphere_drag_coefficient(re), bluff_body::johnson_patel_cd(re),
-                   r.xi_over_dx, r.wall_seconds});
+          csv.row({re, double(cells), one ? 1.0 : 2.0, r.cd, diagnostics::sphere_drag_coefficient(re),
+                   bluff_body::johnson_patel_cd(re), r.xi_over_dx, r.wall_seconds});
         }
     fmt::print("CSV in {}\n", csv.path().string());
     return 0;

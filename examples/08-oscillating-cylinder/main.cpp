@@ -24,12 +24,13 @@ void write_history(const Case& c, const Result& r) {
 }
 
 void print(const Case& c, const Result& r) {
-  fmt::print("oscillating cylinder {}, D/dx = {}, CFL {:g}{}: last cycle max |C_D - C_D,Dutsch| = {:.3f} over {} points "
-             "(C_D range ±3.3), spurious oscillation RMS {:.4f}; {:.0f} s\n",
-             examples::label(c.method), c.cells_per_diameter, c.cfl,
-             examples::is_sim(c.method) ? std::string()
-                                        : fmt::format(", xi/dx {}", c.xi_over_dx > 0 ? fmt::format("{:g}", c.xi_over_dx) : "(3-29)"),
-             r.max_deviation, r.reference_points, r.spurious_rms, r.wall_seconds);
+  fmt::print(
+      "oscillating cylinder {}, D/dx = {}, CFL {:g}{}: last cycle max |C_D - C_D,Dutsch| = {:.3f} over {} points "
+      "(C_D range ±3.3), spurious oscillation RMS {:.4f}; {:.0f} s\n",
+      examples::label(c.method), c.cells_per_diameter, c.cfl,
+      examples::is_sim(c.method) ? std::string()
+                                 : fmt::format(", xi/dx {}", c.xi_over_dx > 0 ? fmt::format("{:g}", c.xi_over_dx) : "(3-29)"),
+      r.max_deviation, r.reference_points, r.spurious_rms, r.wall_seconds);
 }
 
 int study(int argc, char** argv) {
@@ -58,8 +59,8 @@ int study(int argc, char** argv) {
           csv.row({double(c.cells_per_diameter), c.cfl, double(int(c.method)), double(c.cycles), r.max_deviation, r.spurious_rms,
                    r.wall_seconds});
         } catch (const Error& e) {  // a run that fails is a result of the study, not its end
-          fmt::print("oscillating cylinder {}, D/dx = {}, CFL {:g}: failed: {}\n", examples::label(c.method), c.cells_per_diameter,
-                     c.cfl, e.what());
+          fmt::print("oscillating cylinder {}, D/dx = {}, CFL {:g}: failed: {}\n", examples::label(c.method),
+                     c.cells_per_diameter, c.cfl, e.what());
           csv.row({double(c.cells_per_diameter), c.cfl, double(int(c.method)), double(c.cycles), NAN, NAN, NAN});
         }
       }

@@ -22,7 +22,7 @@ struct Case {
   double cfl = 0.1;
   int cycles = 4;
   examples::Interface method = examples::Interface::Spm2P;
-  double xi_over_dx = 0;  // SPM: 0 is (3-29) (× 1.3 for one projection)
+  double xi_over_dx = 0;      // SPM: 0 is (3-29) (× 1.3 for one projection)
   bool green_columns = true;  // SIM: the capacitance columns from the FFT's Green's function, or solved for
   // Checkpoints (dfsi/io/checkpoint.hpp): written to this path every checkpoint_seconds of wall
   // time; a run that finds one there goes on from it, and removes it when it ends. Empty: none.
@@ -32,8 +32,8 @@ struct Case {
 
 struct Result {
   std::vector<std::array<double, 3>> history;  // (t, Dütsch's phase t/T of the last cycle, C_D)
-  double spurious_rms = 0;  // RMS of C_D about its running mean over T/20, last cycle
-  double max_deviation = 0;  // largest |C_D − C_D,Dütsch| over the last cycle
+  double spurious_rms = 0;                     // RMS of C_D about its running mean over T/20, last cycle
+  double max_deviation = 0;                    // largest |C_D − C_D,Dütsch| over the last cycle
   int reference_points = 0;
   double wall_seconds = 0;
 };
@@ -73,8 +73,8 @@ inline void measure(Result& r) {
 
 // What a checkpoint must match: everything of the case but the checkpoint's own settings.
 inline std::string checkpoint_key(const Case& c) {
-  return fmt::format("oscillating cylinder, D/dx {}, CFL {:g}, {} cycles, {}, xi/dx {:g}, Green's columns {}", c.cells_per_diameter,
-                     c.cfl, c.cycles, examples::command_name(c.method), c.xi_over_dx, c.green_columns);
+  return fmt::format("oscillating cylinder, D/dx {}, CFL {:g}, {} cycles, {}, xi/dx {:g}, Green's columns {}",
+                     c.cells_per_diameter, c.cfl, c.cycles, examples::command_name(c.method), c.xi_over_dx, c.green_columns);
 }
 
 // The run from rest, in fixed steps; on_step(t) is called after every step of this process (a run

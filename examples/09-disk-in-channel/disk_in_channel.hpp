@@ -62,8 +62,8 @@ inline Run run(double density_ratio, coupling::Method method, Form form, int cel
     solver.flow().set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });  // the stream everywhere, the disk at rest
     rigid::State<2> start;
     start.position = Vec<2>(6, 6);
-    solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, density_ratio, start, particles::Motion::Free,
-                                      rigid::Scheme::Bdf3));
+    solver.add(
+        particles::Particle<2>(0, geometry::Sphere<2>{0.5}, density_ratio, start, particles::Motion::Free, rigid::Scheme::Bdf3));
     coupling::Options& options = solver.options();
     options.method = method;
     options.converge_fluid = false;
@@ -77,8 +77,8 @@ inline Run run(double density_ratio, coupling::Method method, Form form, int cel
       const auto& state = s.particles()[0].state();
       // the disk is carried up to the stream's speed: anything far beyond it is the coupling's
       if (!std::isfinite(state.velocity.norm()) || state.velocity.norm() > 3 || std::abs(state.angular_velocity[0]) > 20)
-        fail("disk in channel: the particle velocity diverged (|V| = {:.3g}, ω = {:.3g}) at t = {:.4g}",
-             state.velocity.norm(), state.angular_velocity[0], s.time());
+        fail("disk in channel: the particle velocity diverged (|V| = {:.3g}, ω = {:.3g}) at t = {:.4g}", state.velocity.norm(),
+             state.angular_velocity[0], s.time());
     };
     {
       ScopedTimer timer(r.wall_seconds);

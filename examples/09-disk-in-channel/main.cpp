@@ -18,17 +18,17 @@ int main(int argc, char** argv) try {
   const auto out = io::results_dir() / "disk_in_channel";
   if (mode == "run") {
     if (argc < 5)
-      fail("usage: disk_in_channel run <density ratio> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged|sim> [cells] "
-           "[end time]");
+      fail(
+          "usage: disk_in_channel run <density ratio> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged|sim> [cells] "
+          "[end time]");
     const double gamma = std::atof(argv[2]);
     const auto method = coupling::parse_method(argv[3]);
     const Form form = parse_form(argv[4]);
     const int cells = argc > 5 ? std::atoi(argv[5]) : 8;
     const double end_time = argc > 6 ? std::atof(argv[6]) : 3;
     const Run r = run(gamma, method, form, cells, end_time);
-    fmt::print("ρs/ρf {:g}, {} {}: {}; V = {:.4f} at the end, {:.1f} sub-iterations, {:.0f} s\n", gamma,
-               label(form), coupling::name(method), r.stable ? "runs" : r.failure, r.final_velocity,
-               r.mean_subiterations, r.wall_seconds);
+    fmt::print("ρs/ρf {:g}, {} {}: {}; V = {:.4f} at the end, {:.1f} sub-iterations, {:.0f} s\n", gamma, label(form),
+               coupling::name(method), r.stable ? "runs" : r.failure, r.final_velocity, r.mean_subiterations, r.wall_seconds);
     return r.stable ? 0 : 1;
   }
   if (mode != "map") fail("disk_in_channel: the mode is map or run, not '{}'", mode);
@@ -40,17 +40,16 @@ int main(int argc, char** argv) try {
                      {"coupling", "form", "density_ratio", "stable", "failed_at", "mean_subiterations", "wall_seconds"});
   io::CsvWriter map(out / fmt::format("stability_map_{}{}.csv", cells, suffix),
                     {"coupling", "form", "lowest_stable_ratio", "highest_unstable_ratio", "runs"});
-  const std::vector<Form> forms = sim_only ? std::vector<Form>{Form::SharpInterface}
-                                            : std::vector<Form>{Form::TwoProjection, Form::OneProjectionLagged,
-                                                                Form::OneProjection};
+  const std::vector<Form> forms = sim_only
+                                      ? std::vector<Form>{Form::SharpInterface}
+                                      : std::vector<Form>{Form::TwoProjection, Form::OneProjectionLagged, Form::OneProjection};
   for (Form form : forms)
-    for (auto method : {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken,
-                        coupling::Method::QuasiNewton}) {
+    for (auto method :
+         {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken, coupling::Method::QuasiNewton}) {
       const Threshold t = bisect(method, form, cells, end_time, runs);
       map.row(std::vector<std::string>{coupling::name(method), label(form), fmt::format("{:.6g}", t.stable),
                                        fmt::format("{:.6g}", t.unstable), std::to_string(t.runs)});
-      fmt::print("{} {}: runs at ρs/ρf = {:.4g}, fails at {:.4g}\n", label(form), coupling::name(method), t.stable,
-                 t.unstable);
+      fmt::print("{} {}: runs at ρs/ρf = {:.4g}, fails at {:.4g}\n", label(form), coupling::name(method), t.stable, t.unstable);
     }
   fmt::print("CSV in {}\n", out.string());
   return 0;

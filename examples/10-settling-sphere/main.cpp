@@ -1,6 +1,7 @@
 // The settling sphere (settling_sphere.hpp): writes the fall history as CSV and prints the
 // terminal velocity.
-//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>|1p-xi<ξ/Δx>] [explicit|aitken] [width = 15] [height = 40]
+//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>|1p-xi<ξ/Δx>] [explicit|aitken]
+//   [width = 15] [height = 40]
 //                          [end time = 40] [CFL = 0.2] [SIM's hybrid blend C_H = 0.25; 0 the thesis's, inf the spatial]
 //                          [checkpoint minutes = 0: none; with them (results/checkpoints/) a run that dies goes
 //                          on from its last one when started again, and may be given a later end]
@@ -44,11 +45,13 @@ int main(int argc, char** argv) try {
   std::size_t i = r.history.size() - 1;
   while (i > 0 && r.history[i].t > last.t - 2) --i;
   const double change = (last.w - r.history[i].w) / (last.t - r.history[i].t);
-  const std::string blend = c.interface == examples::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
-  fmt::print("settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}{}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
-             "still changing by {:.2e} per unit time); CSV in {}\n",
-             c.cells_per_diameter, examples::label(method), c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit",
-             c.cfl, blend, last.w, last.t, 100 * (last.w - 1), change, out.string());
+  const std::string blend =
+      c.interface == examples::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
+  fmt::print(
+      "settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}{}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
+      "still changing by {:.2e} per unit time); CSV in {}\n",
+      c.cells_per_diameter, examples::label(method), c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit", c.cfl, blend,
+      last.w, last.t, 100 * (last.w - 1), change, out.string());
   return 0;
 } catch (const dfsi::Error& e) {
   fmt::print(stderr, "error: {}\n", e.what());

@@ -49,15 +49,18 @@ struct Result {
 // move, and where its files go.
 inline std::string checkpoint_key(const Case& c) {
   return fmt::format("settling sphere, d/dx {}, {}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}", c.cells_per_diameter,
-                     examples::name(examples::Method{c.interface, c.calibrated, c.xi_over_dx}), int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step);
+                     examples::name(examples::Method{c.interface, c.calibrated, c.xi_over_dx}), int(c.coupling), c.width,
+                     c.height, c.cfl, c.hybrid_cells_a_step);
 }
 
 // The fall from rest; on_step(t) is called after every step of this process (a run resumed from
 // a checkpoint calls it for the steps after it only).
 template <class OnStep = examples::NoObserver>
 Result run(const Case& c, OnStep&& on_step = {}) {
-  const double h = 1.0 / c.cells_per_diameter, gravity = 0.75 * diagnostics::sphere_drag_coefficient(reynolds) / (density_ratio - 1);
-  grid::Grid<3> g({int(c.width * c.cells_per_diameter), int(c.width * c.cells_per_diameter), int(c.height * c.cells_per_diameter)},
+  const double h = 1.0 / c.cells_per_diameter,
+               gravity = 0.75 * diagnostics::sphere_drag_coefficient(reynolds) / (density_ratio - 1);
+  grid::Grid<3> g({int(c.width * c.cells_per_diameter), int(c.width * c.cells_per_diameter),
+                   int(c.height * c.cells_per_diameter)},
                   Vec<3>(0, 0, 0), Vec<3>(c.width, c.width, c.height));
   examples::InterfaceSettings<3> settings;
   settings.reynolds = reynolds;
@@ -71,8 +74,8 @@ Result run(const Case& c, OnStep&& on_step = {}) {
     using Solver = std::decay_t<decltype(solver)>;
     rigid::State<3> start;
     start.position = Vec<3>(c.width / 2, c.width / 2, c.height - 8);  // 8 diameters below the lid, as in the thesis
-    solver.add(particles::Particle<3>(0, geometry::Sphere<3>{0.5}, density_ratio, start, particles::Motion::Free,
-                                      rigid::Scheme::Bdf3));
+    solver.add(
+        particles::Particle<3>(0, geometry::Sphere<3>{0.5}, density_ratio, start, particles::Motion::Free, rigid::Scheme::Bdf3));
     coupling::Options& options = solver.options();
     options.method = c.coupling;
     options.converge_fluid = false;

@@ -58,11 +58,12 @@ int run(int cells, double end_time, examples::Interface form) {
     const RunSummary summary = dfsi::run(solver, run);
     const auto& st = solver.particles()[0].state();
     const auto q = st.orientation.coefficients();
-    fmt::print("ellipsoid, {} cells per unit, {}: at t = {:.2f} centre ({:.3f}, {:.3f}, {:.3f}), Euler parameters "
-               "(ε1, ε2, ε3, η) = ({:.4f}, {:.4f}, {:.4f}, {:.4f}), largest | |q| − 1 | {:.1e}; {:.1f} sub-iterations a "
-               "step, {:.0f} s; CSV in {}\n",
-               cells, examples::label(form), solver.time(), st.position[0], st.position[1], st.position[2], q[0], q[1], q[2], q[3],
-               worst_norm, summary.mean_subiterations, summary.wall_seconds, out.string());
+    fmt::print(
+        "ellipsoid, {} cells per unit, {}: at t = {:.2f} centre ({:.3f}, {:.3f}, {:.3f}), Euler parameters "
+        "(ε1, ε2, ε3, η) = ({:.4f}, {:.4f}, {:.4f}, {:.4f}), largest | |q| − 1 | {:.1e}; {:.1f} sub-iterations a "
+        "step, {:.0f} s; CSV in {}\n",
+        cells, examples::label(form), solver.time(), st.position[0], st.position[1], st.position[2], q[0], q[1], q[2], q[3],
+        worst_norm, summary.mean_subiterations, summary.wall_seconds, out.string());
     return 0;
   });
 }

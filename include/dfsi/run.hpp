@@ -39,12 +39,12 @@ enum class Restart { Never, Required, IfFound };
 template <class Solver>
 struct RunSettings {
   double end_time = 1;
-  double cfl = 0.5;                                       // of Solver::time_step
+  double cfl = 0.5;  // of Solver::time_step
   double dt_max = std::numeric_limits<double>::infinity();
-  std::function<double(const Solver&)> step;              // the step rule instead of the CFL's
-  std::function<bool(const Solver&)> stop;                // ends the run early when true
-  std::function<void(const Solver&)> observe;             // after each accepted step (and at the start)
-  double cfl_limit = 5;                                   // above it the run is diverging
+  std::function<double(const Solver&)> step;   // the step rule instead of the CFL's
+  std::function<bool(const Solver&)> stop;     // ends the run early when true
+  std::function<void(const Solver&)> observe;  // after each accepted step (and at the start)
+  double cfl_limit = 5;                        // above it the run is diverging
   // Output: trajectory.csv and loads.csv (every body, every step), frame_NNNN.vti every
   // frame_interval (0: none); nothing when empty.
   std::filesystem::path output;
@@ -213,8 +213,10 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
     solver.step(dt);
     const double cfl = flow.cfl(dt);
     if (!(cfl <= s.cfl_limit))
-      fail("run: CFL {:.3g} above the limit {:g} at step {} (t = {:.6g}): the run diverged; the outputs and "
-           "checkpoint of the steps before are kept", cfl, s.cfl_limit, flow.steps(), flow.time());
+      fail(
+          "run: CFL {:.3g} above the limit {:g} at step {} (t = {:.6g}): the run diverged; the outputs and "
+          "checkpoint of the steps before are kept",
+          cfl, s.cfl_limit, flow.steps(), flow.time());
     write(true);
     progress.update(flow.steps(), flow.time(), dt, cfl, int(solver.mean_subiterations()));
     checkpoint.save_if_due(visit, progress.elapsed());

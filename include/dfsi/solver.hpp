@@ -16,10 +16,10 @@
 // the Solver a scene names (src/scene).
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <type_traits>
 #include <utility>
-#include <functional>
 #include <vector>
 
 #include "dfsi/collision/none.hpp"
@@ -70,10 +70,11 @@ struct steps_particles<Interface, Flow, Particles,
 template <class Collision, class Particles, class Grid, class Boundaries, class Forces, class = void>
 struct adds_forces : std::false_type {};
 template <class Collision, class Particles, class Grid, class Boundaries, class Forces>
-struct adds_forces<Collision, Particles, Grid, Boundaries, Forces,
-                   std::void_t<decltype(std::declval<Collision&>().add_forces(
-                       std::declval<const Particles&>(), std::declval<const Grid&>(), std::declval<const Boundaries&>(),
-                       0.0, std::declval<Forces&>()))>> : std::true_type {};
+struct adds_forces<
+    Collision, Particles, Grid, Boundaries, Forces,
+    std::void_t<decltype(std::declval<Collision&>().add_forces(std::declval<const Particles&>(), std::declval<const Grid&>(),
+                                                               std::declval<const Boundaries&>(), 0.0, std::declval<Forces&>()))>>
+    : std::true_type {};
 }  // namespace detail
 
 template <int dim, class Policies = DefaultPolicies>
@@ -153,8 +154,8 @@ class Solver {
     for (const Particle& p : particles_) speed = std::max(speed, double(p.state().velocity.norm()));
     // a body accelerated by a from rest reaches the CFL number cfl (a Δt · Δt / h) at Δt = √(cfl h / a)
     speed = std::max(speed, std::sqrt(cfl * h * gravity_acceleration()));
-    const double target = std::min(speed > 0 ? cfl * h / speed : std::numeric_limits<double>::infinity(),
-                                   double(interface_.max_time_step(flow_)));
+    const double target =
+        std::min(speed > 0 ? cfl * h / speed : std::numeric_limits<double>::infinity(), double(interface_.max_time_step(flow_)));
     return flow::held_step(last_step_, target);
   }
   // The largest acceleration gravity gives a free body at rest: its net weight over its mass and

@@ -96,8 +96,9 @@ const toml::table& sub_table(const toml::table& root, const std::string& name, c
 
 ParticleSpec read_particle(Section& s, int dim) {
   ParticleSpec p;
-  p.shape = s.text("shape", {}, dim == 2 ? std::set<std::string>{"disk", "ellipse", "rectangle", "gaussian_bump"}
-                                        : std::set<std::string>{"sphere", "ellipsoid", "block", "gaussian_bump"});
+  p.shape = s.text("shape", {},
+                   dim == 2 ? std::set<std::string>{"disk", "ellipse", "rectangle", "gaussian_bump"}
+                            : std::set<std::string>{"sphere", "ellipsoid", "block", "gaussian_bump"});
   if (p.shape == "gaussian_bump") {  // (7-1): a fixed body, its origin may lie outside the domain
     p.bump = {s.number("height", {}, 1e-300), s.number("width", {}, 1e-300), s.number("half_length", {}, 1e-300),
               s.number("depth", 1.0, 0.0)};
@@ -233,7 +234,11 @@ Scene read(const std::filesystem::path& file) {
       if (!n) continue;
       if (auto kind = n->value<std::string>()) {
         static const std::set<std::string> plain{"wall", "slip", "periodic", "zero_gradient", "convective_outflow"};
-        if (!plain.count(*kind)) s.error(n, names[f], fmt::format("'{}' is not wall, slip, periodic, zero_gradient or convective_outflow (moving_wall and inflow need a table with a velocity)", *kind));
+        if (!plain.count(*kind))
+          s.error(n, names[f],
+                  fmt::format("'{}' is not wall, slip, periodic, zero_gradient or convective_outflow (moving_wall and inflow "
+                              "need a table with a velocity)",
+                              *kind));
         sc.faces[f].kind = *kind;
       } else if (const toml::table* t = n->as_table()) {
         Section face(*t, std::string("boundary.") + names[f], file);
@@ -254,7 +259,8 @@ Scene read(const std::filesystem::path& file) {
     if (const toml::node* n = s.node("thickness")) {
       if (sc.interface_thickness > 0) s.error(n, "thickness", "names a rule for ξ, and interface_thickness gives ξ: give one");
       sc.thickness = s.text("thickness", {}, {"calibrated", "3-29"});
-      if (sc.thickness == "3-29" && !(sc.reynolds > 0)) s.error(n, "thickness", "\"3-29\" needs the particle Reynolds number `reynolds`");
+      if (sc.thickness == "3-29" && !(sc.reynolds > 0))
+        s.error(n, "thickness", "\"3-29\" needs the particle Reynolds number `reynolds`");
     }
     sc.coupling = s.text("coupling", std::string("aitken"), {"explicit", "constant", "aitken", "quasi-newton"});
     sc.integrator = s.text("integrator", std::string("bdf3"), {"bdf1", "bdf2", "bdf3", "symplectic_euler"});
@@ -303,7 +309,8 @@ Scene read(const std::filesystem::path& file) {
     Section s(sub_table(root, "particles", file, false), "particles", file);
     if (s.has("file")) {
       const auto name = s.text("file", {}, {});
-      const auto more = read_particle_csv(std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dir / name, dim);
+      const auto more =
+          read_particle_csv(std::filesystem::path(name).is_absolute() ? std::filesystem::path(name) : dir / name, dim);
       sc.particles.insert(sc.particles.end(), more.begin(), more.end());
     }
     s.finish();

@@ -1,8 +1,8 @@
 #pragma once
 // A scene file (TOML): domain, fluid, boundaries, particles (inline or from a CSV file), method
-// (SPM with one or two projections, SIM hybridised or with fresh nodes alone), coupling, integrator, time and output. Every key is
-// checked: an unknown key, a missing one or a value out of range stops with the file, line,
-// key and reason (DESIGN decision 6).
+// (SPM with one or two projections, SIM hybridised or with fresh nodes alone), coupling, integrator, time and output. Every key
+// is checked: an unknown key, a missing one or a value out of range stops with the file, line, key and reason (DESIGN decision
+// 6).
 #include <array>
 #include <filesystem>
 #include <string>
@@ -16,8 +16,8 @@ struct Face {
 };
 
 struct ParticleSpec {
-  std::string shape;            // disk/sphere, ellipse/ellipsoid, rectangle/block, gaussian_bump
-  std::array<double, 3> size{}; // radius, or semi-axes, or half-extents
+  std::string shape;                           // disk/sphere, ellipse/ellipsoid, rectangle/block, gaussian_bump
+  std::array<double, 3> size{};                // radius, or semi-axes, or half-extents
   std::array<double, 4> bump{10, 0.2, 10, 1};  // height, width, half_length, depth of (7-1)
   double density = 1;
   std::array<double, 3> position{}, velocity{};
@@ -34,8 +34,8 @@ struct Scene {
   double viscosity = 0, fluid_density = 1;
   std::array<double, 3> gravity{};
   std::array<double, 3> initial_velocity{};  // of the fluid, uniform
-  std::array<Face, 6> faces;  // x_low, x_high, y_low, y_high, z_low, z_high
-  std::string interface = "spm-2p";               // spm-1p, spm-2p, sim, sim-fresh
+  std::array<Face, 6> faces;                 // x_low, x_high, y_low, y_high, z_low, z_high
+  std::string interface = "spm-2p";          // spm-1p, spm-2p, sim, sim-fresh
   // SPM's ξ; 0: by the rule `thickness` names, "calibrated" (at the particle Reynolds number
   // `reynolds`, 0: Stokes flow) or "3-29" (from Δx, d, Re and CFL; needs `reynolds`)
   double interface_thickness = 0, reynolds = 0;

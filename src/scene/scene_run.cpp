@@ -7,8 +7,8 @@
 #include "dfsi/dfsi.hpp"
 #include "dfsi/methods.hpp"
 #include "dfsi/run.hpp"
-#include "dfsi/solver.hpp"
 #include "dfsi/sim/sharp_interface.hpp"
+#include "dfsi/solver.hpp"
 #include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
 #include "scene.hpp"
@@ -54,8 +54,9 @@ particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Sch
   s.velocity = vec<dim>(p.velocity);
   if constexpr (dim == 2) s.orientation = rigid::Orientation<2>(p.euler[0]);
   else s.orientation = rigid::Orientation<3>::from_euler(p.euler[0], p.euler[1], p.euler[2]);
-  const auto motion = p.motion == "fixed" ? particles::Motion::Fixed
-                      : p.motion == "rotating" ? particles::Motion::Rotating : particles::Motion::Free;
+  const auto motion = p.motion == "fixed"      ? particles::Motion::Fixed
+                      : p.motion == "rotating" ? particles::Motion::Rotating
+                                               : particles::Motion::Free;
   particles::Particle<dim> particle(id, shape, p.density, s, motion, scheme);
   particle.hold_rotation_until(p.hold_rotation_until);
   return particle;
@@ -98,9 +99,10 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   for (int d = 0; d < dim; ++d) cells[d] = s.cells[d];
   grid::Grid<dim> g(cells, vec<dim>(s.lower), vec<dim>(s.upper));
   using Form = typename Policies::template interface<dim>;
-  const rigid::Scheme scheme = s.integrator == "bdf1" ? rigid::Scheme::Bdf1
+  const rigid::Scheme scheme = s.integrator == "bdf1"   ? rigid::Scheme::Bdf1
                                : s.integrator == "bdf2" ? rigid::Scheme::Bdf2
-                               : s.integrator == "bdf3" ? rigid::Scheme::Bdf3 : rigid::Scheme::SymplecticEuler;
+                               : s.integrator == "bdf3" ? rigid::Scheme::Bdf3
+                                                        : rigid::Scheme::SymplecticEuler;
   std::vector<particles::Particle<dim>> bodies;
   double smallest = g.min_spacing();  // no bodies: a length the grid has
   for (std::size_t i = 0; i < s.particles.size(); ++i) {
@@ -130,23 +132,22 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   options.relaxation = s.relaxation;
   options.epsilon = s.epsilon;
   options.length_scale = s.length_scale > 0 ? s.length_scale : smallest;
-  const double own_speed = std::max({solver.flow().boundary_speed(), double(u0.norm()),
-                                     std::sqrt(solver.gravity_acceleration() * options.length_scale)});
+  const double own_speed = std::max(
+      {solver.flow().boundary_speed(), double(u0.norm()), std::sqrt(solver.gravity_acceleration() * options.length_scale)});
   options.velocity_scale = s.velocity_scale > 0 ? s.velocity_scale : own_speed > 0 ? own_speed : 1.0;
   options.density_scale = s.fluid_density;
   options.max_subiterations = s.max_subiterations;
   options.converge_fluid = s.converge_fluid;
   const RunSummary r = run(solver, settings);
-  fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), r.time,
-             r.steps, r.mean_subiterations, s.output.string());
+  fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), r.time, r.steps,
+             r.mean_subiterations, s.output.string());
   return 0;
 }
 
 template <int dim>
 int run_dim(const Scene& s, const RunOptions& o) {
-  return methods::with_policies(methods::parse_interface(s.interface), [&](auto bundle) {
-    return run_scene<dim, typename decltype(bundle)::type>(s, o);
-  });
+  return methods::with_policies(methods::parse_interface(s.interface),
+                                [&](auto bundle) { return run_scene<dim, typename decltype(bundle)::type>(s, o); });
 }
 
 }  // namespace

@@ -22,8 +22,7 @@ flow::FractionalStep<3, Backend> run_ethier_steinman(int n, int steps) {
   const auto exact = grid::BoundaryCondition<3>::dirichlet(es::velocity);
   for (int d = 0; d < 3; ++d) bc.set_axis(d, exact);
   flow::FractionalStep<3, Backend> s(g, bc, es::nu);
-  s.set_initial([](const Vec<3>& x) { return es::velocity(x, 0); },
-                [](const Vec<3>& x) { return es::pressure(x, 0); });
+  s.set_initial([](const Vec<3>& x) { return es::velocity(x, 0); }, [](const Vec<3>& x) { return es::pressure(x, 0); });
   for (int i = 0; i < steps; ++i) s.step(T / steps);
   return s;
 }
@@ -32,8 +31,7 @@ template <class Solver>
 test::Norms velocity_error(const Solver& s) {
   test::Norms e;
   for (int c = 0; c < 3; ++c)
-    e = test::combine(e, test::error_norms(s.grid(), s.velocity(c),
-                                           [&](const Vec<3>& x) { return es::velocity(x, T)[c]; }));
+    e = test::combine(e, test::error_norms(s.grid(), s.velocity(c), [&](const Vec<3>& x) { return es::velocity(x, T)[c]; }));
   return e;
 }
 
@@ -48,7 +46,9 @@ TEST_CASE("Ethier-Steinman 3D: the velocity converges at second order with Diric
     auto s = run_ethier_steinman<linalg::Fft>(n, steps);
     const auto e = velocity_error(s);
     csv.row({double(n), s.grid().spacing(0), T / steps, e.l2, e.linf});
-    hs.push_back(s.grid().spacing(0)); l2.push_back(e.l2); linf.push_back(e.linf);
+    hs.push_back(s.grid().spacing(0));
+    l2.push_back(e.l2);
+    linf.push_back(e.linf);
   }
   // The cell-centred Dirichlet ghost (2b − u0) has an O(1) truncation error in the wall
   // layer that still gives an O(h²) solution; L∞, which sits in that layer, reaches its
@@ -57,8 +57,8 @@ TEST_CASE("Ethier-Steinman 3D: the velocity converges at second order with Diric
       linf_16_64(linf.begin(), linf.end() - 1);
   const double o2 = test::observed_order(h16_64, l2_16_64), oinf = test::observed_order(h16_64, linf_16_64);
   const double o2_last = test::last_order(hs, l2), oinf_last = test::last_order(hs, linf);
-  fmt::print("Ethier-Steinman: velocity order over 16-64: L2 {:.3f}  Linf {:.3f}; 64-128: L2 {:.3f}  Linf {:.3f}  (csv {})\n",
-             o2, oinf, o2_last, oinf_last, csv.path().string());
+  fmt::print("Ethier-Steinman: velocity order over 16-64: L2 {:.3f}  Linf {:.3f}; 64-128: L2 {:.3f}  Linf {:.3f}  (csv {})\n", o2,
+             oinf, o2_last, oinf_last, csv.path().string());
   CHECK(o2 >= 1.9);
   CHECK(o2_last >= 1.9);
   CHECK(oinf_last >= 1.9);

@@ -75,17 +75,18 @@ TEST_CASE("SIM: circular Couette flow around a rotating cylinder converges at se
     for (int n : {16, 32, 64, 128}) {
       const Result r = run(n, hybridised, 3.0);
       csv.row({double(hybridised), double(n), 2.0 / n, r.linf, r.l2, r.torque_error, double(r.rows), double(r.iterations)});
-      fmt::print("SIM Couette ({}), n = {}: |e|inf = {:.3e}, |e|2 = {:.3e}, torque error {:.2e}, {} rows, {} BiCGSTAB "
-                 "iterations at most\n", hybridised ? "hybrid" : "fresh only", n, r.linf, r.l2, r.torque_error, r.rows,
-                 r.iterations);
+      fmt::print(
+          "SIM Couette ({}), n = {}: |e|inf = {:.3e}, |e|2 = {:.3e}, torque error {:.2e}, {} rows, {} BiCGSTAB "
+          "iterations at most\n",
+          hybridised ? "hybrid" : "fresh only", n, r.linf, r.l2, r.torque_error, r.rows, r.iterations);
       torque.push_back(r.torque_error);
       hs.push_back(2.0 / n);
       linf.push_back(r.linf);
       l2.push_back(r.l2);
     }
     const double order_inf = test::observed_order(hs, linf), order_2 = test::observed_order(hs, l2);
-    fmt::print("SIM Couette ({}): observed order Linf {:.2f}, L2 {:.2f}\n", hybridised ? "hybrid" : "fresh only",
-               order_inf, order_2);
+    fmt::print("SIM Couette ({}): observed order Linf {:.2f}, L2 {:.2f}\n", hybridised ? "hybrid" : "fresh only", order_inf,
+               order_2);
     CHECK(order_inf > 1.8);
     CHECK(order_2 > 1.8);
     const double order_torque = test::observed_order(hs, torque);

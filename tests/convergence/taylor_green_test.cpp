@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "dfsi/diagnostics/mass.hpp"
 #include "dfsi/dfsi.hpp"
+#include "dfsi/diagnostics/mass.hpp"
 #include "support/study.hpp"
 
 namespace {
@@ -18,9 +18,7 @@ Vec<2> exact_u(const Vec<2>& x, double t) {
   const double f = std::exp(-2 * nu * t);
   return Vec<2>(-std::cos(x[0]) * std::sin(x[1]) * f, std::sin(x[0]) * std::cos(x[1]) * f);
 }
-double exact_p(const Vec<2>& x, double t) {
-  return -0.25 * (std::cos(2 * x[0]) + std::cos(2 * x[1])) * std::exp(-4 * nu * t);
-}
+double exact_p(const Vec<2>& x, double t) { return -0.25 * (std::cos(2 * x[0]) + std::cos(2 * x[1])) * std::exp(-4 * nu * t); }
 
 using Solver = flow::FractionalStep<2>;
 
@@ -63,11 +61,9 @@ std::vector<double> random_steps(double base, double T, unsigned seed) {
 
 }  // namespace
 
-TEST_CASE("Taylor-Green 2D: velocity and pressure converge at second order in space",
-          "[convergence][taylor-green]") {
+TEST_CASE("Taylor-Green 2D: velocity and pressure converge at second order in space", "[convergence][taylor-green]") {
   const double T = 1.0, cfl = 0.25;
-  io::CsvWriter csv(io::results_dir() / "taylor_green_space.csv",
-                    {"n", "h", "dt", "u_l2", "u_linf", "p_l2", "p_linf"});
+  io::CsvWriter csv(io::results_dir() / "taylor_green_space.csv", {"n", "h", "dt", "u_l2", "u_linf", "p_l2", "p_linf"});
   std::vector<double> hs, ul2, ulinf, pl2, plinf;
   for (int n : {32, 64, 128, 256}) {
     Solver s = make_solver(n);
@@ -77,29 +73,32 @@ TEST_CASE("Taylor-Green 2D: velocity and pressure converge at second order in sp
     test::Norms u;
     for (int c = 0; c < 2; ++c)
       u = test::combine(u, test::error_norms(s.grid(), s.velocity(c), [&](const Vec<2>& x) { return exact_u(x, T)[c]; }));
-    const test::Norms p = test::error_norms(s.grid(), s.pressure(), [&](const Vec<2>& x) { return exact_p(x, T); }, mean(s.pressure()));
+    const test::Norms p = test::error_norms(
+        s.grid(), s.pressure(), [&](const Vec<2>& x) { return exact_p(x, T); }, mean(s.pressure()));
     csv.row({double(n), h, T / steps, u.l2, u.linf, p.l2, p.linf});
-    hs.push_back(h); ul2.push_back(u.l2); ulinf.push_back(u.linf); pl2.push_back(p.l2); plinf.push_back(p.linf);
+    hs.push_back(h);
+    ul2.push_back(u.l2);
+    ulinf.push_back(u.linf);
+    pl2.push_back(p.l2);
+    plinf.push_back(p.linf);
     CHECK(diagnostics::max_divergence(s) < 1e-9);
   }
   const double o_ul2 = test::observed_order(hs, ul2), o_ulinf = test::observed_order(hs, ulinf);
   const double o_pl2 = test::observed_order(hs, pl2), o_plinf = test::observed_order(hs, plinf);
-  fmt::print("Taylor-Green space: order u L2 {:.3f}  u Linf {:.3f}  p L2 {:.3f}  p Linf {:.3f}  (csv {})\n",
-             o_ul2, o_ulinf, o_pl2, o_plinf, csv.path().string());
+  fmt::print("Taylor-Green space: order u L2 {:.3f}  u Linf {:.3f}  p L2 {:.3f}  p Linf {:.3f}  (csv {})\n", o_ul2, o_ulinf,
+             o_pl2, o_plinf, csv.path().string());
   CHECK(o_ul2 >= 1.9);
   CHECK(o_ulinf >= 1.9);
   CHECK(o_pl2 >= 1.5);
   CHECK(o_plinf >= 1.5);
 }
 
-TEST_CASE("Taylor-Green 2D: second order in time with constant and with random steps",
-          "[convergence][taylor-green]") {
+TEST_CASE("Taylor-Green 2D: second order in time with constant and with random steps", "[convergence][taylor-green]") {
   const double T = 2.0;
   const int n = 64;
   Solver reference = make_solver(n);
   run_steps(reference, std::vector<double>(3200, T / 3200));
-  io::CsvWriter csv(io::results_dir() / "taylor_green_time.csv",
-                    {"variable_steps", "n", "h", "dt", "u_linf_vs_reference"});
+  io::CsvWriter csv(io::results_dir() / "taylor_green_time.csv", {"variable_steps", "n", "h", "dt", "u_linf_vs_reference"});
   for (bool variable : {false, true}) {
     std::vector<double> dts, errors;
     for (int steps : {50, 100, 200, 400}) {
@@ -111,8 +110,8 @@ TEST_CASE("Taylor-Green 2D: second order in time with constant and with random s
       csv.row({double(variable), double(n), s.grid().spacing(0), dt, errors.back()});
     }
     const double order = test::observed_order(dts, errors);
-    fmt::print("Taylor-Green time ({} steps): order {:.3f}, errors {:.3e} … {:.3e}\n",
-               variable ? "random" : "constant", order, errors.front(), errors.back());
+    fmt::print("Taylor-Green time ({} steps): order {:.3f}, errors {:.3e} … {:.3e}\n", variable ? "random" : "constant", order,
+               errors.front(), errors.back());
     CHECK(order >= 1.9);
   }
 }

@@ -31,18 +31,15 @@ Norms error_norms(const grid::Grid<dim>& g, const grid::Field<dim>& f, F&& exact
   return n;
 }
 
-inline Norms combine(const Norms& a, const Norms& b) {
-  return {std::sqrt(a.l2 * a.l2 + b.l2 * b.l2), std::max(a.linf, b.linf)};
-}
+inline Norms combine(const Norms& a, const Norms& b) { return {std::sqrt(a.l2 * a.l2 + b.l2 * b.l2), std::max(a.linf, b.linf)}; }
 
 // Largest difference between the velocities of two solvers on the same grid.
 template <class A, class B>
 double max_velocity_difference(const A& a, const B& b) {
   double diff = 0;
   for (std::size_t c = 0; c < a.velocity().size(); ++c)
-    for_each_cell(a.grid().box(), [&](int i, int j, int k) {
-      diff = std::max(diff, std::abs(a.velocity(c)(i, j, k) - b.velocity(c)(i, j, k)));
-    });
+    for_each_cell(a.grid().box(),
+                  [&](int i, int j, int k) { diff = std::max(diff, std::abs(a.velocity(c)(i, j, k) - b.velocity(c)(i, j, k))); });
   return diff;
 }
 
@@ -52,7 +49,10 @@ inline double observed_order(const std::vector<double>& h, const std::vector<dou
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const double x = std::log(h[i]), y = std::log(e[i]);
-    sx += x; sy += y; sxx += x * x; sxy += x * y;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
   }
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }

@@ -12,7 +12,8 @@ TEST_CASE("Lid-driven cavity matches Ghia et al. (1982) within 2 percent", "[val
     cavity::run_to_steady(s, 0.5, 150, 1e-5);
     const auto c = cavity::compare(s, reynolds);
     csv.row({reynolds, 128, s.time(), c.max_u_deviation, c.max_v_deviation});
-    fmt::print("cavity Re {:g}: largest deviation from Ghia u {:.4f}, v {:.4f}\n", reynolds, c.max_u_deviation, c.max_v_deviation);
+    fmt::print("cavity Re {:g}: largest deviation from Ghia u {:.4f}, v {:.4f}\n", reynolds, c.max_u_deviation,
+               c.max_v_deviation);
     CHECK(c.max_u_deviation < 0.02);
     CHECK(c.max_v_deviation < 0.02);
   }

@@ -2,8 +2,8 @@
 // it enters.
 #include <catch2/catch.hpp>
 
-#include "dfsi/diagnostics/mass.hpp"
 #include "02-channel/channel.hpp"
+#include "dfsi/diagnostics/mass.hpp"
 
 using namespace dfsi;
 
@@ -34,9 +34,11 @@ TEST_CASE("A channel with convective outflow keeps Poiseuille flow and conserves
     const double y = (j + 0.5) * h;
     analytic = std::max(analytic, std::abs(profile[j] - 6 * y * (1 - y)));
   }
-  fmt::print("channel: {} steps at CFL <= {:.2f}: |u - u_P| = {:.2e}, |v| = {:.2e}, net flux {:.2e}, "
-             "max div {:.2e}; discrete vs analytic profile {:.2e}\n",
-             summary.steps, summary.max_cfl, du, dv, std::abs(diagnostics::boundary_outflux(s)), diagnostics::max_divergence(s), analytic);
+  fmt::print(
+      "channel: {} steps at CFL <= {:.2f}: |u - u_P| = {:.2e}, |v| = {:.2e}, net flux {:.2e}, "
+      "max div {:.2e}; discrete vs analytic profile {:.2e}\n",
+      summary.steps, summary.max_cfl, du, dv, std::abs(diagnostics::boundary_outflux(s)), diagnostics::max_divergence(s),
+      analytic);
   CHECK(summary.max_cfl <= 0.5 + 1e-12);
   CHECK(du < 1e-8);
   CHECK(dv < 1e-8);

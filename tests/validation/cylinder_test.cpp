@@ -11,7 +11,8 @@
 // The lateral free-stream boundaries at ±8 D confine the flow (blockage 1/16): SPM 2P converges
 // to about 6% above the unbounded drag, so the gate is 10% against Dennis & Chang, and the two
 // SPM forms must agree with each other within 3% on the finest grid.
-TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 percent of Dennis and Chang (1970)", "[validation][cylinder]") {
+TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 percent of Dennis and Chang (1970)",
+          "[validation][cylinder]") {
   std::map<std::pair<bool, double>, double> finest;
   dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm_drag.csv",
                           {"projections", "reynolds", "cells_per_diameter", "dx", "dt", "xi_over_dx", "cd", "cd_reference",
@@ -27,8 +28,8 @@ TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 pe
         const auto r = bluff_body::run(c);
         const double ref = bluff_body::reference_cd(re), error = r.cd / ref - 1;
         csv.row({one ? 1.0 : 2.0, re, double(ppd), 1.0 / ppd, c.cfl / ppd, r.xi_over_dx, r.cd, ref, error, r.wall_seconds});
-        fmt::print("cylinder SPM {}P Re {:g} D/dx {:2d}: C_D {:.4f} (reference {:.3f}, {:+.1f}%) in {:.1f} s\n", one ? 1 : 2,
-                   re, ppd, r.cd, ref, 100 * error, r.wall_seconds);
+        fmt::print("cylinder SPM {}P Re {:g} D/dx {:2d}: C_D {:.4f} (reference {:.3f}, {:+.1f}%) in {:.1f} s\n", one ? 1 : 2, re,
+                   ppd, r.cd, ref, 100 * error, r.wall_seconds);
         errors.push_back(std::abs(error));
         finest[{one, re}] = r.cd;
       }
@@ -38,7 +39,8 @@ TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 pe
 }
 
 TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL number", "[validation][cylinder]") {
-  dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm2p_trends.csv", {"study", "reynolds", "cfl", "xi_over_dx", "cd"});
+  dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cylinder_spm2p_trends.csv",
+                          {"study", "reynolds", "cfl", "xi_over_dx", "cd"});
   std::vector<double> by_xi, by_cfl;
   for (double xi : {0.25, 0.5, 1.0, 2.0}) {
     bluff_body::Case c;
@@ -95,10 +97,11 @@ TEST_CASE("SIM moving body: the Galilean check, and what keeps it stable", "[val
   const auto hybridised = moving_frame::run(c);
   c.method = examples::Interface::SimFresh;
   const auto fresh_only = moving_frame::run(c);
-  fmt::print("moving frame D/dx 16: 0.5 cells a step, mean difference {:+.4f}, spurious RMS {:.4f} (extrapolated ghost: {}); "
-             "0.25 cells a step, spurious RMS {:.4f} hybridised, {:.4f} fresh only\n",
-             wall_momentum.mean_difference, wall_momentum.spurious_rms, extrapolated.ran() ? "runs" : "blows up",
-             hybridised.spurious_rms, fresh_only.spurious_rms);
+  fmt::print(
+      "moving frame D/dx 16: 0.5 cells a step, mean difference {:+.4f}, spurious RMS {:.4f} (extrapolated ghost: {}); "
+      "0.25 cells a step, spurious RMS {:.4f} hybridised, {:.4f} fresh only\n",
+      wall_momentum.mean_difference, wall_momentum.spurious_rms, extrapolated.ran() ? "runs" : "blows up",
+      hybridised.spurious_rms, fresh_only.spurious_rms);
   REQUIRE(wall_momentum.ran());
   CHECK(std::abs(wall_momentum.mean_difference) < 0.1);  // measured −0.039 (C_D about 1.5)
   CHECK(wall_momentum.spurious_rms < 0.35);              // measured 0.210
@@ -122,9 +125,10 @@ TEST_CASE("SIM hybrid nodes: a fixed cylinder's drag does not depend on the step
   const double bounded_small = final_cd(0.025, 0.25);
   const double per_step_large = final_cd(0.1, 0);
   const double per_step_small = final_cd(0.025, 0);
-  fmt::print("fixed cylinder, Re 100, D/dx 8, C_D at t = 2 for 0.1 and 0.025 cells a step: the library's blend {:.4f}, {:.4f}; "
-             "the thesis's {:.4f}, {:.4f}\n",
-             bounded_large, bounded_small, per_step_large, per_step_small);
+  fmt::print(
+      "fixed cylinder, Re 100, D/dx 8, C_D at t = 2 for 0.1 and 0.025 cells a step: the library's blend {:.4f}, {:.4f}; "
+      "the thesis's {:.4f}, {:.4f}\n",
+      bounded_large, bounded_small, per_step_large, per_step_small);
   CHECK(std::abs(bounded_small / bounded_large - 1) < 0.02);    // measured 1.404, 1.401 (spatial alone)
   CHECK(std::abs(per_step_small / per_step_large - 1) > 0.15);  // measured 1.571, 2.039
 }

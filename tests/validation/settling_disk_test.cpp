@@ -10,13 +10,15 @@ TEST_CASE("The settling disk with Aitken coupling follows Bergmann et al. (2014)
   const auto r = settling_disk::run(c);
   const auto d = settling_disk::compare(r);
   dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "settling_disk_spm2p.csv",
-                          {"cells_per_diameter", "max_dy_cm", "at_t", "peak_fall_speed", "peak_reynolds", "mean_subiterations", "wall_seconds"});
-  csv.row({double(c.cells_per_diameter), d.max_dy, d.at, r.peak_fall_speed, r.peak_fall_speed * 25, r.mean_subiterations, r.wall_seconds});
+                          {"cells_per_diameter", "max_dy_cm", "at_t", "peak_fall_speed", "peak_reynolds", "mean_subiterations",
+                           "wall_seconds"});
+  csv.row({double(c.cells_per_diameter), d.max_dy, d.at, r.peak_fall_speed, r.peak_fall_speed * 25, r.mean_subiterations,
+           r.wall_seconds});
   fmt::print("settling disk: max |y - y_B| {:.4f} cm at t = {:.3f}, peak fall speed {:.2f} cm/s, {:.1f} sub-iterations\n",
              d.max_dy, d.at, r.peak_fall_speed, r.mean_subiterations);
   CHECK(d.points > 40);
-  CHECK(d.max_dy < 0.25);                     // of a 3.7 cm fall
-  CHECK(r.peak_fall_speed > 12.0);            // Bergmann's curve: 13.5-14.2 cm/s
+  CHECK(d.max_dy < 0.25);           // of a 3.7 cm fall
+  CHECK(r.peak_fall_speed > 12.0);  // Bergmann's curve: 13.5-14.2 cm/s
   CHECK(r.peak_fall_speed < 15.0);
 }
 
@@ -27,8 +29,8 @@ TEST_CASE("The settling disk with SPM 1P follows Bergmann et al. (2014) as close
   c.calibrated = true;
   const auto r = settling_disk::run(c);
   const auto d = settling_disk::compare(r);
-  fmt::print("settling disk, SPM 1P calibrated: max |y - y_B| {:.4f} cm at t = {:.3f}, peak fall speed {:.2f} cm/s\n",
-             d.max_dy, d.at, r.peak_fall_speed);
+  fmt::print("settling disk, SPM 1P calibrated: max |y - y_B| {:.4f} cm at t = {:.3f}, peak fall speed {:.2f} cm/s\n", d.max_dy,
+             d.at, r.peak_fall_speed);
   CHECK(d.points > 40);
   CHECK(d.max_dy < 0.25);  // 0.46 cm when its loads carried the inner fluid's inertia
   CHECK(r.peak_fall_speed > 12.0);

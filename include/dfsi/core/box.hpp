@@ -24,9 +24,7 @@ struct Box : DimensionCheck<dim> {
   std::array<int, 3> hi{1, 1, 1};
 
   int size(int axis) const { return hi[axis] - lo[axis]; }
-  std::ptrdiff_t count() const {
-    return std::ptrdiff_t(size(0)) * size(1) * size(2);
-  }
+  std::ptrdiff_t count() const { return std::ptrdiff_t(size(0)) * size(1) * size(2); }
   // The position of cell (i, j, k) in the box's storage order (i fastest), and its inverse.
   std::ptrdiff_t index(int i, int j, int k) const {
     return (i - lo[0]) + std::ptrdiff_t(size(0)) * ((j - lo[1]) + std::ptrdiff_t(size(1)) * (k - lo[2]));

@@ -92,8 +92,10 @@ class CoupledStep {
       if (k > 1) converged = body_change < tolerance && (!options.converge_fluid || flow_converged(flow, options, dt));
     }
     if (!converged)
-      fail("coupling: no convergence in {} sub-iterations at t = {:.6g} (velocity tolerance {:.3e}); raise "
-           "max_subiterations or epsilon, or lower the time step", max_k, flow.time(), tolerance);
+      fail(
+          "coupling: no convergence in {} sub-iterations at t = {:.6g} (velocity tolerance {:.3e}); raise "
+          "max_subiterations or epsilon, or lower the time step",
+          max_k, flow.time(), tolerance);
     flow.accept();
     for (Particle& p : particles)
       if (p.motion() != particles::Motion::Fixed) p.body().accept(dt);
@@ -125,9 +127,10 @@ class CoupledStep {
     const Vec<dim, Real>& x = p.state().position;
     for (int d = 0; d < dim; ++d)
       if (!(x[d] > grid_.lower(d) && x[d] < grid_.upper(d)))
-        fail("coupling: particle {} is outside the domain at t = {:.6g} (centre coordinate {} = {:.6g}, domain "
-             "[{:.6g}, {:.6g}]); the coupling diverged or the particle left through a boundary",
-             p.id(), t, "xyz"[d], x[d], grid_.lower(d), grid_.upper(d));
+        fail(
+            "coupling: particle {} is outside the domain at t = {:.6g} (centre coordinate {} = {:.6g}, domain "
+            "[{:.6g}, {:.6g}]); the coupling diverged or the particle left through a boundary",
+            p.id(), t, "xyz"[d], x[d], grid_.lower(d), grid_.upper(d));
   }
 
   // Phase 3: each body's weight, where it translates freely, and the caller's forces.

@@ -53,9 +53,7 @@ struct Options {
     const double s = nondimensional_step(dt);
     return epsilon * s * s * velocity_scale;
   }
-  double pressure_tolerance(double dt) const {
-    return velocity_tolerance(dt) * density_scale * velocity_scale;
-  }
+  double pressure_tolerance(double dt) const { return velocity_tolerance(dt) * density_scale * velocity_scale; }
 };
 
 // The relaxed iterate x_{k+1} = x_k + ω_k (x̃_{k+1} − x_k); with λ = 1 − ω this is (4-25), and

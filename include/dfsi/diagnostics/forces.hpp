@@ -35,7 +35,8 @@ inline double dominant_frequency(const std::vector<double>& t, const std::vector
     if (a < 0 && b >= 0) crossings.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a));
   }
   if (crossings.size() < 2)
-    fail("diagnostics: the signal crosses its mean upwards {} times after t = {}: no period to measure", crossings.size(), t_start);
+    fail("diagnostics: the signal crosses its mean upwards {} times after t = {}: no period to measure", crossings.size(),
+         t_start);
   return double(crossings.size() - 1) / (crossings.back() - crossings.front());
 }
 

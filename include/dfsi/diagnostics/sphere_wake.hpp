@@ -14,8 +14,8 @@
 namespace dfsi::diagnostics {
 
 struct SphereWake {
-  double length = 0;            // from the rear surface to the end of reversed flow on the axis, in D
-  double separation_angle = 0;  // degrees from the front stagnation point, where the flow leaves the wall
+  double length = 0;                  // from the rear surface to the end of reversed flow on the axis, in D
+  double separation_angle = 0;        // degrees from the front stagnation point, where the flow leaves the wall
   double centre_x = 0, centre_r = 0;  // of the vortex, from the sphere's centre, in D (NaN without one)
 };
 

@@ -119,7 +119,8 @@ class BoundaryValues {
         if (velocity_rules_[comp].rule[face(d, s)] != grid::Ghost::Dirichlet) continue;
         const auto& v = values_[face(d, s)][comp];
         for_each_boundary_cell(d, s, [&](std::ptrdiff_t m, int i, int j, int k) {
-          const std::ptrdiff_t cell = (i - box.lo[0]) + std::ptrdiff_t(box.size(0)) * ((j - box.lo[1]) + std::ptrdiff_t(box.size(1)) * (k - box.lo[2]));
+          const std::ptrdiff_t cell =
+              (i - box.lo[0]) + std::ptrdiff_t(box.size(0)) * ((j - box.lo[1]) + std::ptrdiff_t(box.size(1)) * (k - box.lo[2]));
           rhs[cell] += w * v[m];
         });
       }

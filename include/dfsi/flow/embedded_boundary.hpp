@@ -13,8 +13,8 @@ namespace dfsi::flow {
 // the diagonal and χ u_target the right-hand side (cell fields without ghosts).
 template <int dim, class Real>
 struct Penalty {
-  const grid::Field<dim, Real>* coefficient = nullptr;     // χ
-  const grid::VectorField<dim, Real>* forcing = nullptr;   // χ u_target, per component
+  const grid::Field<dim, Real>* coefficient = nullptr;    // χ
+  const grid::VectorField<dim, Real>* forcing = nullptr;  // χ u_target, per component
   // false: (a + χ − ν∇²) u* = b + χ u_target by conjugate gradients. true: split, the
   // constant-coefficient solve (a − ν∇²) ũ = b and then the penalty pointwise,
   // u* = (a ũ + χ u_target)/(a + χ): one solve of the grid's solver per component.

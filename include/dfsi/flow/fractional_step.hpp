@@ -53,8 +53,7 @@ class FractionalStep {
       : grid_(g), bcs_(bcs), boundary_(g, bcs), decomposition_(g), nu_(viscosity) {
     if (!(viscosity > 0)) fail("flow: the viscosity must be positive, got {}", viscosity);
     for (int d = 0; d < dim; ++d)
-      if (g.cells(d) < 2)
-        fail("flow: at least 2 cells are needed along axis {}, got {}", d, g.cells(d));
+      if (g.cells(d) < 2) fail("flow: at least 2 cells are needed along axis {}, got {}", d, g.cells(d));
     const Box<dim>& box = decomposition_.local_box();
     for (int c = 0; c < dim; ++c) {
       u_[c] = Field(box, ghost_layers);
@@ -87,8 +86,8 @@ class FractionalStep {
 
   // Initial velocity and (optionally) pressure at time t0. The face velocities are projected
   // so that the first convective fluxes are divergence-free; the cell values stay as given.
-  void set_initial(const std::function<Point(const Point&)>& velocity,
-                   const std::function<Real(const Point&)>& pressure = {}, Real t0 = 0) {
+  void set_initial(const std::function<Point(const Point&)>& velocity, const std::function<Real(const Point&)>& pressure = {},
+                   Real t0 = 0) {
     t_ = t0;
     steps_ = 0;
     have_old_ = false;
@@ -263,10 +262,10 @@ class FractionalStep {
     const auto field = [&](const std::string& name, Field& f) { archive.array(prefix + name, f.data(), f.size()); };
     for (int c = 0; c < dim; ++c) {
       const std::string n = std::to_string(c);
-      field("u" + n, u_[c]);                 // uⁿ
-      field("u_old" + n, u_old_[c]);         // uⁿ⁻¹ of BDF2
+      field("u" + n, u_[c]);                      // uⁿ
+      field("u_old" + n, u_old_[c]);              // uⁿ⁻¹ of BDF2
       field("convection_old" + n, conv_old_[c]);  // N(uⁿ⁻¹) of the extrapolation
-      field("faces" + n, face_u_[c]);        // the fluxes the next convection reads
+      field("faces" + n, face_u_[c]);             // the fluxes the next convection reads
     }
     field("p", p_);
     field("increment", phi_);  // the guess of an embedded boundary's next increment solve
@@ -358,9 +357,8 @@ class FractionalStep {
     decomposition_.fill_ghosts(phi_, boundary_.increment_rules());
     for (int d = 0; d < dim; ++d) {
       ops::face_gradient(phi_, d, grid_.spacing(d), face_grad_[d]);
-      for_each_cell(face_star_[d].box(), [&](int i, int j, int k) {
-        face_u_[d](i, j, k) = face_star_[d](i, j, k) - face_grad_[d](i, j, k) / a;
-      });
+      for_each_cell(face_star_[d].box(),
+                    [&](int i, int j, int k) { face_u_[d](i, j, k) = face_star_[d](i, j, k) - face_grad_[d](i, j, k) / a; });
       boundary_.restore_prescribed_faces(face_u_, d);
       ops::cell_gradient(phi_, d, grid_.spacing(d), grad_p_[d]);
       const Real* gphi = grad_p_[d].data();

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <functional>
 
-#include "dfsi/core/error.hpp"
 #include "dfsi/core/box.hpp"
+#include "dfsi/core/error.hpp"
 #include "dfsi/core/progress.hpp"
 #include "dfsi/flow/step_size.hpp"
 
@@ -15,8 +15,8 @@ namespace dfsi::flow {
 
 struct RunOptions {
   double end_time = 1;
-  double cfl = 0.5;              // target CFL of the adaptive step
-  double dt_initial = 0;         // 0: from the CFL of the initial field (or dt_max)
+  double cfl = 0.5;       // target CFL of the adaptive step
+  double dt_initial = 0;  // 0: from the CFL of the initial field (or dt_max)
   double dt_max = 1e30;
   double max_step_growth = 1.2;  // keeps the variable-step BDF2 ratio well inside its stability
   bool fixed_dt = false;         // keep dt_initial (convergence studies)
@@ -40,8 +40,7 @@ struct RunSummary {
 // Solver needs step(dt), time(), steps(), speed_over_spacing(), last_iterations(), and for
 // the steadiness check velocity() and grid().
 template <class Solver>
-RunSummary run(Solver& solver, const RunOptions& o,
-               const std::function<void(const Solver&, int frame)>& output = {}) {
+RunSummary run(Solver& solver, const RunOptions& o, const std::function<void(const Solver&, int frame)>& output = {}) {
   RunSummary summary;
   Progress progress(o.end_time, o.progress_seconds);
   progress.set_start_time(solver.time());
@@ -64,12 +63,15 @@ RunSummary run(Solver& solver, const RunOptions& o,
     const double s = solver.speed_over_spacing();
     const double cfl = s * step_dt;
     if (!std::isfinite(s))
-      fail("run: the velocity became NaN or infinite at step {} (t = {:.6g}); the last good "
-           "output is kept", solver.steps(), solver.time());
+      fail(
+          "run: the velocity became NaN or infinite at step {} (t = {:.6g}); the last good "
+          "output is kept",
+          solver.steps(), solver.time());
     if (cfl > o.cfl_limit)
-      fail("run: CFL {:.3g} exceeds the limit {:.3g} at step {} (t = {:.6g}): the run is "
-           "diverging; reduce the time step or the CFL target; the last good output is kept",
-           cfl, o.cfl_limit, solver.steps(), solver.time());
+      fail(
+          "run: CFL {:.3g} exceeds the limit {:.3g} at step {} (t = {:.6g}): the run is "
+          "diverging; reduce the time step or the CFL target; the last good output is kept",
+          cfl, o.cfl_limit, solver.steps(), solver.time());
     summary.max_cfl = std::max(summary.max_cfl, cfl);
     if (!o.fixed_dt && s > 0) dt = std::min(held_step(dt, o.cfl / s, o.max_step_growth), o.dt_max);
     if (output && o.output_interval > 0 && solver.time() >= next_output - eps) {
@@ -81,9 +83,8 @@ RunSummary run(Solver& solver, const RunOptions& o,
       double change = 0;
       const auto& u = solver.velocity();
       for (std::size_t c = 0; c < u.size(); ++c)
-        for_each_cell(solver.grid().box(), [&](int i, int j, int k) {
-          change = std::max(change, std::abs(u[c](i, j, k) - previous[c](i, j, k)));
-        });
+        for_each_cell(solver.grid().box(),
+                      [&](int i, int j, int k) { change = std::max(change, std::abs(u[c](i, j, k) - previous[c](i, j, k))); });
       summary.last_change_rate = change / (solver.time() - last_check);
       previous = u;
       last_check = solver.time();
@@ -94,7 +95,8 @@ RunSummary run(Solver& solver, const RunOptions& o,
       }
     }
   }
-  if (!o.quiet) progress.update(solver.steps(), solver.time(), dt, dt * solver.speed_over_spacing(), solver.last_iterations(), true);
+  if (!o.quiet)
+    progress.update(solver.steps(), solver.time(), dt, dt * solver.speed_over_spacing(), solver.last_iterations(), true);
   summary.steps = solver.steps();
   summary.time = solver.time();
   return summary;

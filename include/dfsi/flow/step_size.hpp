@@ -12,8 +12,7 @@ namespace dfsi::flow {
 
 // previous: the last step (≤ 0: none yet); target: the step at the target CFL now; a new step
 // grows at most by max_growth over the previous one (the variable-step BDF2 ratio).
-inline double held_step(double previous, double target,
-                        double max_growth = std::numeric_limits<double>::infinity()) {
+inline double held_step(double previous, double target, double max_growth = std::numeric_limits<double>::infinity()) {
   if (!(previous > 0)) return target;
   if (previous > target) return 0.9 * target;
   if (previous >= 0.7 * target) return previous;

@@ -30,8 +30,7 @@ class DistanceGrid {
       count *= nodes[d];
     }
     if (!(spacing > 0)) fail("distance grid: the spacing must be positive, got {}", spacing);
-    if (long(values.size()) != count)
-      fail("distance grid: {} values for {} nodes", values.size(), count);
+    if (long(values.size()) != count) fail("distance grid: {} values for {} nodes", values.size(), count);
     values_ = std::make_shared<const std::vector<Real>>(std::move(values));
     measure();
   }
@@ -115,9 +114,10 @@ class DistanceGrid {
     half_extent_ = lo.cwiseAbs().cwiseMax(hi.cwiseAbs()) + Vec<dim, Real>::Constant(spacing_);
     const Vec<dim, Real> centroid = first / volume_;
     if (centroid.norm() > spacing_)
-      fail("distance grid: the centroid of the samples is at ({:.4g}, {:.4g}{}), more than a spacing from the body "
-           "origin; shift the grid's lower corner by minus that", centroid[0], centroid[1],
-           dim == 3 ? fmt::format(", {:.4g}", centroid[dim - 1]) : std::string());
+      fail(
+          "distance grid: the centroid of the samples is at ({:.4g}, {:.4g}{}), more than a spacing from the body "
+          "origin; shift the grid's lower corner by minus that",
+          centroid[0], centroid[1], dim == 3 ? fmt::format(", {:.4g}", centroid[dim - 1]) : std::string());
     const Eigen::Matrix<Real, dim, dim> J =
         second.trace() * Eigen::Matrix<Real, dim, dim>::Identity() - second;  // inertia for unit density
     if constexpr (dim == 2) {
@@ -125,8 +125,10 @@ class DistanceGrid {
     } else {
       const Real off = std::max({std::abs(J(0, 1)), std::abs(J(0, 2)), std::abs(J(1, 2))});
       if (off > Real(1e-3) * J.trace())
-        fail("distance grid: the body axes are not principal axes (largest product of inertia {:.3g} of trace "
-             "{:.3g}); rotate the samples to the principal axes", off, J.trace());
+        fail(
+            "distance grid: the body axes are not principal axes (largest product of inertia {:.3g} of trace "
+            "{:.3g}); rotate the samples to the principal axes",
+            off, J.trace());
       unit_inertia_ = J.diagonal();
     }
   }

@@ -72,9 +72,7 @@ struct Ellipsoid {
     return s > 0 ? d : -d;
   }
   Vec<dim, Real> half_extent() const { return semi_axes; }
-  Real volume() const {
-    return dim == 2 ? Real(M_PI) * semi_axes.prod() : Real(4 * M_PI / 3) * semi_axes.prod();
-  }
+  Real volume() const { return dim == 2 ? Real(M_PI) * semi_axes.prod() : Real(4 * M_PI / 3) * semi_axes.prod(); }
   // Uniform density: m (b² + c²)/5 about a (3D); m (a² + b²)/4 about z (2D).
   Inertia<dim, Real> principal_inertia(Real density) const {
     const Real m = density * volume();

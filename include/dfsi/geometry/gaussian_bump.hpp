@@ -17,16 +17,12 @@ struct GaussianBump {
   Real half_length = 10, depth = 1;
 
   // (7-1): f = H exp(−w r²) − y, and the base and sides of the cut, positive inside.
-  Real surface(const Vec<dim, Real>& x) const {
-    return std::min(crest(radius(x)) - x[1], cut_distance(x));
-  }
+  Real surface(const Vec<dim, Real>& x) const { return std::min(crest(radius(x)) - x[1], cut_distance(x)); }
   // f is a length already, at least the distance to the crest
   Real surface_length() const { return 1; }
   // Exact inside the body and above the crest; near the corners of the cut (below the wall
   // in the thesis's use) it is the usual lower bound min(d_crest, d_base, d_sides).
-  Real signed_distance(const Vec<dim, Real>& x) const {
-    return std::min(crest_distance(radius(x), x[1]), cut_distance(x));
-  }
+  Real signed_distance(const Vec<dim, Real>& x) const { return std::min(crest_distance(radius(x), x[1]), cut_distance(x)); }
   Vec<dim, Real> half_extent() const {
     Vec<dim, Real> h = Vec<dim, Real>::Constant(half_length);
     h[1] = std::max(height, depth);
@@ -65,9 +61,7 @@ struct GaussianBump {
 
  private:
   Real crest(Real r) const { return height * std::exp(-width * r * r); }
-  Real radius(const Vec<dim, Real>& x) const {
-    return dim == 2 ? x[0] : std::sqrt(x[0] * x[0] + x[dim - 1] * x[dim - 1]);
-  }
+  Real radius(const Vec<dim, Real>& x) const { return dim == 2 ? x[0] : std::sqrt(x[0] * x[0] + x[dim - 1] * x[dim - 1]); }
   Real cut_distance(const Vec<dim, Real>& x) const {
     Real d = x[1] + depth;
     for (int a = 0; a < dim; ++a)

@@ -12,8 +12,8 @@
 namespace dfsi::geometry {
 
 template <int dim, class Real = double>
-using Shape = std::variant<Sphere<dim, Real>, Ellipsoid<dim, Real>, Block<dim, Real>, GaussianBump<dim, Real>,
-                           DistanceGrid<dim, Real>>;
+using Shape =
+    std::variant<Sphere<dim, Real>, Ellipsoid<dim, Real>, Block<dim, Real>, GaussianBump<dim, Real>, DistanceGrid<dim, Real>>;
 
 template <int dim, class Real>
 Real volume(const Shape<dim, Real>& s) {

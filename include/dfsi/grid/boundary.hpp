@@ -61,9 +61,7 @@ class BoundaryConditions {
     faces_[2 * axis + side] = std::move(c);
     return *this;
   }
-  BoundaryConditions& set_axis(int axis, const Condition& c) {
-    return set(axis, 0, c).set(axis, 1, c);
-  }
+  BoundaryConditions& set_axis(int axis, const Condition& c) { return set(axis, 0, c).set(axis, 1, c); }
   const Condition& face(int axis, int side) const { return faces_[2 * axis + side]; }
   BcKind kind(int axis, int side) const { return face(axis, side).kind; }
   bool periodic(int axis) const { return kind(axis, 0) == BcKind::Periodic; }
@@ -75,21 +73,22 @@ class BoundaryConditions {
     for (int d = 0; d < dim; ++d) {
       const bool p0 = kind(d, 0) == BcKind::Periodic, p1 = kind(d, 1) == BcKind::Periodic;
       if (p0 != p1)
-        fail("boundary conditions: a periodic boundary on the {} {} face is paired with a "
-             "non-periodic one ({}) on the {} {} face; make both periodic or neither",
-             side_name[p0 ? 0 : 1], axis_name[d], to_string(kind(d, p0 ? 1 : 0)),
-             side_name[p0 ? 1 : 0], axis_name[d]);
+        fail(
+            "boundary conditions: a periodic boundary on the {} {} face is paired with a "
+            "non-periodic one ({}) on the {} {} face; make both periodic or neither",
+            side_name[p0 ? 0 : 1], axis_name[d], to_string(kind(d, p0 ? 1 : 0)), side_name[p0 ? 1 : 0], axis_name[d]);
       for (int s = 0; s < 2; ++s) {
         const Condition& c = face(d, s);
         if ((c.kind == BcKind::Dirichlet || c.kind == BcKind::MovingWall) && !c.velocity)
-          fail("boundary conditions: the {} {} face is {} but has no velocity function",
-               side_name[s], axis_name[d], to_string(c.kind));
+          fail("boundary conditions: the {} {} face is {} but has no velocity function", side_name[s], axis_name[d],
+               to_string(c.kind));
         if (c.kind == BcKind::MovingWall) {
           const auto u = c.velocity(Vec<dim, Real>::Zero(), Real(0));
           if (u[d] != Real(0))
-            fail("boundary conditions: the moving wall on the {} {} face has a normal velocity "
-                 "{}; a wall moves only in its own plane (use dirichlet for an inflow)",
-                 side_name[s], axis_name[d], u[d]);
+            fail(
+                "boundary conditions: the moving wall on the {} {} face has a normal velocity "
+                "{}; a wall moves only in its own plane (use dirichlet for an inflow)",
+                side_name[s], axis_name[d], u[d]);
         }
       }
     }

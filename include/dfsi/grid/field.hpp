@@ -15,8 +15,7 @@ class Field {
   Field() = default;
   Field(const Box<dim>& box, int ghost) : box_(box), ghost_(ghost) {
     const int gz = dim == 3 ? ghost : 0;
-    const std::ptrdiff_t nx = box.size(0) + 2 * ghost, ny = box.size(1) + 2 * ghost,
-                         nz = box.size(2) + 2 * gz;
+    const std::ptrdiff_t nx = box.size(0) + 2 * ghost, ny = box.size(1) + 2 * ghost, nz = box.size(2) + 2 * gz;
     stride_[0] = 1;
     stride_[1] = nx;
     stride_[2] = nx * ny;
@@ -24,9 +23,7 @@ class Field {
     data_.assign(nx * ny * nz, Real(0));
   }
 
-  std::ptrdiff_t index(int i, int j, int k = 0) const {
-    return offset_ + i + j * stride_[1] + k * stride_[2];
-  }
+  std::ptrdiff_t index(int i, int j, int k = 0) const { return offset_ + i + j * stride_[1] + k * stride_[2]; }
   Real& operator()(int i, int j, int k = 0) { return data_[index(i, j, k)]; }
   Real operator()(int i, int j, int k = 0) const { return data_[index(i, j, k)]; }
   Real& operator[](std::ptrdiff_t n) { return data_[n]; }

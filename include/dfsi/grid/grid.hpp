@@ -14,16 +14,12 @@ class Grid : DimensionCheck<dim> {
  public:
   using Point = Vec<dim, Real>;
 
-  Grid(const std::array<int, dim>& cells, const Point& lower, const Point& upper)
-      : lower_(lower), upper_(upper) {
+  Grid(const std::array<int, dim>& cells, const Point& lower, const Point& upper) : lower_(lower), upper_(upper) {
     static const char* axis_name = "xyz";
     for (int d = 0; d < dim; ++d) {
-      if (cells[d] <= 0)
-        fail("grid: the number of cells along {} must be positive, got {}", axis_name[d],
-             cells[d]);
+      if (cells[d] <= 0) fail("grid: the number of cells along {} must be positive, got {}", axis_name[d], cells[d]);
       if (!(upper[d] > lower[d]))
-        fail("grid: the upper bound along {} ({}) must exceed the lower bound ({})", axis_name[d],
-             upper[d], lower[d]);
+        fail("grid: the upper bound along {} ({}) must exceed the lower bound ({})", axis_name[d], upper[d], lower[d]);
       box_.hi[d] = cells[d];
       spacing_[d] = (upper[d] - lower[d]) / cells[d];
     }
@@ -68,8 +64,7 @@ class Grid : DimensionCheck<dim> {
 // Cells whose centres lie within the world-frame box (a body's bounding box, widened by a band;
 // DESIGN decision 5): centre ± (half + band), clipped to the grid.
 template <int dim, class Real>
-Box<dim> cells_near(const Grid<dim, Real>& g, const Vec<dim, Real>& centre, const Vec<dim, Real>& half,
-                    Real band) {
+Box<dim> cells_near(const Grid<dim, Real>& g, const Vec<dim, Real>& centre, const Vec<dim, Real>& half, Real band) {
   Box<dim> b;
   for (int d = 0; d < dim; ++d) {
     const Real lo = centre[d] - half[d] - band, hi = centre[d] + half[d] + band;

@@ -48,7 +48,9 @@ class CheckpointWriter {
     out_.write(reinterpret_cast<const char*>(data), std::streamsize(sizeof(T) * count));
   }
   template <class T>
-  void value(const std::string& name, const T& v) { array(name, &v, 1); }
+  void value(const std::string& name, const T& v) {
+    array(name, &v, 1);
+  }
   // A value the restoring run must already have (the viscosity, the case): kept to be compared.
   template <class T>
   void same(const std::string& name, const T& v) {
@@ -99,7 +101,9 @@ class CheckpointReader {
     if (!in_) fail("checkpoint {}: reading block '{}' failed", path_.string(), name);
   }
   template <class T>
-  void value(const std::string& name, T& v) { array(name, &v, 1); }
+  void value(const std::string& name, T& v) {
+    array(name, &v, 1);
+  }
   template <class T>
   void same(const std::string& name, const T& v) {
     static_assert(!std::is_array<T>::value, "checkpoint: pass text as std::string");
@@ -110,8 +114,7 @@ class CheckpointReader {
   void same(const std::string& name, const std::string& text) {
     std::string saved(block(name, 1).count, '\0');
     array(name, saved.data(), saved.size());
-    if (saved != text)
-      fail("checkpoint {}: it is of '{}', this run is '{}'", path_.string(), saved, text);
+    if (saved != text) fail("checkpoint {}: it is of '{}', this run is '{}'", path_.string(), saved, text);
   }
 
  private:
@@ -172,11 +175,14 @@ void checkpoint_vector(Archive& archive, const std::string& name, std::vector<T>
 // Writes the state that visit(archive) visits to path: atomically, and closed.
 template <class Visit>
 void write_checkpoint(const std::filesystem::path& path, Visit&& visit) {
-  write_atomically(path, [&](std::ostream& out) {
-    CheckpointWriter w(out);
-    visit(w);
-    w.finish();
-  }, true);
+  write_atomically(
+      path,
+      [&](std::ostream& out) {
+        CheckpointWriter w(out);
+        visit(w);
+        w.finish();
+      },
+      true);
 }
 
 // A time loop's checkpoint in one file: restored where the loop starts if the file is there,

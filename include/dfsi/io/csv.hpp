@@ -27,8 +27,7 @@ class CsvWriter {
       std::string first;
       std::getline(in, first);
       if (first != header)
-        fail("csv: {} has the header '{}', expected '{}'; remove the file or use another name",
-             path.string(), first, header);
+        fail("csv: {} has the header '{}', expected '{}'; remove the file or use another name", path.string(), first, header);
       write_header = false;
     }
     out_.open(path, append ? std::ios::app : std::ios::trunc);

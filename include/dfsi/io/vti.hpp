@@ -36,7 +36,8 @@ class VtiWriter {
   void clear() { arrays_.clear(); }
 
   void write(const std::filesystem::path& path, double time = 0) const {
-    write_atomically(path, [&](std::ostream& out) { write_to(out, time); }, true);
+    write_atomically(
+        path, [&](std::ostream& out) { write_to(out, time); }, true);
   }
 
  private:
@@ -59,19 +60,20 @@ class VtiWriter {
     out << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" "
            "header_type=\"UInt64\">\n"
-        << fmt::format("  <ImageData WholeExtent=\"0 {} 0 {} 0 {}\" Origin=\"{} {} {}\" "
-                       "Spacing=\"{} {} {}\">\n",
-                       n[0], n[1], dim == 3 ? n[2] : 0, o[0], o[1], o[2], h[0], h[1], h[2])
+        << fmt::format(
+               "  <ImageData WholeExtent=\"0 {} 0 {} 0 {}\" Origin=\"{} {} {}\" "
+               "Spacing=\"{} {} {}\">\n",
+               n[0], n[1], dim == 3 ? n[2] : 0, o[0], o[1], o[2], h[0], h[1], h[2])
         << "    <FieldData>\n      <DataArray type=\"Float64\" Name=\"TimeValue\" "
            "NumberOfTuples=\"1\" format=\"ascii\">"
         << fmt::format("{:.17g}", time) << "</DataArray>\n    </FieldData>\n"
-        << fmt::format("    <Piece Extent=\"0 {} 0 {} 0 {}\">\n      <CellData>\n", n[0], n[1],
-                       dim == 3 ? n[2] : 0);
+        << fmt::format("    <Piece Extent=\"0 {} 0 {} 0 {}\">\n      <CellData>\n", n[0], n[1], dim == 3 ? n[2] : 0);
     std::uint64_t offset = 0;
     for (const Array& a : arrays_) {
-      out << fmt::format("        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{}\" "
-                         "format=\"appended\" offset=\"{}\"/>\n",
-                         a.name, a.ncomp, offset);
+      out << fmt::format(
+          "        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{}\" "
+          "format=\"appended\" offset=\"{}\"/>\n",
+          a.name, a.ncomp, offset);
       offset += sizeof(std::uint64_t) + sizeof(double) * a.ncomp * cells;
     }
     out << "      </CellData>\n    </Piece>\n  </ImageData>\n"
@@ -127,8 +129,8 @@ inline VtiData read_vti(const std::filesystem::path& path) {
   if (raw == std::string::npos) fail("vti: {} has no raw appended data", path.string());
   const std::size_t base = text.find('_', raw) + 1;
   const std::size_t cells = std::size_t(data.cells[0]) * data.cells[1] * data.cells[2];
-  for (std::size_t at = text.find("<DataArray", t == std::string::npos ? 0 : t + 1);
-       at != std::string::npos && at < raw; at = text.find("<DataArray", at + 1)) {
+  for (std::size_t at = text.find("<DataArray", t == std::string::npos ? 0 : t + 1); at != std::string::npos && at < raw;
+       at = text.find("<DataArray", at + 1)) {
     const std::string name = attribute(at, "Name");
     const int ncomp = std::stoi(attribute(at, "NumberOfComponents"));
     const std::size_t offset = std::stoull(attribute(at, "offset"));
@@ -136,8 +138,7 @@ inline VtiData read_vti(const std::filesystem::path& path) {
     if (base + offset + sizeof bytes > text.size()) fail("vti: {} is truncated", path.string());
     std::memcpy(&bytes, text.data() + base + offset, sizeof bytes);
     if (bytes != cells * ncomp * sizeof(double) || base + offset + sizeof bytes + bytes > text.size())
-      fail("vti: array {} of {} has {} bytes, expected {}", name, path.string(), bytes,
-           cells * ncomp * sizeof(double));
+      fail("vti: array {} of {} has {} bytes, expected {}", name, path.string(), bytes, cells * ncomp * sizeof(double));
     std::vector<double> values(cells * ncomp);
     std::memcpy(values.data(), text.data() + base + offset + sizeof bytes, bytes);
     data.arrays[name] = std::move(values);

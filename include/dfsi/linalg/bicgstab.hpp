@@ -18,8 +18,8 @@ class Bicgstab {
   // Solves A x = b for n unknowns, x holding the initial guess; apply(in, out) is A,
   // precondition(in, out) an approximate inverse. Returns the number of iterations.
   template <class Apply, class Precondition>
-  int solve(std::ptrdiff_t n, Apply&& apply, Precondition&& precondition, const Real* b, Real* x,
-            Real tolerance = Real(1e-10), int max_iterations = 500) {
+  int solve(std::ptrdiff_t n, Apply&& apply, Precondition&& precondition, const Real* b, Real* x, Real tolerance = Real(1e-10),
+            int max_iterations = 500) {
     for (auto* v : {&r_, &r0_, &p_, &v_, &s_, &t_, &ph_, &sh_}) v->resize(n);
     Eigen::Map<Vector<Real>> xv(x, n);
     const Eigen::Map<const Vector<Real>> bv(b, n);

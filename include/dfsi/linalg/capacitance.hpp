@@ -76,7 +76,8 @@ class Capacitance {
     for (int i = 0; i < m; ++i) {
       const Real total = column(i, support_, gathered_.data());
       for (int j = 0; j < k; ++j)
-        for (std::size_t e = v.begin[std::size_t(j)]; e < v.begin[std::size_t(j) + 1]; ++e) C(j, i) += v.value[e] * gathered_[position_[e]];
+        for (std::size_t e = v.begin[std::size_t(j)]; e < v.begin[std::size_t(j) + 1]; ++e)
+          C(j, i) += v.value[e] * gathered_[position_[e]];
       if (m > k) C(k, i) += constant * total;
     }
     lu_.compute(C);

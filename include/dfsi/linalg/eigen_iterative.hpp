@@ -12,8 +12,7 @@ namespace dfsi::linalg {
 template <class Real, class Krylov>
 class EigenKrylovFactor {
  public:
-  explicit EigenKrylovFactor(Real tolerance = Real(1e-10), int max_iterations = 5000)
-      : solver_(std::make_unique<Krylov>()) {
+  explicit EigenKrylovFactor(Real tolerance = Real(1e-10), int max_iterations = 5000) : solver_(std::make_unique<Krylov>()) {
     solver_->setTolerance(tolerance);
     solver_->setMaxIterations(max_iterations);
   }
@@ -22,15 +21,16 @@ class EigenKrylovFactor {
   void factorize(const SparseMatrix<Real>& a) {
     solver_->factorize(a);
     if (solver_->info() != Eigen::Success)
-      fail("eigen iterative: the preconditioner could not be built (the matrix is not "
-           "positive definite?)");
+      fail(
+          "eigen iterative: the preconditioner could not be built (the matrix is not "
+          "positive definite?)");
   }
   void solve(const Vector<Real>& b, Vector<Real>& x) {
     x = solver_->solveWithGuess(b, x);
     iterations_ = int(solver_->iterations());
     if (solver_->info() != Eigen::Success)
-      fail("eigen iterative: no convergence in {} iterations (residual {:.3e}, tolerance {:.1e})",
-           iterations_, double(solver_->error()), double(solver_->tolerance()));
+      fail("eigen iterative: no convergence in {} iterations (residual {:.3e}, tolerance {:.1e})", iterations_,
+           double(solver_->error()), double(solver_->tolerance()));
   }
   int iterations() const { return iterations_; }
 
@@ -40,12 +40,11 @@ class EigenKrylovFactor {
 };
 
 template <class Real>
-using ConjugateGradientFactor = EigenKrylovFactor<
-    Real, Eigen::ConjugateGradient<SparseMatrix<Real>, Eigen::Lower | Eigen::Upper,
-                                   Eigen::IncompleteCholesky<Real>>>;
+using ConjugateGradientFactor =
+    EigenKrylovFactor<Real,
+                      Eigen::ConjugateGradient<SparseMatrix<Real>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<Real>>>;
 template <class Real>
-using BicgstabFactor =
-    EigenKrylovFactor<Real, Eigen::BiCGSTAB<SparseMatrix<Real>, Eigen::IncompleteLUT<Real>>>;
+using BicgstabFactor = EigenKrylovFactor<Real, Eigen::BiCGSTAB<SparseMatrix<Real>, Eigen::IncompleteLUT<Real>>>;
 
 struct EigenIterative {
   template <int dim, class Real = double>

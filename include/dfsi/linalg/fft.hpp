@@ -85,11 +85,20 @@ class FftSolver {
  private:
   void axis_kinds(int axis, fftw_r2r_kind& forward, fftw_r2r_kind& backward) const {
     const Side lo = op_.side_of(axis, 0), hi = op_.side_of(axis, 1);
-    if (lo == Side::Periodic) { forward = FFTW_R2HC; backward = FFTW_HC2R; }
-    else if (lo == Side::Neumann && hi == Side::Neumann) { forward = FFTW_REDFT10; backward = FFTW_REDFT01; }
-    else if (lo == Side::Dirichlet && hi == Side::Dirichlet) { forward = FFTW_RODFT10; backward = FFTW_RODFT01; }
-    else if (lo == Side::Neumann) { forward = backward = FFTW_REDFT11; }
-    else { forward = backward = FFTW_RODFT11; }
+    if (lo == Side::Periodic) {
+      forward = FFTW_R2HC;
+      backward = FFTW_HC2R;
+    } else if (lo == Side::Neumann && hi == Side::Neumann) {
+      forward = FFTW_REDFT10;
+      backward = FFTW_REDFT01;
+    } else if (lo == Side::Dirichlet && hi == Side::Dirichlet) {
+      forward = FFTW_RODFT10;
+      backward = FFTW_RODFT01;
+    } else if (lo == Side::Neumann) {
+      forward = backward = FFTW_REDFT11;
+    } else {
+      forward = backward = FFTW_RODFT11;
+    }
   }
 
   // Eigenvalues of −L_h along one axis, in the order of the transform's output.

@@ -26,8 +26,7 @@ struct GridOperator {
   NullSpace null_space = NullSpace::Constant;
 
   GridOperator() = default;
-  GridOperator(const grid::Grid<dim, Real>& g, const std::array<Side, 2 * dim>& sides,
-               Real diagonal_ = 0, Real laplacian_ = 1)
+  GridOperator(const grid::Grid<dim, Real>& g, const std::array<Side, 2 * dim>& sides, Real diagonal_ = 0, Real laplacian_ = 1)
       : side(sides), diagonal(diagonal_), laplacian(laplacian_) {
     for (int d = 0; d < dim; ++d) {
       cells[d] = g.cells(d);
@@ -56,12 +55,15 @@ struct GridOperator {
       if (cells[d] < 2) fail("linear operator: axis {} has {} cells; at least 2 are needed", d, cells[d]);
     }
     if (!(laplacian > 0) || diagonal < 0)
-      fail("linear operator: diagonal·I − laplacian·L needs laplacian > 0 and diagonal >= 0 "
-           "(got {} and {})", laplacian, diagonal);
+      fail(
+          "linear operator: diagonal·I − laplacian·L needs laplacian > 0 and diagonal >= 0 "
+          "(got {} and {})",
+          laplacian, diagonal);
     if (singular() && null_space == NullSpace::None)
-      fail("linear operator: the Poisson problem is left singular (every face is Neumann or "
-           "periodic, so constants solve the homogeneous problem); set null_space = "
-           "NullSpace::Constant or give one face a Dirichlet condition");
+      fail(
+          "linear operator: the Poisson problem is left singular (every face is Neumann or "
+          "periodic, so constants solve the homogeneous problem); set null_space = "
+          "NullSpace::Constant or give one face a Dirichlet condition");
   }
 };
 

@@ -189,8 +189,8 @@ class ReplacedRowSolver {
       if (e.weights == &w && same_operator(e.op, op)) d = &e;
     if (!d) {
       if (direct_.size() >= 4)  // momentum at a new step size: the one unused for longest goes
-        direct_.erase(std::min_element(direct_.begin(), direct_.end(),
-                                       [](const Direct& a, const Direct& b) { return a.used < b.used; }));
+        direct_.erase(
+            std::min_element(direct_.begin(), direct_.end(), [](const Direct& a, const Direct& b) { return a.used < b.used; }));
       Box<dim> cells;
       for (int a = 0; a < dim; ++a) cells.hi[std::size_t(a)] = op.cells[std::size_t(a)];
       direct_.push_back({op, &w, ColumnCache<dim, Real>(cells, options_.direct_max_bytes), {}, -1, 0, 0});
@@ -261,7 +261,8 @@ class ReplacedRowSolver {
     return green_.back();
   }
   static bool same_operator(const GridOperator<dim, Real>& a, const GridOperator<dim, Real>& b) {
-    return a.diagonal == b.diagonal && a.laplacian == b.laplacian && a.side == b.side && a.cells == b.cells && a.spacing == b.spacing;
+    return a.diagonal == b.diagonal && a.laplacian == b.laplacian && a.side == b.side && a.cells == b.cells &&
+           a.spacing == b.spacing;
   }
 
   Options options_;

@@ -53,8 +53,7 @@ void face_average(const Field<dim, Real>& u, int axis, Field<dim, Real>& f) {
 
 // div(c) = Σ_d (U_d(c + e_d) − U_d(c)) / h_d on the cells of `div`.
 template <int dim, class Real>
-void divergence(const Faces<dim, Real>& u, const grid::Grid<dim, Real>& g,
-                Field<dim, Real>& div) {
+void divergence(const Faces<dim, Real>& u, const grid::Grid<dim, Real>& g, Field<dim, Real>& div) {
   div.fill(0);
   for (int d = 0; d < dim; ++d) {
     const std::ptrdiff_t s = u[d].stride(d);
@@ -69,8 +68,7 @@ void divergence(const Faces<dim, Real>& u, const grid::Grid<dim, Real>& g,
 // Conservative convection ∇·(U φ) with the face-normal (discretely divergence-free)
 // velocities U and central face values of φ: second order, and it conserves kinetic energy.
 template <int dim, class Real>
-void convection(const Field<dim, Real>& phi, const Faces<dim, Real>& u,
-                const grid::Grid<dim, Real>& g, Field<dim, Real>& out) {
+void convection(const Field<dim, Real>& phi, const Faces<dim, Real>& u, const grid::Grid<dim, Real>& g, Field<dim, Real>& out) {
   out.fill(0);
   for (int d = 0; d < dim; ++d) {
     const std::ptrdiff_t sp = phi.stride(d), su = u[d].stride(d);

@@ -33,8 +33,7 @@ class Serial {
   }
 
  private:
-  static void fill_face(grid::Field<dim, Real>& f, int axis, int side,
-                        const GhostRules<dim, Real>& rules) {
+  static void fill_face(grid::Field<dim, Real>& f, int axis, int side, const GhostRules<dim, Real>& rules) {
     const Box<dim>& box = f.box();
     const int n = box.size(axis), g = f.ghost();
     const std::ptrdiff_t s = f.stride(axis);

@@ -24,8 +24,7 @@ auto inline_oscillation(rigid::State<dim, Real> start, int axis, Real speed, Rea
 // h = h̄0(τ) sin 2πfτ with h̄0 = h0 (1 − exp(−ramp τ)), τ = t − hold (the thesis holds the plate
 // for one cycle and ramps with 9.2, which reaches 99% of h0 in a quarter cycle at f = 0.5).
 template <int dim, class Real = double>
-auto plunging(rigid::State<dim, Real> start, int axis, Real amplitude, Real frequency, Real hold = 0,
-              Real ramp = Real(9.2)) {
+auto plunging(rigid::State<dim, Real> start, int axis, Real amplitude, Real frequency, Real hold = 0, Real ramp = Real(9.2)) {
   return [=](Real t) {
     rigid::State<dim, Real> s = start;
     s.velocity = Vec<dim, Real>::Zero();

@@ -32,9 +32,12 @@ class Particle {
 
   Particle(int id, const Shape& shape, Real density, const State& initial, Motion motion = Motion::Free,
            rigid::Scheme scheme = rigid::Scheme::Bdf3)
-      : id_(id), shape_(shape), density_(density), motion_(motion),
-        body_(scheme, rigid::MassProperties<dim, Real>{density * geometry::volume(shape),
-                                                      geometry::principal_inertia(shape, density)},
+      : id_(id),
+        shape_(shape),
+        density_(density),
+        motion_(motion),
+        body_(scheme,
+              rigid::MassProperties<dim, Real>{density * geometry::volume(shape), geometry::principal_inertia(shape, density)},
               initial) {
     if (!(density > 0)) fail("particle {}: the density must be positive, got {}", id, density);
     if (std::holds_alternative<geometry::GaussianBump<dim, Real>>(shape) && motion != Motion::Fixed)

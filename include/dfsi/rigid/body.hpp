@@ -46,19 +46,16 @@ geometry::AngularVector<2, Real> angular_acceleration(const MassProperties<2, Re
   return torque.cwiseQuotient(m.inertia);
 }
 template <class Real>
-Vec<3, Real> angular_acceleration(const MassProperties<3, Real>& m, const Vec<3, Real>& torque,
-                                  const Vec<3, Real>& w) {
+Vec<3, Real> angular_acceleration(const MassProperties<3, Real>& m, const Vec<3, Real>& torque, const Vec<3, Real>& w) {
   const Vec<3, Real>& I = m.inertia;
-  return Vec<3, Real>((torque[0] + w[1] * w[2] * (I[1] - I[2])) / I[0],
-                      (torque[1] + w[2] * w[0] * (I[2] - I[0])) / I[1],
+  return Vec<3, Real>((torque[0] + w[1] * w[2] * (I[1] - I[2])) / I[0], (torque[1] + w[2] * w[0] * (I[2] - I[0])) / I[1],
                       (torque[2] + w[0] * w[1] * (I[0] - I[1])) / I[2]);
 }
 
 // Kinetic energy and world-frame angular momentum (conserved without torque).
 template <int dim, class Real>
 Real kinetic_energy(const MassProperties<dim, Real>& m, const State<dim, Real>& s) {
-  return Real(0.5) * (m.mass * s.velocity.squaredNorm() +
-                      s.angular_velocity.dot(m.inertia.cwiseProduct(s.angular_velocity)));
+  return Real(0.5) * (m.mass * s.velocity.squaredNorm() + s.angular_velocity.dot(m.inertia.cwiseProduct(s.angular_velocity)));
 }
 template <class Real>
 Vec<3, Real> angular_momentum(const MassProperties<3, Real>& m, const State<3, Real>& s) {

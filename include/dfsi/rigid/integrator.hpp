@@ -51,7 +51,8 @@ class Integrator {
       const auto K = in_body_frame(now.orientation, damping.rotation);
       const Angular torque = now.orientation.to_body(torque_world) + K * w_k;
       const Angular w = (inertia + dt * K).inverse() *
-                        Angular(mass_.inertia.cwiseProduct(now.angular_velocity + dt * angular_acceleration(mass_, torque, now.angular_velocity)));
+                        Angular(mass_.inertia.cwiseProduct(now.angular_velocity +
+                                                           dt * angular_acceleration(mass_, torque, now.angular_velocity)));
       return move(dt, (m * now.velocity + dt * (force + damping.translation * v_k)) / (m + dt * damping.translation), w);
     }
     const auto c = coefficients(dt);
@@ -65,8 +66,8 @@ class Integrator {
       const auto K = in_body_frame(trial_.orientation, damping.rotation);
       const Angular torque = trial_.orientation.to_body(torque_world) + K * w_k;
       // (c0 I + K) ω = T + K ω_k + (I ω) × ω − I Σ c_j ω_j
-      const Angular w_new = (c[0] * inertia + K).inverse() *
-                            Angular(mass_.inertia.cwiseProduct(angular_acceleration(mass_, torque, w) - w_hist));
+      const Angular w_new =
+          (c[0] * inertia + K).inverse() * Angular(mass_.inertia.cwiseProduct(angular_acceleration(mass_, torque, w) - w_hist));
       const Real change = (w_new - w).norm();
       w = w_new;
       move(dt, v, w);
@@ -85,7 +86,8 @@ class Integrator {
     if (scheme_ == Scheme::SymplecticEuler) {  // velocity by explicit Euler, position by the trapezoidal rule
       trial_.position = now.position + Real(0.5) * dt * (now.velocity + velocity);
       const auto q = now.orientation.coefficients();
-      trial_.orientation = O::from_coefficients(q + dt * O::rate(q, Angular(Real(0.5) * (now.angular_velocity + angular_velocity_body))));
+      trial_.orientation =
+          O::from_coefficients(q + dt * O::rate(q, Angular(Real(0.5) * (now.angular_velocity + angular_velocity_body))));
       return trial_;
     }
     const auto c = coefficients(dt);

@@ -51,8 +51,8 @@ class Orientation<3, Real> {
   // Goldstein's x-convention (z, x', z''), the angles of (4-16)–(4-21).
   static Orientation from_euler(Real phi, Real theta, Real psi) {
     using A = Eigen::AngleAxis<Real>;
-    return Orientation(Eigen::Quaternion<Real>(A(phi, Vec<3, Real>::UnitZ()) * A(theta, Vec<3, Real>::UnitX()) *
-                                               A(psi, Vec<3, Real>::UnitZ())));
+    return Orientation(
+        Eigen::Quaternion<Real>(A(phi, Vec<3, Real>::UnitZ()) * A(theta, Vec<3, Real>::UnitX()) * A(psi, Vec<3, Real>::UnitZ())));
   }
   // (φ, θ, ψ) with θ in [0, π].
   Vec<3, Real> euler() const {

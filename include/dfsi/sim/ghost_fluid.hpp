@@ -36,7 +36,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   using Precondition = typename flow::EmbeddedBoundary<dim, Real>::Precondition;
 
   struct Options {
-    bool hybridised = true;              // false: fresh nodes alone get the ghost treatment
+    bool hybridised = true;  // false: fresh nodes alone get the ghost treatment
     // The strength S of a hybrid row's blend (3-26): the spatial operator's diagonal +
     // min(a, r), a = 3/(2Δt) the time derivative's part of the diagonal and r = 3/(2Δt_H) that of
     // the step Δt_H = C_H Δx / V in which the body (fastest wall speed V) crosses C_H cells. This
@@ -46,7 +46,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     // behind ¼.
     Real hybrid_cells_a_step = Real(0.25);
     PressureGhost pressure_ghost = PressureGhost::ByMotion;
-    ExtrapolationOptions extrapolation;  // basis degree and cloud radius
+    ExtrapolationOptions extrapolation;                             // basis degree and cloud radius
     typename linalg::ReplacedRowSolver<dim, Real>::Options solver;  // tolerance, direct solves and their memory
   };
 
@@ -58,11 +58,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     Real alpha = 1;  // α_H
     int body = 0;
     SurfacePoint<dim, Real> surface;
-    Point wall_velocity = Point::Zero();  // the body's velocity at the closest interface point
-    Real wall_pressure_gradient = 0;      // ∂p/∂n there: −a·n, a the wall's acceleration (per unit density)
-    std::size_t begin = 0, end = 0;      // its cloud in cloud_ and the weights
+    Point wall_velocity = Point::Zero();                // the body's velocity at the closest interface point
+    Real wall_pressure_gradient = 0;                    // ∂p/∂n there: −a·n, a the wall's acceleration (per unit density)
+    std::size_t begin = 0, end = 0;                     // its cloud in cloud_ and the weights
     Real dirichlet_boundary = 0, neumann_boundary = 0;  // w_b of each condition
-    Real laplacian_boundary = 0;  // w_b of ∇²u of the Dirichlet fit (the wall's viscous term)
+    Real laplacian_boundary = 0;                        // w_b of ∇²u of the Dirichlet fit (the wall's viscous term)
     PressureGhost pressure = PressureGhost::WallMomentum;  // the condition of its body
   };
 
@@ -110,8 +110,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       // between sub-iterations
       const Real wall_speed = s.velocity.norm() + s.angular_velocity.norm() * p.world_half_extent().norm();
       const Real C = options_.hybrid_cells_a_step;
-      crossing_rate_.push_back(C == 0 ? std::numeric_limits<Real>::infinity()
-                                      : p.motion() == particles::Motion::Fixed ? Real(0) : Real(1.5) * wall_speed / (C * h));
+      crossing_rate_.push_back(C == 0                                   ? std::numeric_limits<Real>::infinity()
+                               : p.motion() == particles::Motion::Fixed ? Real(0)
+                                                                        : Real(1.5) * wall_speed / (C * h));
     }
     nodes_.place(bodies, placement_, band, threshold());
     for (std::size_t b = 0; b < bodies.size(); ++b)
@@ -124,7 +125,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   void update_wall(const std::vector<Particle>& bodies, Real dt) {
     dt_ = dt;
     for (Row& r : rows_) set_wall(r, bodies[std::size_t(r.body)], dt);
-    for (Solid& n : solid_) n.velocity = bodies[std::size_t(n.body)].trial_velocity_at(grid_.cell_centre(n.cell[0], n.cell[1], n.cell[2]));
+    for (Solid& n : solid_)
+      n.velocity = bodies[std::size_t(n.body)].trial_velocity_at(grid_.cell_centre(n.cell[0], n.cell[1], n.cell[2]));
   }
 
   // The levels of the accepted step: nodes in the bodies now and in the fluid after the next
@@ -170,9 +172,11 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
                 p_wall = sum(weights_, p);
               } else {
                 const Real laplacian_boundary = least_squares_.laplacian_weights(weights_);  // of the Dirichlet fit above
-                const Real dp_dn = pressure_condition(condition, -body.trial_acceleration_at(wall.point, dt_).dot(wall.normal), wall.normal, v,
-                                                      cells_.data(), weights_.data(), cells_.size(), laplacian_boundary, u, viscosity);
-                p_wall = least_squares_.weights(wall.point, wall, Condition::Neumann, points_, weights_) * dp_dn + sum(weights_, p);
+                const Real dp_dn =
+                    pressure_condition(condition, -body.trial_acceleration_at(wall.point, dt_).dot(wall.normal), wall.normal, v,
+                                       cells_.data(), weights_.data(), cells_.size(), laplacian_boundary, u, viscosity);
+                p_wall =
+                    least_squares_.weights(wall.point, wall, Condition::Neumann, points_, weights_) * dp_dn + sum(weights_, p);
               }
               p_wall *= density;
               Eigen::Matrix<Real, dim, dim> G;  // G(c, d) = ∂u_c/∂x_d at the wall
@@ -206,12 +210,13 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   int solve_momentum(int comp, const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
                      const Precondition& precondition) override {
-    return solve(op, rhs, x, precondition, [&](const Row& r) { return r.dirichlet_boundary * r.wall_velocity[comp]; },
-                 dirichlet_, "momentum");
+    return solve(
+        op, rhs, x, precondition, [&](const Row& r) { return r.dirichlet_boundary * r.wall_velocity[comp]; }, dirichlet_,
+        "momentum");
   }
-  int solve_increment(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x,
-                      const Precondition& precondition) override {
-    return solve(op, rhs, x, precondition, [](const Row&) { return Real(0); }, neumann_, "pressure increment");  // ∂φ/∂n = 0
+  int solve_increment(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x, const Precondition& precondition) override {
+    return solve(
+        op, rhs, x, precondition, [](const Row&) { return Real(0); }, neumann_, "pressure increment");  // ∂φ/∂n = 0
   }
 
   // Ghost velocities from the fluid by the Dirichlet extrapolation: the values the stencils of
@@ -219,7 +224,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   void extend_velocity(grid::VectorField<dim, Real>& u) const override {
     for (const Row& r : rows_)
       if (r.kind == Node::Ghost)
-        for (int c = 0; c < dim; ++c) u[c](r.cell[0], r.cell[1], r.cell[2]) = extrapolate(u[c], r, dirichlet_, r.dirichlet_boundary * r.wall_velocity[c]);
+        for (int c = 0; c < dim; ++c)
+          u[c](r.cell[0], r.cell[1], r.cell[2]) = extrapolate(u[c], r, dirichlet_, r.dirichlet_boundary * r.wall_velocity[c]);
     for (const Solid& n : solid_)
       for (int c = 0; c < dim; ++c) u[c](n.cell[0], n.cell[1], n.cell[2]) = n.velocity[c];
   }
@@ -233,8 +239,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
         ghost = extrapolate(p, r, plain_, Real(0));
         continue;
       }
-      const Real dp_dn = pressure_condition(r.pressure, r.wall_pressure_gradient, r.surface.normal, r.wall_velocity, cloud_.data() + r.begin,
-                                            laplacian_.data() + r.begin, r.end - r.begin, r.laplacian_boundary, u, viscosity);
+      const Real dp_dn =
+          pressure_condition(r.pressure, r.wall_pressure_gradient, r.surface.normal, r.wall_velocity, cloud_.data() + r.begin,
+                             laplacian_.data() + r.begin, r.end - r.begin, r.laplacian_boundary, u, viscosity);
       ghost = extrapolate(p, r, neumann_, r.neumann_boundary * dp_dn);
     }
   }
@@ -259,7 +266,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   }
 
   // The fluid nodes within the cloud radius of a surface point, but `self`, into cells_ and points_.
-  void gather_cloud(const Point& at, std::ptrdiff_t self) { nodes_.fluid_cloud(at, least_squares_.radius(), self, cells_, points_); }
+  void gather_cloud(const Point& at, std::ptrdiff_t self) {
+    nodes_.fluid_cloud(at, least_squares_.radius(), self, cells_, points_);
+  }
   // Σ w_j f_j over n cloud nodes (solver order), on a field with ghost layers.
   Real weighted(const std::ptrdiff_t* cells, const Real* w, std::size_t n, const grid::Field<dim, Real>& f) const {
     Real v = 0;
@@ -366,8 +375,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       rhs[r.index] = grid_weight * rhs[r.index] + extrapolation_weight * boundary_term(r);
       replaced_.push_back({r.index, grid_weight, extrapolation_weight, r.begin, r.end});
     }
-    return solver_.solve(op, scale.diagonal, replaced_, cloud_, w,
-                         [&](std::ptrdiff_t m) { return nodes_.node(m) == Node::Fluid; }, rhs, x, precondition, what);
+    return solver_.solve(
+        op, scale.diagonal, replaced_, cloud_, w, [&](std::ptrdiff_t m) { return nodes_.node(m) == Node::Fluid; }, rhs, x,
+        precondition, what);
   }
 
   grid::Grid<dim, Real> grid_;

@@ -27,8 +27,8 @@ namespace dfsi::sim {
 enum class Condition { Dirichlet, Neumann, None };
 
 struct ExtrapolationOptions {
-  int degree = 2;              // of the polynomial basis: 1 (linear) or 2 (quadratic)
-  double cloud_radius = 3.0;   // of the cloud around x_b, in cells
+  int degree = 2;             // of the polynomial basis: 1 (linear) or 2 (quadratic)
+  double cloud_radius = 3.0;  // of the cloud around x_b, in cells
 };
 
 // The number of monomials of total degree ≤ degree in dim variables.
@@ -99,9 +99,10 @@ class LeastSquares {
   void fit(const Point& x, const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud) {
     const int m = int(cloud.size());
     if (m < minimum_cloud())
-      fail("sim: the ghost extrapolation at ({}) has {} fluid nodes within {} cells of the interface, needs {}: "
-           "bodies touching or too close for a sharp interface (section 4.2.2), use SPM",
-           coordinates(x), m, options_.cloud_radius, minimum_cloud());
+      fail(
+          "sim: the ghost extrapolation at ({}) has {} fluid nodes within {} cells of the interface, needs {}: "
+          "bodies touching or too close for a sharp interface (section 4.2.2), use SPM",
+          coordinates(x), m, options_.cloud_radius, minimum_cloud());
     B_.resize(m, n_);
     omega_.resize(m);
     const Real R2 = radius() * radius();
@@ -128,9 +129,10 @@ class LeastSquares {
     }
     lu_.compute(K_);
     if (!lu_.isInvertible())
-      fail("sim: the ghost extrapolation at ({}) is singular: its {} fluid nodes do not determine a degree-{} "
-           "polynomial (bodies touching or too close for a sharp interface, section 4.2.2; use SPM)",
-           coordinates(x), m, options_.degree);
+      fail(
+          "sim: the ghost extrapolation at ({}) is singular: its {} fluid nodes do not determine a degree-{} "
+          "polynomial (bodies touching or too close for a sharp interface, section 4.2.2; use SPM)",
+          coordinates(x), m, options_.degree);
   }
 
   // The weights of the functional target_ of the fitted polynomial, per cloud point; returns w_b

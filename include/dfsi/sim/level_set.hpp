@@ -10,7 +10,7 @@ namespace dfsi::sim {
 
 template <int dim, class Real = double>
 struct SurfacePoint {
-  Real level = 0;                             // ψ: distance to the surface, positive in the fluid
+  Real level = 0;                                  // ψ: distance to the surface, positive in the fluid
   Vec<dim, Real> point = Vec<dim, Real>::Zero();   // the closest point on the surface, world frame
   Vec<dim, Real> normal = Vec<dim, Real>::Zero();  // the outward unit normal there
 };
@@ -24,15 +24,15 @@ Real level(const Shape& shape, const rigid::State<dim, Real>& s, const Vec<dim, 
 // ψ, the outward normal n = ∇ψ by central differences of the distance (smooth near the surface,
 // within its radius of curvature) and the closest point x − ψ n. h sets the difference step.
 template <class Shape, int dim, class Real>
-SurfacePoint<dim, Real> surface_point(const Shape& shape, const rigid::State<dim, Real>& s, const Vec<dim, Real>& x,
-                                      Real h) {
+SurfacePoint<dim, Real> surface_point(const Shape& shape, const rigid::State<dim, Real>& s, const Vec<dim, Real>& x, Real h) {
   const Vec<dim, Real> body = s.orientation.to_body(Vec<dim, Real>(x - s.position));
   const Real step = Real(1e-4) * h;
   Vec<dim, Real> gradient;
   for (int d = 0; d < dim; ++d) {
     Vec<dim, Real> e = Vec<dim, Real>::Zero();
     e[d] = step;
-    gradient[d] = (shape.signed_distance(Vec<dim, Real>(body - e)) - shape.signed_distance(Vec<dim, Real>(body + e))) / (2 * step);
+    gradient[d] =
+        (shape.signed_distance(Vec<dim, Real>(body - e)) - shape.signed_distance(Vec<dim, Real>(body + e))) / (2 * step);
   }
   SurfacePoint<dim, Real> p;
   p.level = -shape.signed_distance(body);
@@ -59,7 +59,8 @@ Real surface_element_ratio(const Shape& shape, const rigid::State<dim, Real>& s,
       eb[b] = e;
       hessian(a, b) = a == b ? (psi(Vec<dim, Real>(x + ea)) - 2 * centre + psi(Vec<dim, Real>(x - ea))) / (e * e)
                              : (psi(Vec<dim, Real>(x + ea + eb)) - psi(Vec<dim, Real>(x + ea - eb)) -
-                                psi(Vec<dim, Real>(x - ea + eb)) + psi(Vec<dim, Real>(x - ea - eb))) / (4 * e * e);
+                                psi(Vec<dim, Real>(x - ea + eb)) + psi(Vec<dim, Real>(x - ea - eb))) /
+                                   (4 * e * e);
       hessian(b, a) = hessian(a, b);
     }
   return (Eigen::Matrix<Real, dim, dim>::Identity() - centre * hessian).determinant();

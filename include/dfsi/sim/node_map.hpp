@@ -70,10 +70,11 @@ class NodeMap {
           },
           bodies[b].shape());
       if (contact >= 0)
-        fail("sim: bodies {} and {} are {} near cell ({}, {}, {}); a sharp interface needs at least two cells of "
-             "fluid between bodies (section 4.2.2): use SPM, or a collision law that keeps them apart",
-             bodies[std::size_t(contact)].id(), bodies[b].id(), overlap ? "overlapping" : "touching", contact_cell[0],
-             contact_cell[1], contact_cell[2]);
+        fail(
+            "sim: bodies {} and {} are {} near cell ({}, {}, {}); a sharp interface needs at least two cells of "
+            "fluid between bodies (section 4.2.2): use SPM, or a collision law that keeps them apart",
+            bodies[std::size_t(contact)].id(), bodies[b].id(), overlap ? "overlapping" : "touching", contact_cell[0],
+            contact_cell[1], contact_cell[2]);
     }
     if (!have_previous_) previous_ = level_;
     for (const Box<dim>& box : boxes_)

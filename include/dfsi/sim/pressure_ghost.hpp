@@ -27,7 +27,8 @@ inline const char* name(PressureGhost g) {
   return "?";
 }
 inline PressureGhost parse_pressure_ghost(const std::string& text) {
-  for (PressureGhost g : {PressureGhost::ByMotion, PressureGhost::Extrapolated, PressureGhost::Neumann, PressureGhost::WallMomentum})
+  for (PressureGhost g :
+       {PressureGhost::ByMotion, PressureGhost::Extrapolated, PressureGhost::Neumann, PressureGhost::WallMomentum})
     if (text == name(g)) return g;
   fail("sim: the pressure ghost is by-motion, extrapolated, neumann or wall-momentum, not '{}'", text);
 }

@@ -38,8 +38,8 @@ Real band_width(Real xi) {
 template <class Real>
 Real interface_thickness(Real dx, Real diameter, Real reynolds, Real cfl) {
   if (!(dx > 0) || !(diameter > 0) || !(reynolds > 0) || !(cfl > 0))
-    fail("spm: the interface-thickness correlation (3-29) needs Δx, d, Re and CFL > 0 (got {}, {}, {}, {})", dx,
-         diameter, reynolds, cfl);
+    fail("spm: the interface-thickness correlation (3-29) needs Δx, d, Re and CFL > 0 (got {}, {}, {}, {})", dx, diameter,
+         reynolds, cfl);
   const Real h = dx / diameter;
   return diameter / 4 * std::pow(h, Real(1.1)) * (Real(0.17) + Real(1.44) * std::pow(reynolds, Real(-0.35))) *
          std::pow(10 * cfl, Real(0.4) + Real(0.1) / reynolds) * std::pow(reynolds, Real(-0.2));
@@ -70,13 +70,15 @@ struct CalibratedThickness {
   template <class Real>
   Real operator()(Real dx, Real viscosity, Real dt, Real reynolds = 0) const {
     if (!(dx > 0) || !(viscosity > 0) || !(dt > 0) || !(reynolds >= 0))
-      fail("spm: the calibrated interface thickness needs Δx, ν, Δt > 0 and Re ≥ 0 (got {}, {}, {}, {})", dx, viscosity,
-           dt, reynolds);
+      fail("spm: the calibrated interface thickness needs Δx, ν, Δt > 0 and Re ≥ 0 (got {}, {}, {}, {})", dx, viscosity, dt,
+           reynolds);
     const Real sigma = viscosity * dt / (dx * dx);
     if (dt > max_step(dx, viscosity) * (1 + Real(1e-9)))
-      fail("spm: the step Δt = {:.4g} gives ν Δt/Δx² = {:.3g}, above the {} the calibrated interface thickness "
-           "holds for; take Δt ≤ {:.4g} (max_time_step(), which dfsi::Solver::time_step keeps to), or give "
-           "interface_thickness", dt, sigma, max_viscous_courant, max_step(dx, viscosity));
+      fail(
+          "spm: the step Δt = {:.4g} gives ν Δt/Δx² = {:.3g}, above the {} the calibrated interface thickness "
+          "holds for; take Δt ≤ {:.4g} (max_time_step(), which dfsi::Solver::time_step keeps to), or give "
+          "interface_thickness",
+          dt, sigma, max_viscous_courant, max_step(dx, viscosity));
     return dx * Real(c0 + c1 * std::pow(double(sigma), power) / (1 + double(reynolds) / reynolds_scale));
   }
 };

@@ -48,7 +48,7 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   struct InnerMomentum {
     Vec<dim, Real> momentum = Vec<dim, Real>::Zero();
     geometry::AngularVector<dim, Real> moment = geometry::AngularVector<dim, Real>::Zero();  // about centre
-    Vec<dim, Real> centre = Vec<dim, Real>::Zero();  // the body's, at that level
+    Vec<dim, Real> centre = Vec<dim, Real>::Zero();                                          // the body's, at that level
   };
 
   // u is the fluid's velocity at the level, the profile and the body's trial state the body's.
@@ -78,8 +78,8 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     if (weight == 0) return m;
     // the fit about the profile's centroid r̄: mean velocity ū and ω̄ = I_c⁻¹ Σ φ (r − r̄) × u
     const Vec<dim, Real> centroid = first / weight, mean = momentum / weight;
-    const Angular spin = (inertia - weight * geometry::point_inertia(centroid))
-                             .inverse() * Angular(moment - geometry::moment(centroid, momentum));
+    const Angular spin =
+        (inertia - weight * geometry::point_inertia(centroid)).inverse() * Angular(moment - geometry::moment(centroid, momentum));
     const Real rho = parameters_.fluid_density;
     m.momentum = rho * geometry::volume(p.shape()) * Vec<dim, Real>(mean - geometry::cross(spin, centroid));
     const auto unit_inertia = geometry::principal_inertia(p.shape(), Real(1));
@@ -198,8 +198,8 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   // no Laplacian) u* ≈ (b + χ u_p)/(a + χ) with a = α/Δt the implicit coefficient, so the
   // reaction falls by χ a/(a + χ) per unit of u_p.
   template <class Flow>
-  Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof,
-                                      std::size_t n, Real dt) const {
+  Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof, std::size_t n,
+                                      Real dt) const {
     const Real a = flow.implicit_coefficient(), eta = parameters_.penalty;
     Loads<dim, Real> l = this->integrate_loads(
         p, prof,

@@ -58,7 +58,7 @@ template <int dim, class Real>
 struct ParticleProfile {
   Box<dim> box;
   std::vector<Real> phi;  // in for_each_cell order over box
-  Real kept_xi = 0;  // > 0: φ is that of fixed particle kept_id, kept between steps
+  Real kept_xi = 0;       // > 0: φ is that of fixed particle kept_id, kept between steps
   int kept_id = -1;
 
   void evaluate(const grid::Grid<dim, Real>& g, const particles::Particle<dim, Real>& p, Real xi) {
@@ -90,11 +90,9 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
  public:
   using Particle = particles::Particle<dim, Real>;
 
-  SmoothedProfile(const grid::Grid<dim, Real>& g, const Parameters<dim, Real>& parameters)
-      : Step(g), parameters_(parameters) {
+  SmoothedProfile(const grid::Grid<dim, Real>& g, const Parameters<dim, Real>& parameters) : Step(g), parameters_(parameters) {
     if (!(parameters.interface_thickness >= 0))
-      fail("spm: the interface thickness must be positive (or 0 for the calibrated one), got {}",
-           parameters.interface_thickness);
+      fail("spm: the interface thickness must be positive (or 0 for the calibrated one), got {}", parameters.interface_thickness);
     if (!(parameters.reynolds >= 0))
       fail("spm: the Reynolds number of the calibrated thickness must be ≥ 0 (0: Stokes flow), got {}", parameters.reynolds);
   }
@@ -127,9 +125,9 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   // φ^n for the first loads; later sub-iterations use the φ^k of their forcing.
   template <class Flow>
   void begin_coupled_step(Flow& flow, std::vector<Particle>& particles, Real dt) {
-    xi_ = parameters_.interface_thickness > 0 ? parameters_.interface_thickness
-                                              : Derived::calibrated_thickness(grid_.min_spacing(), Real(flow.viscosity()), dt,
-                                                                                            parameters_.reynolds);
+    xi_ = parameters_.interface_thickness > 0
+              ? parameters_.interface_thickness
+              : Derived::calibrated_thickness(grid_.min_spacing(), Real(flow.viscosity()), dt, parameters_.reynolds);
     profiles_.resize(particles.size());
     ScopedTimer timer(times_.profiles);
     for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], xi_);
@@ -152,8 +150,8 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
     Real operator()(Real) const { return 0; }
   };
   template <class ForceDensity, class DampingDensity = Undamped>
-  Loads<dim, Real> integrate_loads(const Particle& p, const ParticleProfile<dim, Real>& prof,
-                                   ForceDensity&& force_density, DampingDensity damping_density = {}) const {
+  Loads<dim, Real> integrate_loads(const Particle& p, const ParticleProfile<dim, Real>& prof, ForceDensity&& force_density,
+                                   DampingDensity damping_density = {}) const {
     constexpr bool damped = !std::is_same_v<DampingDensity, Undamped>;
     Loads<dim, Real> l;
     std::size_t m = 0;

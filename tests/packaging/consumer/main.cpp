@@ -1,9 +1,9 @@
 // Builds against the installed headers and runs a few steps of a 2D cavity with both the FFT
 // and the CHOLMOD backend, and the README's Solver example (a disk sinking in a box).
 #include <dfsi/dfsi.hpp>
+#include <dfsi/linalg/cholmod/cholmod.hpp>
 #include <dfsi/solver.hpp>
 #include <dfsi/spm/two_projection.hpp>
-#include <dfsi/linalg/cholmod/cholmod.hpp>
 #ifdef CONSUMER_WITH_PETSC
 #include <dfsi/linalg/petsc/petsc.hpp>
 #endif

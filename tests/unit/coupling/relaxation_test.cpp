@@ -38,9 +38,9 @@ TEST_CASE("Quasi-Newton relaxation solves a diverging linear fixed point in a fe
   const int constant = passes(coupling::Method::Constant, 0.2);
   INFO("passes: quasi-Newton " << quasi_newton << ", Aitken " << aitken << ", constant 0.2 " << constant);
   CHECK(quasi_newton > 0);
-  CHECK(quasi_newton <= 6);               // n + 1 secant passes plus the first, relaxed one
+  CHECK(quasi_newton <= 6);                            // n + 1 secant passes plus the first, relaxed one
   CHECK(passes(coupling::Method::Explicit, 1) == -1);  // the unrelaxed iteration diverges
-  CHECK(constant > 0);                    // 0.2 < 2 / (1 + 3): converges, slowly
+  CHECK(constant > 0);                                 // 0.2 < 2 / (1 + 3): converges, slowly
   CHECK(constant > quasi_newton);
   CHECK(passes(coupling::Method::Constant, 0.6) == -1);  // too large a factor diverges
 }

@@ -5,9 +5,9 @@
 
 #include "dfsi/diagnostics/forces.hpp"
 #include "dfsi/diagnostics/periodic_array.hpp"
+#include "dfsi/diagnostics/sphere_wake.hpp"
 #include "dfsi/diagnostics/trajectory.hpp"
 #include "dfsi/grid/grid.hpp"
-#include "dfsi/diagnostics/sphere_wake.hpp"
 
 using namespace dfsi;
 

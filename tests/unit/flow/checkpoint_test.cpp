@@ -25,8 +25,8 @@ flow::FractionalStep<2> channel(int n, double nu) {
   grid::Grid<2> g({2 * n, n}, Vec<2>(0, 0), Vec<2>(2, 1));
   grid::BoundaryConditions<2> bc;
   bc.set(0, 0, grid::BoundaryCondition<2>::dirichlet([](const Vec<2>& x, double t) {
-      return Vec<2>(4 * x[1] * (1 - x[1]) * (1 + 0.2 * std::sin(3 * t)), 0);
-    }))
+           return Vec<2>(4 * x[1] * (1 - x[1]) * (1 + 0.2 * std::sin(3 * t)), 0);
+         }))
       .set(0, 1, grid::BoundaryCondition<2>::convective_outflow());
   flow::FractionalStep<2> s(g, bc, nu);
   s.set_initial([](const Vec<2>& x) {
@@ -94,7 +94,7 @@ TEST_CASE("A free body's run restored from a checkpoint takes the steps of the r
     const fs::path path = scratch(fmt::format("falling_disk_{}.checkpoint", examples::command_name(method)));
     const auto [straight, u_straight] = falling_disk(method, 16, path, 8);
     const auto [resumed, u_resumed] = falling_disk(method, 16, {}, 0, path);
-    CHECK(straight.velocity.norm() > 0.01);               // it fell
+    CHECK(straight.velocity.norm() > 0.01);                // it fell
     CHECK(std::abs(straight.angular_velocity[0]) > 1e-6);  // and turned
     CHECK((resumed.position - straight.position).norm() == Approx(0).margin(1e-13));
     CHECK((resumed.velocity - straight.velocity).norm() == Approx(0).margin(1e-13));
@@ -142,9 +142,10 @@ TEST_CASE("An oscillating-cylinder run that dies goes on from its checkpoint to 
     fs::remove(c.checkpoint);
     c.checkpoint_seconds = 0;  // after every step
     struct Died {};
-    CHECK_THROWS_AS(oscillating_cylinder::run(c, [](double t) {
-                      if (t > 3.05) throw Died{};
-                    }),
+    CHECK_THROWS_AS(oscillating_cylinder::run(c,
+                                              [](double t) {
+                                                if (t > 3.05) throw Died{};
+                                              }),
                     Died);
     REQUIRE(fs::exists(c.checkpoint));
     int resumed_steps = 0;
@@ -174,9 +175,10 @@ TEST_CASE("A settling-sphere run that dies goes on from its checkpoint to the fa
   fs::remove(c.checkpoint);
   c.checkpoint_seconds = 0;  // after every step
   struct Died {};
-  CHECK_THROWS_AS(settling_sphere::run(c, [](double t) {
-                    if (t > 0.3) throw Died{};
-                  }),
+  CHECK_THROWS_AS(settling_sphere::run(c,
+                                       [](double t) {
+                                         if (t > 0.3) throw Died{};
+                                       }),
                   Died);
   REQUIRE(fs::exists(c.checkpoint));
   int resumed_steps = 0;
@@ -266,9 +268,10 @@ TEST_CASE("A bluff-body run that dies goes on from its checkpoint to the answer 
     fs::remove(c.checkpoint);
     c.checkpoint_seconds = 0;  // after every step
     struct Died {};
-    CHECK_THROWS_AS(bluff_body::run(c, [](double t, const bluff_body::Result&) {
-                      if (t > 0.6) throw Died{};
-                    }),
+    CHECK_THROWS_AS(bluff_body::run(c,
+                                    [](double t, const bluff_body::Result&) {
+                                      if (t > 0.6) throw Died{};
+                                    }),
                     Died);
     REQUIRE(fs::exists(c.checkpoint));
     int resumed_steps = 0;
@@ -281,9 +284,10 @@ TEST_CASE("A bluff-body run that dies goes on from its checkpoint to the answer 
 
     bluff_body::Case other = c;  // a checkpoint of another case is not taken for this one
     other.cfl = 0.25;
-    CHECK_THROWS_AS(bluff_body::run(c, [](double t, const bluff_body::Result&) {
-                      if (t > 0.6) throw Died{};
-                    }),
+    CHECK_THROWS_AS(bluff_body::run(c,
+                                    [](double t, const bluff_body::Result&) {
+                                      if (t > 0.6) throw Died{};
+                                    }),
                     Died);
     CHECK_THROWS_WITH(bluff_body::run(other), Catch::Contains("CFL 0.5"));
     fs::remove(c.checkpoint);

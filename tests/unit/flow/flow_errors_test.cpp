@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "dfsi/diagnostics/mass.hpp"
 #include "dfsi/dfsi.hpp"
+#include "dfsi/diagnostics/mass.hpp"
 
 using namespace dfsi;
 namespace fs = std::filesystem;
@@ -32,7 +32,9 @@ TEST_CASE("A diverging run stops at the step it diverged and keeps the last good
   o.quiet = true;
   int last_frame = -1;
   auto output = [&](const flow::FractionalStep<2>& solver, int frame) {
-    io::VtiWriter<2>(solver.grid()).add("velocity", solver.velocity()).write(dir / fmt::format("frame{:04d}.vti", frame), solver.time());
+    io::VtiWriter<2>(solver.grid())
+        .add("velocity", solver.velocity())
+        .write(dir / fmt::format("frame{:04d}.vti", frame), solver.time());
     last_frame = frame;
   };
   try {

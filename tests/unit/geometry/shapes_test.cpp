@@ -34,8 +34,7 @@ void check_shape(const Shape& shape) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("Shapes: f and the signed distance agree in sign, volumes match", "[geometry]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("Shapes: f and the signed distance agree in sign, volumes match", "[geometry]", ((int D), D), 2, 3) {
   check_shape<D>(geometry::Sphere<D>{0.7});
   geometry::Ellipsoid<D> e;
   for (int d = 0; d < D; ++d) e.semi_axes[d] = 0.5 + 0.4 * d;
@@ -46,8 +45,7 @@ TEMPLATE_TEST_CASE_SIG("Shapes: f and the signed distance agree in sign, volumes
   check_shape<D>(geometry::GaussianBump<D>{2.0, 0.5, 3.0, 0.5});
 }
 
-TEMPLATE_TEST_CASE_SIG("Ellipsoid signed distance is the Euclidean distance to its surface", "[geometry]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("Ellipsoid signed distance is the Euclidean distance to its surface", "[geometry]", ((int D), D), 2, 3) {
   geometry::Ellipsoid<D> e;
   for (int d = 0; d < D; ++d) e.semi_axes[d] = 1.0 + d;
   // along an axis the distance is exact: |x_i| − a_i
@@ -90,7 +88,7 @@ TEST_CASE("Principal moments of inertia match the closed forms", "[geometry]") {
 
 TEST_CASE("The Gaussian bump (7-1): the crest distance is Euclidean", "[geometry]") {
   const geometry::GaussianBump<2> bump{10.0, 0.2, 10.0, 1.0};
-  CHECK(bump.surface(Vec<2>(0, 9.5)) == Approx(0.5));  // f = 10 exp(−0.2 x²) − y
+  CHECK(bump.surface(Vec<2>(0, 9.5)) == Approx(0.5));                         // f = 10 exp(−0.2 x²) − y
   CHECK(bump.signed_distance(Vec<2>(0, 10.4)) == Approx(-0.4).margin(1e-9));  // above the top
   // a point on the crest moved by s along its normal is at distance −s
   for (double x0 : {0.8, 2.0, 4.0})
@@ -122,8 +120,8 @@ TEMPLATE_TEST_CASE_SIG("A distance grid sampled from an ellipsoid reproduces it"
       distance = std::max(distance, std::abs(grid.signed_distance(x) - e.signed_distance(x)));
     }
     const double volume = std::abs(grid.volume() / e.volume() - 1);
-    const double inertia = ((grid.principal_inertia(2.0) - e.principal_inertia(2.0)).cwiseAbs().maxCoeff()) /
-                           e.principal_inertia(2.0).maxCoeff();
+    const double inertia =
+        ((grid.principal_inertia(2.0) - e.principal_inertia(2.0)).cwiseAbs().maxCoeff()) / e.principal_inertia(2.0).maxCoeff();
     return std::array<double, 3>{distance, volume, inertia};
   };
   const auto coarse = errors(0.1), fine = errors(0.05);
@@ -136,8 +134,13 @@ TEMPLATE_TEST_CASE_SIG("A distance grid sampled from an ellipsoid reproduces it"
   // outside the samples: the distance keeps falling
   Vec<D> far = Vec<D>::Zero();
   far[0] = 5;
-  const auto grid = geometry::DistanceGrid<D>::sampled([&](const Vec<D>& x) { return e.signed_distance(x); },
-                                                       Vec<D>::Constant(-1.5), 0.1, [] { std::array<int, D> n; n.fill(31); return n; }());
+  const auto grid =
+      geometry::DistanceGrid<D>::sampled([&](const Vec<D>& x) { return e.signed_distance(x); }, Vec<D>::Constant(-1.5), 0.1,
+                                         [] {
+                                           std::array<int, D> n;
+                                           n.fill(31);
+                                           return n;
+                                         }());
   CHECK(grid.signed_distance(far) < -4);
 }
 

@@ -22,8 +22,7 @@ grid::Grid<dim> unit_grid(int n) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("Ghost rules impose their condition at the face", "[grid][boundary]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("Ghost rules impose their condition at the face", "[grid][boundary]", ((int D), D), 2, 3) {
   const auto g = unit_grid<D>(6);
   const parallel::Serial<D> serial(g);
   const Vec<D> slope = Vec<D>::LinSpaced(0.5, 1.5);
@@ -78,8 +77,7 @@ TEMPLATE_TEST_CASE_SIG("Ghost rules impose their condition at the face", "[grid]
   }
 }
 
-TEMPLATE_TEST_CASE_SIG("Velocity boundary kinds map to per-component ghost rules", "[grid][boundary]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("Velocity boundary kinds map to per-component ghost rules", "[grid][boundary]", ((int D), D), 2, 3) {
   using Bc = grid::BoundaryCondition<D>;
   grid::BoundaryConditions<D> bcs;
   Vec<D> wall = Vec<D>::Zero();
@@ -117,6 +115,5 @@ TEST_CASE("Bad boundary conditions and grids stop with a message naming the prob
   CHECK_THROWS_AS(grid::Grid<2>({0, 8}, Vec<2>(0, 0), Vec<2>(1, 1)), dfsi::Error);
   CHECK_THROWS_WITH(grid::Grid<3>({8, -2, 8}, Vec<3>(0, 0, 0), Vec<3>(1, 1, 1)),
                     Catch::Contains("number of cells along y must be positive, got -2"));
-  CHECK_THROWS_WITH(grid::Grid<2>({8, 8}, Vec<2>(0, 1), Vec<2>(1, 1)),
-                    Catch::Contains("upper bound along y"));
+  CHECK_THROWS_WITH(grid::Grid<2>({8, 8}, Vec<2>(0, 1), Vec<2>(1, 1)), Catch::Contains("upper bound along y"));
 }

@@ -14,7 +14,8 @@ using namespace dfsi;
 TEST_CASE("Sampling a field is exact for linear fields and clamps at the walls", "[grid]") {
   const grid::Grid<2> g2({8, 6}, Vec<2>(0, 0), Vec<2>(2, 1.5));
   grid::Field<2> f2(g2.box(), 1);
-  for_each_cell(g2.box(), [&](int i, int j, int k) { f2(i, j, k) = 1 + 2 * g2.cell_centre(i, j, k)[0] - 3 * g2.cell_centre(i, j, k)[1]; });
+  for_each_cell(g2.box(),
+                [&](int i, int j, int k) { f2(i, j, k) = 1 + 2 * g2.cell_centre(i, j, k)[0] - 3 * g2.cell_centre(i, j, k)[1]; });
   CHECK(grid::sample(f2, g2, Vec<2>(0.77, 0.41)) == Approx(1 + 2 * 0.77 - 3 * 0.41).epsilon(1e-14));
   // past a wall: the value at the nearest centre (0.125, 0.125)
   CHECK(grid::sample(f2, g2, Vec<2>(-1, -1)) == Approx(1 + 2 * 0.125 - 3 * 0.125).epsilon(1e-14));

@@ -14,8 +14,7 @@ namespace {
 fs::path scratch(const std::string& name) { return test_support::scratch("dfsi_io_test", name); }
 }  // namespace
 
-TEMPLATE_TEST_CASE_SIG("VTI writer: a written file reads back with its values", "[io][vti]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("VTI writer: a written file reads back with its values", "[io][vti]", ((int D), D), 2, 3) {
   std::array<int, D> cells;
   for (int d = 0; d < D; ++d) cells[d] = 3 + d;
   grid::Grid<D> g(cells, Vec<D>::Zero(), Vec<D>::Ones());

@@ -3,9 +3,7 @@
 #include "dfsi/linalg/green.hpp"
 #include "unit/linalg/backend_suite.hpp"
 
-TEST_CASE("FFT backend passes the backend suite", "[linalg][fft]") {
-  dfsi::test::run_backend_suite<dfsi::linalg::Fft>(1e-11);
-}
+TEST_CASE("FFT backend passes the backend suite", "[linalg][fft]") { dfsi::test::run_backend_suite<dfsi::linalg::Fft>(1e-11); }
 TEST_CASE("Eigen conjugate-gradient backend passes the backend suite", "[linalg][eigen]") {
   dfsi::test::run_backend_suite<dfsi::linalg::EigenIterative>(1e-7);
 }
@@ -44,11 +42,12 @@ double green_column_error(const dfsi::linalg::GridOperator<dim>& op) {
 }
 }  // namespace
 
-TEST_CASE("Green's-function columns equal the FFT solver's for every pair of face conditions",
-          "[linalg][green]") {
+TEST_CASE("Green's-function columns equal the FFT solver's for every pair of face conditions", "[linalg][green]") {
   using dfsi::linalg::Side;
-  const Side kinds[][2] = {{Side::Neumann, Side::Neumann},     {Side::Dirichlet, Side::Dirichlet},
-                           {Side::Neumann, Side::Dirichlet},   {Side::Dirichlet, Side::Neumann},
+  const Side kinds[][2] = {{Side::Neumann, Side::Neumann},
+                           {Side::Dirichlet, Side::Dirichlet},
+                           {Side::Neumann, Side::Dirichlet},
+                           {Side::Dirichlet, Side::Neumann},
                            {Side::Periodic, Side::Periodic}};
   for (const auto& x : kinds)
     for (const auto& y : kinds)

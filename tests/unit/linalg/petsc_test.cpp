@@ -1,6 +1,6 @@
+#include "dfsi/linalg/petsc/petsc.hpp"
 #include "dfsi/flow/fractional_step.hpp"
 #include "dfsi/linalg/fft.hpp"
-#include "dfsi/linalg/petsc/petsc.hpp"
 #include "unit/linalg/backend_suite.hpp"
 
 TEST_CASE("PETSc backend passes the backend suite", "[linalg][petsc]") {

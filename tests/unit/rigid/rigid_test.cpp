@@ -115,7 +115,10 @@ TEST_CASE("Velocity and position under a time-dependent force converge at the BD
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     for (std::size_t i = 0; i < hs.size(); ++i) {
       const double x = std::log(hs[i]), y = std::log(errors[i]);
-      sx += x; sy += y; sxx += x * x; sxy += x * y;
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
     }
     const double k = double(hs.size()), observed = (k * sxy - sx * sy) / (k * sxx - sx * sx);
     INFO("BDF" << order << " order " << observed << ", errors " << errors.front() << " … " << errors.back());

@@ -90,8 +90,7 @@ TEST_CASE("Scene errors name the file, line, key and reason", "[scene]") {
   SECTION("value out of range") {
     std::string text = base_scene;
     text.replace(text.find("viscosity = 0.05"), 16, "viscosity = -1.0");
-    CHECK_THROWS_WITH(dfsi::scene::read(write("range.toml", text)),
-                      Catch::Contains("[fluid] viscosity: -1 is out of range"));
+    CHECK_THROWS_WITH(dfsi::scene::read(write("range.toml", text)), Catch::Contains("[fluid] viscosity: -1 is out of range"));
   }
   SECTION("a choice that does not exist") {
     std::string text = base_scene;
@@ -124,8 +123,9 @@ position = [0.5, 2.0]
 }
 
 TEST_CASE("Particles come from a CSV file, one line each", "[scene]") {
-  write("particles.csv", "shape,size1,density,x,y,vx,vy\ndisk,0.05,2.0,0.3,0.4,0.0,0.1\ndisk,0.05,1.5,0.7,0.4,0.0,0.0\n"
-                         "disk,0.04,3.0,0.5,1.0,0.1,0.0\n");
+  write("particles.csv",
+        "shape,size1,density,x,y,vx,vy\ndisk,0.05,2.0,0.3,0.4,0.0,0.1\ndisk,0.05,1.5,0.7,0.4,0.0,0.0\n"
+        "disk,0.04,3.0,0.5,1.0,0.1,0.0\n");
   const auto file = write("csv.toml", std::string(base_scene) + "\n[particles]\nfile = \"particles.csv\"\n");
   const auto s = dfsi::scene::read(file);
   REQUIRE(s.particles.size() == 3);

@@ -55,10 +55,9 @@ density = {rhos:.17g}
 position = [{x:.17g}, {y:.17g}]
 )",
                      fmt::arg("L", 2.0 / u.length), fmt::arg("H", 3.0 / u.length), fmt::arg("nu", 0.01 / u.viscosity()),
-                     fmt::arg("rho", 1.0 / u.density()), fmt::arg("g", -980.0 / u.acceleration()),
-                     fmt::arg("method", method), fmt::arg("end", 0.06 / u.time), fmt::arg("units", u.name),
-                     fmt::arg("r", 0.125 / u.length), fmt::arg("rhos", 1.5 / u.density()),
-                     fmt::arg("x", 1.0 / u.length), fmt::arg("y", 2.0 / u.length));
+                     fmt::arg("rho", 1.0 / u.density()), fmt::arg("g", -980.0 / u.acceleration()), fmt::arg("method", method),
+                     fmt::arg("end", 0.06 / u.time), fmt::arg("units", u.name), fmt::arg("r", 0.125 / u.length),
+                     fmt::arg("rhos", 1.5 / u.density()), fmt::arg("x", 1.0 / u.length), fmt::arg("y", 2.0 / u.length));
 }
 
 // The settling sphere of thesis 3.2.3.1 (examples/10: d = 1, ρs/ρf = 10, Re 30 at U = 1) in a
@@ -89,19 +88,16 @@ radius = {r:.17g}
 density = {rhos:.17g}
 position = [{c:.17g}, {c:.17g}, {z:.17g}]
 )",
-                     fmt::arg("W", 4.0 / u.length), fmt::arg("H", 6.0 / u.length),
-                     fmt::arg("nu", (1.0 / 30) / u.viscosity()), fmt::arg("rho", 1.0 / u.density()),
-                     fmt::arg("g", -0.177614 / u.acceleration()), fmt::arg("end", 5.0 / u.time),
-                     fmt::arg("units", u.name), fmt::arg("r", 0.5 / u.length), fmt::arg("rhos", 10.0 / u.density()),
-                     fmt::arg("c", 2.0 / u.length), fmt::arg("z", 4.5 / u.length));
+                     fmt::arg("W", 4.0 / u.length), fmt::arg("H", 6.0 / u.length), fmt::arg("nu", (1.0 / 30) / u.viscosity()),
+                     fmt::arg("rho", 1.0 / u.density()), fmt::arg("g", -0.177614 / u.acceleration()),
+                     fmt::arg("end", 5.0 / u.time), fmt::arg("units", u.name), fmt::arg("r", 0.5 / u.length),
+                     fmt::arg("rhos", 10.0 / u.density()), fmt::arg("c", 2.0 / u.length), fmt::arg("z", 4.5 / u.length));
 }
 
 // Runs a scene and returns its trajectory in cgs: t, id, position, velocity, orientation, ω.
 std::vector<std::vector<double>> trajectory_in_cgs(const std::string& text, const Units& u, int dim) {
   const auto file = test_support::scratch("dfsi_units_test", fmt::format("scene_{}.toml", u.name));
-  {
-    std::ofstream(file) << text;
-  }
+  { std::ofstream(file) << text; }
   const auto scene = dfsi::scene::read(file);
   dfsi::scene::run(scene);
   auto rows = dfsi::io::read_table(scene.output / "trajectory.csv");
@@ -117,8 +113,8 @@ std::vector<std::vector<double>> trajectory_in_cgs(const std::string& text, cons
 // The largest difference between two trajectories in the run's own scales: times relative to
 // the run's end, positions to the body's size d, velocities to the fastest the body went,
 // orientations as they are, angular velocities to that speed over d.
-double relative_difference(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b,
-                           int dim, double d) {
+double relative_difference(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b, int dim,
+                           double d) {
   REQUIRE(a.size() == b.size());
   REQUIRE(a.size() > 10);
   double speed = 0;
@@ -126,11 +122,11 @@ double relative_difference(const std::vector<std::vector<double>>& a, const std:
   const std::size_t orientation = 2 + 2 * dim, rotation = orientation + (dim == 2 ? 1 : 4);
   double worst = 0;
   for (std::size_t c = 0; c < a[0].size(); ++c) {
-    const double scale = c == 0                  ? a.back()[0]
+    const double scale = c == 0                     ? a.back()[0]
                          : c < std::size_t(2 + dim) ? d
-                         : c < orientation       ? speed
-                         : c < rotation          ? 1.0
-                                                 : speed / d;
+                         : c < orientation          ? speed
+                         : c < rotation             ? 1.0
+                                                    : speed / d;
     for (std::size_t r = 0; r < a.size(); ++r) worst = std::max(worst, std::abs(a[r][c] - b[r][c]) / scale);
   }
   return worst;

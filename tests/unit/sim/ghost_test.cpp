@@ -9,9 +9,9 @@
 #include "dfsi/geometry/sphere.hpp"
 #include "dfsi/grid/grid.hpp"
 #include "dfsi/linalg/fft.hpp"
-#include "dfsi/sim/sharp_interface.hpp"
 #include "dfsi/sim/least_squares.hpp"
 #include "dfsi/sim/nodes.hpp"
+#include "dfsi/sim/sharp_interface.hpp"
 
 using namespace dfsi;
 
@@ -155,8 +155,8 @@ void check_order(sim::Condition condition, int degree, std::vector<double> spaci
     sx += std::log(h), sy += std::log(e), sxx += std::log(h) * std::log(h), sxy += std::log(h) * std::log(e);
   }
   const double n = double(spacings.size()), order = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  INFO("dim " << dim << " degree " << degree << " condition " << int(condition) << " order " << order << " errors "
-              << errors[0] << " ... " << errors.back());
+  INFO("dim " << dim << " degree " << degree << " condition " << int(condition) << " order " << order << " errors " << errors[0]
+              << " ... " << errors.back());
   CHECK(order > expected);
 }
 
@@ -364,10 +364,8 @@ TEST_CASE("SIM: the capacitance solve matches BiCGSTAB, for fixed and moving row
       for (double& v : b) v = value(rng);
       auto solve = [&](sim::GhostFluid<2>& sharp) {
         std::vector<double> rhs = b, x(b.size(), 0.0);
-        if (singular)
-          sharp.solve_increment(op, rhs.data(), x.data(), precondition);
-        else
-          sharp.solve_momentum(0, op, rhs.data(), x.data(), precondition);
+        if (singular) sharp.solve_increment(op, rhs.data(), x.data(), precondition);
+        else sharp.solve_momentum(0, op, rhs.data(), x.data(), precondition);
         return x;
       };
       for (double shift : {0.0, 0.013, 0.041}) {  // the moving body a fraction of a cell on

@@ -89,8 +89,8 @@ TEST_CASE("Solver: a run restored from a checkpoint takes the steps of the one t
 
 TEST_CASE("The last steps land on the end without a sliver", "[solver]") {
   CHECK(flow::step_to_end(0.1, 0.5) == 0.1);
-  CHECK(flow::step_to_end(0.1, 0.08) == 0.08);           // within one step: the rest
-  CHECK(flow::step_to_end(0.1, 0.12) == Approx(0.06));  // 0.1 would leave 0.02: two halves instead
+  CHECK(flow::step_to_end(0.1, 0.08) == 0.08);              // within one step: the rest
+  CHECK(flow::step_to_end(0.1, 0.12) == Approx(0.06));      // 0.1 would leave 0.02: two halves instead
   CHECK(flow::step_to_end(0.1, 0.1 * (1 + 1e-13)) == 0.1);  // within round-off of one step: that step
   CHECK(flow::step_to_end(0.1, 0.1 * (1 - 1e-13)) == 0.1);
   CHECK(flow::reaches_end(0.1, 0.1 * (1 + 1e-13)));
@@ -107,10 +107,10 @@ TEST_CASE("The last steps land on the end without a sliver", "[solver]") {
 }
 
 TEST_CASE("The time step is held while its CFL stays within [0.7, 1] of the target", "[solver]") {
-  CHECK(flow::held_step(0, 0.1) == 0.1);          // the first step: the target's
-  CHECK(flow::held_step(0.08, 0.1) == 0.08);      // CFL 0.8 × target: kept
-  CHECK(flow::held_step(0.06, 0.1) == 0.1);       // 0.6 × target: too timid, the target's
-  CHECK(flow::held_step(0.12, 0.1) == Approx(0.09));  // above the target: cut below it
+  CHECK(flow::held_step(0, 0.1) == 0.1);                    // the first step: the target's
+  CHECK(flow::held_step(0.08, 0.1) == 0.08);                // CFL 0.8 × target: kept
+  CHECK(flow::held_step(0.06, 0.1) == 0.1);                 // 0.6 × target: too timid, the target's
+  CHECK(flow::held_step(0.12, 0.1) == Approx(0.09));        // above the target: cut below it
   CHECK(flow::held_step(0.06, 0.1, 1.2) == Approx(0.072));  // growth bounded
   // A flow speeding up by 2% a step: the step changes every sixth step or so, not every step,
   // and its CFL never passes the target.
@@ -178,9 +178,11 @@ TEST_CASE("Solver: a collision policy's force enters the step; a disk dropped on
   INFO("falls at " << fastest_down << ", rises at " << fastest_up << ", lowest gap " << lowest);
   CHECK(fastest_down < -0.1);
   CHECK(fastest_up > 0.1 * -fastest_down);  // it came back up
-  CHECK(lowest > 0);                         // and never reached the wall
-  auto free_fall = box<DefaultPolicies>();   // without the policy the disk falls through the wall
+  CHECK(lowest > 0);                        // and never reached the wall
+  auto free_fall = box<DefaultPolicies>();  // without the policy the disk falls through the wall
   free_fall.add(disk(1, 0.5, 0.3));
-  CHECK_THROWS_WITH(([&] { while (free_fall.time() < 4) free_fall.step(free_fall.time_step(0.5)); })(),
+  CHECK_THROWS_WITH(([&] {
+                      while (free_fall.time() < 4) free_fall.step(free_fall.time_step(0.5));
+                    })(),
                     Catch::Contains("outside the domain"));
 }

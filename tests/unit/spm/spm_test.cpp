@@ -8,8 +8,7 @@
 
 using namespace dfsi;
 
-TEMPLATE_TEST_CASE_SIG("Indicator volume integrals approach the shape volumes as dx and xi shrink", "[spm]",
-                       ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("Indicator volume integrals approach the shape volumes as dx and xi shrink", "[spm]", ((int D), D), 2, 3) {
   geometry::Ellipsoid<D> e;
   for (int d = 0; d < D; ++d) e.semi_axes[d] = 0.3 + 0.1 * d;
   const std::vector<geometry::Shape<D>> shapes{geometry::Sphere<D>{0.35}, e};
@@ -34,8 +33,8 @@ TEMPLATE_TEST_CASE_SIG("Indicator volume integrals approach the shape volumes as
   }
 }
 
-TEMPLATE_TEST_CASE("A neutrally buoyant particle moving with a uniform stream feels no force", "[spm]",
-                   spm::TwoProjection<2>, spm::OneProjection<2>) {
+TEMPLATE_TEST_CASE("A neutrally buoyant particle moving with a uniform stream feels no force", "[spm]", spm::TwoProjection<2>,
+                   spm::OneProjection<2>) {
   grid::Grid<2> g({48, 32}, Vec<2>(0, 0), Vec<2>(3, 2));
   grid::BoundaryConditions<2> bc;
   bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
@@ -59,7 +58,8 @@ TEMPLATE_TEST_CASE("A neutrally buoyant particle moving with a uniform stream fe
   CHECK((ps[0].state().position - (Vec<2>(1.2, 1.0) + 0.8 * U)).norm() < 1e-10);
   double deviation = 0;
   for (int c = 0; c < 2; ++c)
-    for_each_cell(g.box(), [&](int i, int j, int k) { deviation = std::max(deviation, std::abs(flow.velocity(c)(i, j, k) - U[c])); });
+    for_each_cell(g.box(),
+                  [&](int i, int j, int k) { deviation = std::max(deviation, std::abs(flow.velocity(c)(i, j, k) - U[c])); });
   CHECK(deviation < 1e-10);
 }
 
@@ -67,8 +67,8 @@ TEST_CASE("The interface-thickness correlation (3-29) is the thesis's for d = 1 
   // Δx = 0.125, Re = 100, CFL = 0.4 (the thesis's sphere set-up); the thesis's ξ divides its
   // f = 1 − r²/a², four times the distance at a unit sphere's surface
   const double xi = spm::interface_thickness(0.125, 1.0, 100.0, 0.4);
-  const double thesis = std::pow(0.125, 0.1) * (0.17 + 1.44 * std::pow(100.0, -0.35)) *
-                        std::pow(4.0, 0.4 + 0.001) * std::pow(100.0, -0.2) * 0.125;
+  const double thesis =
+      std::pow(0.125, 0.1) * (0.17 + 1.44 * std::pow(100.0, -0.35)) * std::pow(4.0, 0.4 + 0.001) * std::pow(100.0, -0.2) * 0.125;
   CHECK(xi == Approx(thesis / 4));
   // the same grid in cells per diameter in other units: ξ scales with the body
   CHECK(spm::interface_thickness(0.125 * 0.003, 0.003, 100.0, 0.4) == Approx(0.003 * xi).epsilon(1e-13));
@@ -76,7 +76,8 @@ TEST_CASE("The interface-thickness correlation (3-29) is the thesis's for d = 1 
   CHECK_THROWS_WITH(spm::interface_thickness(0.125, 1.0, -1.0, 0.4), Catch::Contains("(3-29)"));
 }
 
-TEMPLATE_TEST_CASE_SIG("The smoothed profile of a sphere has the width ξ in length whatever its size", "[spm]", ((int D), D), 2, 3) {
+TEMPLATE_TEST_CASE_SIG("The smoothed profile of a sphere has the width ξ in length whatever its size", "[spm]", ((int D), D), 2,
+                       3) {
   for (const double radius : {0.5, 0.004, 30.0}) {
     const geometry::Shape<D> shape = geometry::Sphere<D>{radius};
     const double l = geometry::surface_length(shape), xi = 0.01 * radius;
@@ -245,7 +246,8 @@ TEST_CASE("Prescribed motions: the in-line oscillation (3-30)/(3-31) and plungin
   // the velocity is the derivative of the position (central differences, O(δ²))
   for (double t : {0.3, 1.7, 2.05, 2.4, 3.3}) {
     const double d = 1e-5;
-    for (const auto& motion : {std::function<rigid::State<2>(double)>(oscillate), std::function<rigid::State<2>(double)>(plunge)}) {
+    for (const auto& motion :
+         {std::function<rigid::State<2>(double)>(oscillate), std::function<rigid::State<2>(double)>(plunge)}) {
       const Vec<2> rate = (motion(t + d).position - motion(t - d).position) / (2 * d);
       CHECK((rate - motion(t).velocity).norm() < 1e-6);
     }
@@ -299,8 +301,8 @@ TEST_CASE("A fixed Gaussian bump blocks the channel where it stands and the stre
     const int i = int((x + 4) / g.spacing(0)), j = int(y / g.spacing(1));
     return flow.velocity(0)(i, j, 0);
   };
-  CHECK(std::abs(u_at(0.0, 0.6)) < 0.05);  // inside the bump (its crest is at y = 2)
-  CHECK(u_at(0.0, 3.0) > 1.5);             // the gap above is 2 of the 4: the stream about doubles
+  CHECK(std::abs(u_at(0.0, 0.6)) < 0.05);           // inside the bump (its crest is at y = 2)
+  CHECK(u_at(0.0, 3.0) > 1.5);                      // the gap above is 2 of the 4: the stream about doubles
   CHECK(u_at(-3.5, 2.0) == Approx(1).margin(0.3));  // upstream, near the inflow
 }
 
@@ -309,7 +311,7 @@ TEST_CASE("The calibrated thickness follows the viscous Courant number and bound
   const double dx = 0.01, nu = 0.5;
   auto xi_over_dx = [&](double sigma) { return rule(dx, nu, sigma * dx * dx / nu) / dx; };
   CHECK(xi_over_dx(0.1) == Approx(0.17 + 1.5 * std::pow(0.1, 0.75)));
-  CHECK(xi_over_dx(0.01) < xi_over_dx(0.1));   // a shorter step lets less fluid into the body
+  CHECK(xi_over_dx(0.01) < xi_over_dx(0.1));                             // a shorter step lets less fluid into the body
   CHECK_THROWS_WITH(xi_over_dx(0.6), Catch::Contains("max_time_step"));  // beyond what it is trusted for
   CHECK(rule(3 * dx, 9 * nu, 0.1 * dx * dx / nu) == Approx(3 * xi_over_dx(0.1) * dx));  // in any units
   CHECK(spm::OneProjection<2>::calibrated_thickness(dx, nu, 0.1 * dx * dx / nu) > rule(dx, nu, 0.1 * dx * dx / nu));

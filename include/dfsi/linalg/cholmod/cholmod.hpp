@@ -18,8 +18,9 @@ class CholmodFactor {
   void factorize(const SparseMatrix<Real>& a) {
     llt_->factorize(a);
     if (llt_->info() != Eigen::Success)
-      fail("cholmod: the factorization failed: the matrix is not positive definite (a "
-           "singular Poisson problem, or a negative coefficient)");
+      fail(
+          "cholmod: the factorization failed: the matrix is not positive definite (a "
+          "singular Poisson problem, or a negative coefficient)");
   }
   void solve(const Vector<Real>& b, Vector<Real>& x) { x = llt_->solve(b); }
   int iterations() const { return 1; }

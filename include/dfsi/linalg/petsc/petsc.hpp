@@ -1,8 +1,8 @@
 #pragma once
 // PETSc KSP backend (target dfsi::petsc, option DFSI_WITH_PETSC): CG with algebraic multigrid
 // (GAMG) for the Poisson operator and BCGSL for the Helmholtz operators, as in the thesis,
-// with Jacobi preconditioning (they are diagonally dominant); options can be overridden at run time through PETSC_OPTIONS (-ksp_type, -pc_type, …).
-// PETSc sits behind a pimpl: this header includes neither petsc.h nor mpi.h.
+// with Jacobi preconditioning (they are diagonally dominant); options can be overridden at run time through PETSC_OPTIONS
+// (-ksp_type, -pc_type, …). PETSc sits behind a pimpl: this header includes neither petsc.h nor mpi.h.
 #include <memory>
 
 #include "dfsi/linalg/matrix_solver.hpp"
