@@ -21,10 +21,12 @@
 #include "dfsi/flow/fractional_step.hpp"
 #include "dfsi/linalg/replaced_rows.hpp"
 #include "dfsi/particles/particle.hpp"
+#include "dfsi/sim/ghost_fluid_options.hpp"
 #include "dfsi/sim/least_squares.hpp"
 #include "dfsi/sim/level_set.hpp"
 #include "dfsi/sim/node_map.hpp"
 #include "dfsi/sim/pressure_ghost.hpp"
+#include "dfsi/sim/surface_loads.hpp"
 
 namespace dfsi::sim {
 
@@ -35,20 +37,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   using Point = Vec<dim, Real>;
   using Precondition = typename flow::EmbeddedBoundary<dim, Real>::Precondition;
 
-  struct Options {
-    bool hybridised = true;  // false: fresh nodes alone get the ghost treatment
-    // The strength S of a hybrid row's blend (3-26): the spatial operator's diagonal +
-    // min(a, r), a = 3/(2Δt) the time derivative's part of the diagonal and r = 3/(2Δt_H) that of
-    // the step Δt_H = C_H Δx / V in which the body (fastest wall speed V) crosses C_H cells. This
-    // is C_H: 0 is the thesis's S = D (whole diagonal), which relaxes the band at a rate that
-    // grows as 1/Δt so that the answer moves with the step; infinity the spatial diagonal alone
-    // (also a fixed body's, whatever C_H > 0). docs/sim.md, Findings, has the measurements
-    // behind ¼.
-    Real hybrid_cells_a_step = Real(0.25);
-    PressureGhost pressure_ghost = PressureGhost::ByMotion;
-    ExtrapolationOptions extrapolation;                             // basis degree and cloud radius
-    typename linalg::ReplacedRowSolver<dim, Real>::Options solver;  // tolerance, direct solves and their memory
-  };
+  using Options = GhostFluidOptions<dim, Real>;
 
   // A node whose row is replaced: ghost, hybrid or fresh.
   struct Row {
@@ -67,14 +56,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   };
 
   using Angular = geometry::AngularVector<dim, Real>;
-  // The loads on one body, its pressure and viscous parts apart (Figures 3-8/3-9); the torque is
-  // about the body's centre.
-  struct SurfaceLoads {
-    Point pressure_force = Point::Zero(), viscous_force = Point::Zero();
-    Angular pressure_torque = Angular::Zero(), viscous_torque = Angular::Zero();
-    Point force() const { return pressure_force + viscous_force; }
-    Angular torque() const { return pressure_torque + viscous_torque; }
-  };
+  using SurfaceLoads = sim::SurfaceLoads<dim, Real>;
 
   GhostFluid(const grid::Grid<dim, Real>& g, const Options& options = {})
       : grid_(g), options_(options), nodes_(g), least_squares_(options.extrapolation, g.min_spacing()), solver_(options.solver) {
