@@ -14,9 +14,12 @@ dfsi_test(dfsi_unit unit
           unit/bdf/bdf_test.cpp unit/grid/boundary_test.cpp unit/grid/sampling_test.cpp unit/linalg/linalg_test.cpp
           unit/io/io_test.cpp unit/flow/flow_errors_test.cpp unit/flow/checkpoint_test.cpp
           unit/geometry/shapes_test.cpp unit/rigid/rigid_test.cpp unit/spm/spm_test.cpp
-          unit/diagnostics/diagnostics_test.cpp unit/scene/scene_test.cpp unit/scene/units_test.cpp unit/coupling/relaxation_test.cpp
+          unit/diagnostics/diagnostics_test.cpp unit/coupling/relaxation_test.cpp
           unit/solver/solver_test.cpp unit/sim/ghost_test.cpp)
-target_link_libraries(dfsi_unit PRIVATE dfsi_scene)
+if(DFSI_WITH_SCENE)
+  dfsi_test(dfsi_unit_scene unit unit/scene/scene_test.cpp unit/scene/units_test.cpp)
+  target_link_libraries(dfsi_unit_scene PRIVATE dfsi::scene)
+endif()
 dfsi_test(dfsi_convergence convergence
           convergence/taylor_green_test.cpp convergence/ethier_steinman_test.cpp convergence/sim_couette_test.cpp)
 dfsi_test(dfsi_validation validation
@@ -46,8 +49,10 @@ else()
   message(STATUS "clang-format not found: no format test")
 endif()
 
-# dfsi-run killed with SIGKILL halfway and restarted ends with the uninterrupted trajectory
-add_test(NAME dfsi_run.restart_after_sigkill
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validation/dfsi_run_restart.sh $<TARGET_FILE:dfsi-run>
-                 ${PROJECT_SOURCE_DIR}/examples/05-settling-disk/settling_disk.toml ${CMAKE_CURRENT_BINARY_DIR}/dfsi_run_restart)
-set_tests_properties(dfsi_run.restart_after_sigkill PROPERTIES LABELS validation)
+if(DFSI_WITH_SCENE)
+  # dfsi-run killed with SIGKILL halfway and restarted ends with the uninterrupted trajectory
+  add_test(NAME dfsi_run.restart_after_sigkill
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validation/dfsi_run_restart.sh $<TARGET_FILE:dfsi-run>
+                   ${PROJECT_SOURCE_DIR}/examples/05-settling-disk/settling_disk.toml ${CMAKE_CURRENT_BINARY_DIR}/dfsi_run_restart)
+  set_tests_properties(dfsi_run.restart_after_sigkill PROPERTIES LABELS validation)
+endif()

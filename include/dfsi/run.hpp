@@ -1,6 +1,6 @@
 #pragma once
 // The run loop of a dfsi::Solver (DESIGN: one run loop in the library, which scenes and examples
-// drive): the step rule, the outputs (the bodies' trajectories and loads as CSV, VTI frames),
+// drive): the step rule, the outputs (the bodies' trajectories and loads, probes, as CSV; VTI frames),
 // a checkpoint every so many seconds of wall time and the restart from it, blow-up detection
 // that stops the run with the step and keeps the outputs and checkpoint of the last good step,
 // and the progress line.
@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "dfsi/core/progress.hpp"
+#include "dfsi/diagnostics/probes.hpp"
 #include "dfsi/diagnostics/trajectory.hpp"
 #include "dfsi/flow/step_size.hpp"
 #include "dfsi/io/checkpoint.hpp"
@@ -49,6 +50,8 @@ struct RunSettings {
   // frame_interval (0: none); nothing when empty.
   std::filesystem::path output;
   double frame_interval = 0;
+  // Points where probes.csv records the velocity or the pressure every step (diagnostics/probes.hpp).
+  std::vector<diagnostics::Probe<Solver::dimension>> probes;
   // A checkpoint of the whole run every checkpoint_seconds of wall time, in `checkpoint` (empty:
   // output/checkpoint; none if both are empty), removed when the run ends; key names what it must
   // be of (a restarted run may not differ). A restart cuts the output's series back to its time.
@@ -162,7 +165,8 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
       fail("restart: the checkpoint {} is at t = {:.6g}, after this run's end {:.6g}", checkpoint.path().string(), flow.time(),
            s.end_time);
     if (writes)
-      for (const char* series : {"trajectory.csv", "loads.csv"}) detail::keep_rows_until(s.output / series, flow.time());
+      for (const char* series : {"trajectory.csv", "loads.csv", "probes.csv"})
+        if (std::filesystem::exists(s.output / series)) detail::keep_rows_until(s.output / series, flow.time());
     fmt::print("restarted from {} at t = {:.6g}, step {}\n", checkpoint.path().string(), flow.time(), flow.steps());
     std::fflush(stdout);
   }
@@ -170,11 +174,16 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
   std::optional<diagnostics::TrajectoryWriter<dim>> trajectory;
   std::optional<io::CsvWriter> loads;
   std::optional<io::VtiWriter<dim>> vti;
+  std::optional<io::CsvWriter> probes;
   if (writes) {
     trajectory.emplace(s.output / "trajectory.csv", restarted);
     loads.emplace(s.output / "loads.csv", detail::load_columns<dim>(), restarted);
     loads->set_digits(17);
     if (s.frame_interval > 0) vti.emplace(flow.grid());
+    if (!s.probes.empty()) {
+      probes.emplace(s.output / "probes.csv", diagnostics::probe_columns(s.probes, flow.grid()), restarted);
+      probes->set_digits(17);
+    }
   }
   std::vector<double> row;  // one loads row, kept between steps
   const auto write = [&](bool with_loads) {
@@ -190,6 +199,11 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
         for (int i = 0; i < l.torque.size(); ++i) row.push_back(double(l.torque[i]));
         loads->row(row);
       }
+    if (probes) {
+      row.assign({t});
+      diagnostics::append_probe_values(s.probes, flow, row);
+      probes->row(row);
+    }
     if (vti && t >= next_frame - 1e-12) {
       vti->clear();
       vti->add("velocity", flow.velocity()).add("pressure", flow.pressure());

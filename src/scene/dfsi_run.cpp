@@ -6,7 +6,7 @@
 #include <string>
 
 #include "dfsi/core/error.hpp"
-#include "scene.hpp"
+#include "dfsi/scene/scene.hpp"
 
 namespace {
 constexpr const char* usage =

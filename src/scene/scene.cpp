@@ -1,4 +1,4 @@
-#include "scene.hpp"
+#include "dfsi/scene/scene.hpp"
 
 #include <fstream>
 #include <set>
@@ -70,6 +70,24 @@ class Section {
     }
     return out;
   }
+  // Numbers, or strings that are expressions of x, y, z and t (scene/expression.hpp); zeros if
+  // absent.
+  std::array<Expression, 3> expressions(const std::string& key, int dim) {
+    std::array<Expression, 3> out{};
+    const toml::node* n = node(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a || int(a->size()) != dim) error(n, key, fmt::format("must be an array of {} numbers or expressions", dim));
+    for (int d = 0; d < dim; ++d) {
+      const toml::node& e = (*a)[d];
+      if (const auto v = e.value<double>()) out[d] = *v;
+      else if (const auto text = e.value<std::string>())
+        out[d] =
+            Expression::parse(*text, fmt::format("{}:{}: [{}] {}[{}]", file_.string(), e.source().begin.line, name_, key, d));
+      else error(n, key, "must hold numbers, or strings that are expressions of x, y, z and t");
+    }
+    return out;
+  }
   const toml::table& table() const { return table_; }
   void finish() const {
     for (const auto& [k, v] : table_)
@@ -92,6 +110,21 @@ const toml::table& sub_table(const toml::table& root, const std::string& name, c
   }
   if (!n->is_table()) fail("{}:{}: {} must be a table", file.string(), n->source().begin.line, name);
   return *n->as_table();
+}
+
+// Each table of the array of tables [[name]], read by f and then finished (unknown keys refused).
+template <class F>
+void for_each_entry(const toml::table& root, const std::string& name, const std::filesystem::path& file, F&& f) {
+  const toml::node* n = root.get(name);
+  if (!n) return;
+  const toml::array* a = n->as_array();
+  if (!a) fail("{}:{}: {} entries are written [[{}]]", file.string(), n->source().begin.line, name, name);
+  for (const auto& e : *a) {
+    if (!e.is_table()) fail("{}:{}: a [[{}]] must be a table", file.string(), e.source().begin.line, name);
+    Section s(*e.as_table(), name, file);
+    f(s);
+    s.finish();
+  }
 }
 
 ParticleSpec read_particle(Section& s, int dim) {
@@ -198,7 +231,8 @@ Scene read(const std::filesystem::path& file) {
   sc.file = file;
   const auto dir = file.parent_path();
   for (const auto& [k, v] : root) {
-    static const std::set<std::string> known{"domain", "fluid", "boundary", "method", "time", "output", "particle", "particles"};
+    static const std::set<std::string> known{"domain", "fluid",    "boundary",  "method", "time",
+                                             "output", "particle", "particles", "probe"};
     if (!known.count(std::string(k.str())))
       fail("{}:{}: unknown section [{}]", file.string(), v.source().begin.line, std::string(k.str()));
   }
@@ -223,7 +257,7 @@ Scene read(const std::filesystem::path& file) {
     sc.viscosity = s.number("viscosity", {}, 1e-300);
     sc.fluid_density = s.number("density", 1.0, 1e-300);
     sc.gravity = s.vector("gravity", dim, std::array<double, 3>{});
-    sc.initial_velocity = s.vector("initial_velocity", dim, std::array<double, 3>{});
+    sc.initial_velocity = s.expressions("initial_velocity", dim);  // at t = 0
     s.finish();
   }
   {
@@ -243,7 +277,13 @@ Scene read(const std::filesystem::path& file) {
       } else if (const toml::table* t = n->as_table()) {
         Section face(*t, std::string("boundary.") + names[f], file);
         sc.faces[f].kind = face.text("type", {}, {"moving_wall", "inflow"});
-        sc.faces[f].velocity = face.vector("velocity", dim);
+        if (!face.has("velocity"))
+          face.error(nullptr, "velocity", fmt::format("missing (an array of {} numbers or expressions)", dim));
+        sc.faces[f].velocity = face.expressions("velocity", dim);
+        for (int d = 0; d < dim && sc.faces[f].kind == "moving_wall"; ++d)
+          if (!sc.faces[f].velocity[d].is_constant())
+            face.error(face.node("velocity"), "velocity",
+                       "a moving_wall's velocity is numbers (a wall moving in its own plane); an inflow's may be expressions");
         face.finish();
       } else {
         s.error(n, names[f], "must be a string or a table");
@@ -295,16 +335,7 @@ Scene read(const std::filesystem::path& file) {
     sc.vti_interval = s.number("vti_interval", 0.0, 0);
     s.finish();
   }
-  if (const toml::node* n = root.get("particle")) {
-    const toml::array* a = n->as_array();
-    if (!a) fail("{}:{}: particle entries are written [[particle]]", file.string(), n->source().begin.line);
-    for (const auto& e : *a) {
-      if (!e.is_table()) fail("{}:{}: a [[particle]] must be a table", file.string(), e.source().begin.line);
-      Section s(*e.as_table(), "particle", file);
-      sc.particles.push_back(read_particle(s, dim));
-      s.finish();
-    }
-  }
+  for_each_entry(root, "particle", file, [&](Section& s) { sc.particles.push_back(read_particle(s, dim)); });
   {
     Section s(sub_table(root, "particles", file, false), "particles", file);
     if (s.has("file")) {
@@ -315,6 +346,21 @@ Scene read(const std::filesystem::path& file) {
     }
     s.finish();
   }
+  for_each_entry(root, "probe", file, [&](Section& s) {
+    ProbeSpec p;
+    p.name = s.text("name", {}, {});
+    if (p.name.empty()) s.error(s.node("name"), "name", "must not be empty");
+    for (const ProbeSpec& q : sc.probes)
+      if (q.name == p.name) s.error(s.node("name"), "name", fmt::format("probe '{}' is named twice", p.name));
+    p.position = s.vector("position", dim);
+    for (int d = 0; d < dim; ++d)
+      if (!(p.position[d] >= sc.lower[d] && p.position[d] <= sc.upper[d]))
+        s.error(s.node("position"), "position",
+                fmt::format("probe '{}' at {} = {} lies outside the domain [{}, {}]", p.name, "xyz"[d], p.position[d],
+                            sc.lower[d], sc.upper[d]));
+    p.quantity = s.text("quantity", std::string("velocity"), {"velocity", "pressure"});
+    sc.probes.push_back(p);
+  });
   for (const auto& p : sc.particles)
     for (int d = 0; d < dim && p.motion != "fixed"; ++d)
       if (!(p.position[d] > sc.lower[d] && p.position[d] < sc.upper[d]))

@@ -7,11 +7,11 @@
 #include "dfsi/dfsi.hpp"
 #include "dfsi/methods.hpp"
 #include "dfsi/run.hpp"
+#include "dfsi/scene/scene.hpp"
 #include "dfsi/sim/sharp_interface.hpp"
 #include "dfsi/solver.hpp"
 #include "dfsi/spm/one_projection.hpp"
 #include "dfsi/spm/two_projection.hpp"
-#include "scene.hpp"
 
 namespace dfsi::scene {
 
@@ -24,16 +24,24 @@ Vec<dim> vec(const std::array<double, 3>& a) {
   return v;
 }
 
+// The velocity the expressions give at x and t.
+template <int dim>
+Vec<dim> evaluate(const std::array<Expression, 3>& u, const Vec<dim>& x, double t) {
+  Vec<dim> v;
+  for (int d = 0; d < dim; ++d) v[d] = u[d](x[0], x[1], dim == 3 ? x[dim - 1] : 0.0, t);
+  return v;
+}
+
 template <int dim>
 grid::BoundaryConditions<dim> boundary_conditions(const Scene& s) {
   grid::BoundaryConditions<dim> bc;
   using B = grid::BoundaryCondition<dim>;
   for (int f = 0; f < 2 * dim; ++f) {
     const Face& face = s.faces[f];
-    const Vec<dim> u = vec<dim>(face.velocity);
     B c = B::no_slip();
-    if (face.kind == "moving_wall") c = B::moving_wall(u);
-    else if (face.kind == "inflow") c = B::dirichlet([u](const Vec<dim>&, double) { return u; });
+    if (face.kind == "moving_wall") c = B::moving_wall(evaluate<dim>(face.velocity, Vec<dim>::Zero(), 0));  // constants
+    else if (face.kind == "inflow")
+      c = B::dirichlet([u = face.velocity](const Vec<dim>& x, double t) { return evaluate<dim>(u, x, t); });
     else if (face.kind == "slip") c = B::slip();
     else if (face.kind == "periodic") c = B::periodic();
     else if (face.kind == "zero_gradient") c = B::zero_gradient();
@@ -123,8 +131,15 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   plan_as_before(settings);  // a restarted run plans as the run before and repeats its steps
   Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity,
                                interface_parameters<dim, Form>(s, g.min_spacing(), smallest));
-  const Vec<dim> u0 = vec<dim>(s.initial_velocity);
-  solver.flow().set_initial([u0](const Vec<dim>&) { return u0; });
+  solver.flow().set_initial([&s](const Vec<dim>& x) { return evaluate<dim>(s.initial_velocity, x, 0); });
+  double initial_speed = 0;  // the fastest initial flow at the cell centres, for the velocity scale
+  for_each_cell(g.box(), [&](int i, int j, int k) {
+    initial_speed = std::max(initial_speed, double(evaluate<dim>(s.initial_velocity, g.cell_centre(i, j, k), 0).norm()));
+  });
+  for (const ProbeSpec& p : s.probes)
+    settings.probes.push_back(
+        {p.name, vec<dim>(p.position),
+         p.quantity == "pressure" ? diagnostics::ProbeQuantity::Pressure : diagnostics::ProbeQuantity::Velocity});
   for (auto& p : bodies) solver.add(std::move(p));
 
   coupling::Options& options = solver.options();
@@ -132,8 +147,8 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   options.relaxation = s.relaxation;
   options.epsilon = s.epsilon;
   options.length_scale = s.length_scale > 0 ? s.length_scale : smallest;
-  const double own_speed = std::max(
-      {solver.flow().boundary_speed(), double(u0.norm()), std::sqrt(solver.gravity_acceleration() * options.length_scale)});
+  const double own_speed =
+      std::max({solver.flow().boundary_speed(), initial_speed, std::sqrt(solver.gravity_acceleration() * options.length_scale)});
   options.velocity_scale = s.velocity_scale > 0 ? s.velocity_scale : own_speed > 0 ? own_speed : 1.0;
   options.density_scale = s.fluid_density;
   options.max_subiterations = s.max_subiterations;

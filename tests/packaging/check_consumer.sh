@@ -7,7 +7,8 @@ build=$1 scratch=$2 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$scratch" && mkdir -p "$scratch"
 cmake --install "$build" --prefix "$scratch/prefix" > "$scratch/install.log"
 components="cholmod"
-grep -q "DFSI_WITH_PETSC:BOOL=ON" "$build/CMakeCache.txt" && components="cholmod;petsc"
+grep -q "DFSI_WITH_PETSC:BOOL=ON" "$build/CMakeCache.txt" && components="$components;petsc"
+grep -q "DFSI_WITH_SCENE:INTERNAL=ON" "$build/CMakeCache.txt" && components="$components;scene"
 cmake -S "$here/consumer" -B "$scratch/consumer" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
       -DDFSI_COMPONENTS="$components" > "$scratch/configure.log"
 cmake --build "$scratch/consumer" > "$scratch/build.log"

@@ -1,18 +1,34 @@
 #pragma once
-// A scene file (TOML): domain, fluid, boundaries, particles (inline or from a CSV file), method
-// (SPM with one or two projections, SIM hybridised or with fresh nodes alone), coupling, integrator, time and output. Every key
-// is checked: an unknown key, a missing one or a value out of range stops with the file, line, key and reason (DESIGN decision
-// 6).
+// A scene file (TOML): domain, fluid (its initial velocity as expressions of x, y, z), boundaries
+// (inflow velocities as expressions of x, y, z, t), particles (inline or from a CSV file), method
+// (SPM with one or two projections, SIM hybridised or with fresh nodes alone), coupling,
+// integrator, time, output and probes. Every key is checked: an unknown key, a missing one or a
+// value out of range stops with the file, line, key and reason (DESIGN decision 6). The
+// component dfsi::scene (built when toml++ and muParser are found): a program may read a
+// scene, change it, and run it.
+//
+//   auto scene = dfsi::scene::read("cylinder.toml");
+//   scene.end_time = 2;
+//   dfsi::scene::run(scene);
 #include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "dfsi/scene/expression.hpp"
+
 namespace dfsi::scene {
 
 struct Face {
-  std::string kind = "wall";  // wall, moving_wall, inflow, slip, periodic, zero_gradient, convective_outflow
-  std::array<double, 3> velocity{0, 0, 0};
+  std::string kind = "wall";             // wall, moving_wall, inflow, slip, periodic, zero_gradient, convective_outflow
+  std::array<Expression, 3> velocity{};  // of x, y, z, t for an inflow; numbers for a moving wall
+};
+
+// A point where the run records the velocity or the pressure over time (probes.csv).
+struct ProbeSpec {
+  std::string name;
+  std::array<double, 3> position{};
+  std::string quantity = "velocity";  // or "pressure"
 };
 
 struct ParticleSpec {
@@ -33,9 +49,9 @@ struct Scene {
   std::array<double, 3> lower{}, upper{};
   double viscosity = 0, fluid_density = 1;
   std::array<double, 3> gravity{};
-  std::array<double, 3> initial_velocity{};  // of the fluid, uniform
-  std::array<Face, 6> faces;                 // x_low, x_high, y_low, y_high, z_low, z_high
-  std::string interface = "spm-2p";          // spm-1p, spm-2p, sim, sim-fresh
+  std::array<Expression, 3> initial_velocity{};  // of the fluid, of x, y, z
+  std::array<Face, 6> faces;                     // x_low, x_high, y_low, y_high, z_low, z_high
+  std::string interface = "spm-2p";              // spm-1p, spm-2p, sim, sim-fresh
   // SPM's ξ; 0: by the rule `thickness` names, "calibrated" (at the particle Reynolds number
   // `reynolds`, 0: Stokes flow) or "3-29" (from Δx, d, Re and CFL; needs `reynolds`)
   double interface_thickness = 0, reynolds = 0;
@@ -50,6 +66,7 @@ struct Scene {
   std::filesystem::path output = "results";
   double vti_interval = 0;
   std::vector<ParticleSpec> particles;
+  std::vector<ProbeSpec> probes;
 };
 
 // Reads and checks a scene; relative paths (particle CSV, output) are relative to the file.

@@ -1,11 +1,47 @@
 // Builds against the installed headers and runs a few steps of a 2D cavity with both the FFT
-// and the CHOLMOD backend, and the README's Solver example (a disk sinking in a box).
+// and the CHOLMOD backend, the README's Solver example (a disk sinking in a box) and, with the
+// scene component, a scene read from a file and changed in code.
 #include <dfsi/dfsi.hpp>
 #include <dfsi/linalg/cholmod/cholmod.hpp>
 #include <dfsi/solver.hpp>
 #include <dfsi/spm/two_projection.hpp>
 #ifdef CONSUMER_WITH_PETSC
 #include <dfsi/linalg/petsc/petsc.hpp>
+#endif
+#ifdef CONSUMER_WITH_SCENE
+#include <filesystem>
+#include <fstream>
+
+#include <dfsi/io/csv.hpp>
+#include <dfsi/scene/scene.hpp>
+
+// A lid-driven cavity scene whose lid speed is changed in code; the probe at the centre of the
+// top row of cells moves with the lid.
+double scene_lid() {
+  const auto dir = std::filesystem::temp_directory_path() / "dfsi_consumer_scene";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "cavity.toml") << R"toml(
+[domain]
+dimension = 2
+cells = [16, 16]
+lower = [0.0, 0.0]
+upper = [1.0, 1.0]
+[fluid]
+viscosity = 0.01
+[boundary]
+y_high = { type = "moving_wall", velocity = [1.0, 0.0] }
+[time]
+end = 0.1
+[[probe]]
+name = "top"
+position = [0.5, 0.96875]
+)toml";
+  auto scene = dfsi::scene::read(dir / "cavity.toml");
+  scene.faces[3].velocity[0] = 2.0;  // the lid, twice as fast
+  scene.output = dir / "out";
+  dfsi::scene::run(scene);
+  return dfsi::io::read_table(scene.output / "probes.csv").back()[1];
+}
 #endif
 
 template <class Backend>
@@ -51,5 +87,10 @@ int main() {
   const double v = sink();
   fmt::print("consumer: the disk sinks at {:.4f}\n", v);
   ok = ok && v < 0;
+#ifdef CONSUMER_WITH_SCENE
+  const double lid = scene_lid();
+  fmt::print("consumer: under the lid moving at 2 the fluid moves at {:.4f}\n", lid);
+  ok = ok && lid > 0.45 && lid < 2;  // 0.63 under the lid at 2, half that at 1
+#endif
   return ok ? 0 : 1;
 }

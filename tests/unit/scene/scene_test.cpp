@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "dfsi/core/error.hpp"
-#include "scene.hpp"
+#include "dfsi/io/csv.hpp"
+#include "dfsi/scene/scene.hpp"
 
 namespace fs = std::filesystem;
 
@@ -64,7 +65,8 @@ hold_rotation_until = 0.05
   CHECK(s.viscosity == 0.05);
   CHECK(s.faces[0].kind == "periodic");
   CHECK(s.faces[3].kind == "moving_wall");
-  CHECK(s.faces[3].velocity[0] == 0.5);
+  CHECK(s.faces[3].velocity[0].is_constant());
+  CHECK(s.faces[3].velocity[0](0, 0, 0, 0) == 0.5);
   CHECK(s.faces[2].kind == "wall");
   CHECK(s.interface == "spm-1p");
   CHECK(s.coupling == "constant");
@@ -226,4 +228,85 @@ TEST_CASE("Every scene file shipped with the examples reads", "[scene]") {
       ++scenes;
     }
   CHECK(scenes >= 6);
+}
+
+// Poiseuille flow between walls at y = 0 and 1, mean speed 1: u = 6 y (1 − y), dp/dx = −12 ν.
+TEST_CASE("A scene's inflow and initial flow may be expressions of x, y, z and t, and its probes record the flow", "[scene]") {
+  const char* channel = R"toml(
+[domain]
+dimension = 2
+cells = [32, 16]
+lower = [0.0, 0.0]
+upper = [2.0, 1.0]
+
+[fluid]
+viscosity = 0.1
+initial_velocity = ["6*y*(1-y)", 0]
+
+[boundary]
+x_low = { type = "inflow", velocity = ["6*y*(1-y) * min(1, 1 + t)", "0"] }
+x_high = "convective_outflow"
+
+[method]
+interface = "spm-2p"
+
+[time]
+end = 0.2
+
+[output]
+folder = "out_poiseuille"
+
+[[probe]]
+name = "centre"
+position = [1.0, 0.5]
+
+[[probe]]
+name = "upstream"
+position = [0.5, 0.5]
+quantity = "pressure"
+
+[[probe]]
+name = "downstream"
+position = [1.5, 0.5]
+quantity = "pressure"
+)toml";
+  const auto s = dfsi::scene::read(write("poiseuille.toml", channel));
+  REQUIRE(s.probes.size() == 3);
+  CHECK(s.faces[0].velocity[0].text() == "6*y*(1-y) * min(1, 1 + t)");
+  CHECK(s.faces[0].velocity[0](0, 0.5, 0, 0.1) == Approx(1.5));
+  REQUIRE(dfsi::scene::run(s) == 0);
+  const auto rows = dfsi::io::read_table(s.output / "probes.csv");
+  REQUIRE(rows.size() > 2);
+  const auto& last = rows.back();  // t, centre_u, centre_v, upstream_p, downstream_p
+  REQUIRE(last.size() == 5);
+  const double between_centres = 6 * (0.5 - 1.0 / 32) * (0.5 + 1.0 / 32);  // the two cells around y = 0.5, linearly
+  CHECK(last[1] == Approx(between_centres).epsilon(0.01));
+  CHECK(std::abs(last[2]) < 1e-3);
+  CHECK((last[4] - last[3]) / 1.0 == Approx(-12 * 0.1).epsilon(0.05));  // dp/dx over the unit between them
+}
+
+TEST_CASE("A scene's expressions and probes are refused by name when wrong", "[scene]") {
+  auto error_of = [](const std::string& text) {
+    try {
+      dfsi::scene::read(write("expression_error.toml", text));
+    } catch (const dfsi::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  auto with = [](const std::string& from, const std::string& to) {
+    std::string text = base_scene;
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  CHECK_THAT(error_of(with("gravity = [0.0, -1.0]", "initial_velocity = [\"6*y*(1-\", 0]")),
+             Catch::Contains("expression_error.toml:") && Catch::Contains("initial_velocity[0]") && Catch::Contains("6*y*(1-"));
+  CHECK_THAT(error_of(with("gravity = [0.0, -1.0]", "initial_velocity = [\"q*y\", 0]")),
+             Catch::Contains("initial_velocity[0]") && Catch::Contains("q*y"));
+  CHECK_THAT(error_of(with("velocity = [0.5, 0.0]", "velocity = [\"0.5*t\", 0.0]")),
+             Catch::Contains("y_high") && Catch::Contains("moving_wall"));
+  CHECK_THAT(error_of(std::string(base_scene) + "\n[[probe]]\nname = \"p\"\nposition = [0.5, 2.0]\n"),
+             Catch::Contains("probe 'p'") && Catch::Contains("outside"));
+  CHECK_THAT(error_of(std::string(base_scene) + "\n[[probe]]\nname = \"p\"\nposition = [0.5, 0.5]\nquantity = \"vorticity\"\n"),
+             Catch::Contains("quantity") && Catch::Contains("vorticity"));
 }

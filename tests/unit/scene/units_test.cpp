@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 
 #include "dfsi/io/csv.hpp"
-#include "scene.hpp"
+#include "dfsi/scene/scene.hpp"
 #include "support/scratch.hpp"
 
 namespace {
