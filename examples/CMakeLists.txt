@@ -1,7 +1,9 @@
-# One executable per case folder: dfsi_example(<target> <folder>/main.cpp)
+# One executable per case folder: dfsi_example(<target> <folder>/main.cpp); named command-line
+# options by CLI11 (header only).
+find_package(CLI11 CONFIG REQUIRED)
 function(dfsi_example name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE dfsi_dev)
+  target_link_libraries(${name} PRIVATE dfsi_dev CLI11::CLI11)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # interface_method.hpp
 endfunction()
 

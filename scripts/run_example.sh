@@ -5,5 +5,5 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/setup.sh" "$here/build" settling_disk  # only what the example needs
-"$here/build/examples/settling_disk" 16 aitken "$here/build/results/settling_disk"
+"$here/build/examples/settling_disk" --output "$here/build/results/settling_disk"
 /usr/bin/python3 "$here/scripts/plot_settling_disk.py" "$here/build/results/settling_disk"

@@ -12,7 +12,7 @@ shift $(( $# > 0 ? 1 : 0 ))
 targets=("$@")
 packages=(build-essential cmake pkg-config
           libeigen3-dev libfmt-dev catch2 libfftw3-dev
-          libsuitesparse-dev libopenblas-dev libtomlplusplus-dev libmuparser-dev
+          libsuitesparse-dev libopenblas-dev libtomlplusplus-dev libmuparser-dev libcli11-dev
           python3-matplotlib python3-numpy clang-format)
 [ "${DFSI_WITH_PETSC:-OFF}" = ON ] && packages+=(petsc-dev libopenmpi-dev)
 

@@ -1,25 +1,33 @@
-// The settling disk of Glowinski et al. (2001): writes VTI frames, the trajectory as CSV, and
+// The settling disk of Glowinski et al. (2001): writes VTI frames and the trajectory as CSV, and
 // prints the largest deviation of its height from Bergmann et al. (2014).
-//   usage: settling_disk [cells per diameter = 16] [aitken|quasi-newton|constant|explicit] [output folder]
-//   [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>] [1P penalty η = 1]
-//                        [ξ as a multiple of (3-29); default 1 for 2P, 1.3 for 1P] [CFL of the disk = 0.5]
-#include <cstdlib>
-#include <cstring>
+//   settling_disk [--cells 16] [--coupling aitken] [--method 2p] [--output DIR] ...   (--help lists them)
+#include <CLI/CLI.hpp>
 
 #include "settling_disk.hpp"
 
 int main(int argc, char** argv) try {
   settling_disk::Case c;
-  if (argc > 1) c.cells_per_diameter = std::atoi(argv[1]);
-  if (argc > 2) c.method = dfsi::coupling::parse_method(argv[2]);
-  const examples::Method method = argc > 4 ? examples::parse_method(argv[4]) : examples::Method{};
+  std::string coupling = "aitken", method_name = "2p";
+  std::filesystem::path out = dfsi::io::results_dir() / "settling_disk";
+  CLI::App app{"The settling disk of Glowinski et al. (2001) against the trajectory of Bergmann et al. (2014)"};
+  app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 4096))->capture_default_str();
+  app.add_option("--coupling", coupling, "aitken, quasi-newton, constant or explicit")->capture_default_str();
+  app.add_option("--method", method_name,
+                 "2p, 1p, sim or sim-fresh; SPM's with -cal (the calibrated thickness) or -xi<ξ/Δx> (a fixed one)")
+      ->capture_default_str();
+  app.add_option("--output", out, "the folder of the frames and the trajectory")->capture_default_str();
+  app.add_option("--penalty", c.penalty, "SPM 1P's penalty η")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--thickness-factor", c.thickness_factor, "ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--cfl", c.cfl, "the disk's CFL number")->check(CLI::PositiveNumber)->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  c.method = dfsi::coupling::parse_method(coupling);
+  const examples::Method method = examples::parse_method(method_name);
   c.interface = method.interface;
   c.calibrated = method.calibrated;
   c.xi_over_dx = method.xi_over_dx;
-  if (argc > 5) c.penalty = std::atof(argv[5]);
-  if (argc > 6) c.thickness_factor = std::atof(argv[6]);
-  if (argc > 7) c.cfl = std::atof(argv[7]);
-  const std::filesystem::path out = argc > 3 ? std::filesystem::path(argv[3]) : dfsi::io::results_dir() / "settling_disk";
+
   std::unique_ptr<dfsi::io::VtiWriter<2>> vti;
   auto frame = [&](const dfsi::flow::FractionalStep<2>& flow, int n) {
     if (!vti) vti = std::make_unique<dfsi::io::VtiWriter<2>>(flow.grid());
@@ -41,7 +49,7 @@ int main(int argc, char** argv) try {
       r.peak_fall_speed * settling_disk::diameter / settling_disk::nu, r.mean_subiterations, d.max_dy, d.at, d.points,
       r.wall_seconds, out.string());
   return 0;
-} catch (const dfsi::Error& e) {
+} catch (const std::exception& e) {
   fmt::print(stderr, "error: {}\n", e.what());
   return 1;
 }

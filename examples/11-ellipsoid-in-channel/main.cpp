@@ -6,9 +6,10 @@
 // here is 20 × 10 × 10 with uniform cells of 1/6 (the thin axis spans 4 cells).
 // The thesis gives the start as the angles (0, π/4, 0) and finds its first two Euler parameters
 // near zero throughout, so the rotation is about z: here φ = π/4 about z.
-//   usage: ellipsoid_in_channel [cells per unit length = 6] [end time = 10] [1p|2p]
-#include <cstdlib>
+//   ellipsoid_in_channel [--cells 6] [--end 10] [--method 1p|2p]
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "interface_method.hpp"
 
@@ -71,12 +72,18 @@ int run(int cells, double end_time, examples::Interface form) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const int cells = argc > 1 ? std::atoi(argv[1]) : 6;
-  const double end_time = argc > 2 ? std::atof(argv[2]) : 10;
-  const auto form = examples::parse_interface(argc > 3 ? argv[3] : "1p");
-  if (examples::is_sim(form)) fail("ellipsoid_in_channel: the form is 1p or 2p, not '{}'", argv[3]);
-  return run(cells, end_time, form);
-} catch (const dfsi::Error& e) {
+  int cells = 6;
+  double end_time = 10;
+  std::string form = "1p";
+  CLI::App app{"A free ellipsoid released in a uniform stream, Re 100 (thesis section 4.2.7)"};
+  app.add_option("--cells", cells, "cells per unit length (the thin axis spans 0.7 of them)")
+      ->check(CLI::Range(2, 1024))
+      ->capture_default_str();
+  app.add_option("--end", end_time, "the end time")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--method", form, "1p or 2p")->check(CLI::IsMember({"1p", "2p"}))->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  return run(cells, end_time, examples::parse_interface(form));
+} catch (const std::exception& e) {
   fmt::print(stderr, "error: {}\n", e.what());
   return 1;
 }
