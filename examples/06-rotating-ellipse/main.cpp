@@ -3,12 +3,11 @@
 // overshoots and settles. With ρs/ρf = 0.1 the added mass is large; the study records when
 // (if) each of BDF1, BDF2 and BDF3 fails, then the angle histories for density ratios 1e-6 to
 // 100, and Aitken against constant relaxation (sub-iterations and wall time).
-//   usage: rotating_ellipse [bdf|density|relaxation|all] [cells per unit length = 12] [end time = 10] [2p|1p]
-//                           [coupling of the bdf and density studies = aitken]
-#include <cstdlib>
+//   rotating_ellipse [bdf|density|relaxation|all] [--cells 12] [--end 10] [--method 2p|1p] [--coupling aitken]
+#include <limits>
 #include <string>
 
-#include <limits>
+#include <CLI/CLI.hpp>
 
 #include "dfsi/core/stopwatch.hpp"
 #include "dfsi/dfsi.hpp"
@@ -86,13 +85,22 @@ Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int
 }  // namespace
 
 int main(int argc, char** argv) try {
-  const std::string study = argc > 1 ? argv[1] : "all";
-  const int cells = argc > 2 ? std::atoi(argv[2]) : 12;
-  const double end_time = argc > 3 ? std::atof(argv[3]) : 10;
-  one_projection = argc > 4 && std::string(argv[4]) == "1p";
-  const auto method = argc > 5 ? coupling::parse_method(argv[5]) : coupling::Method::Aitken;
+  std::string study = "all", form = "2p", coupling_name = "aitken";
+  int cells = 12;
+  double end_time = 10;
+  CLI::App app{"An ellipse free to rotate about its centre in a uniform stream, Re 100 (thesis section 4.2.5)"};
+  app.add_option("study", study, "bdf (BDF1-3 at ρs/ρf 0.1), density (1e-6 to 100), relaxation (the couplings at 1) or all")
+      ->check(CLI::IsMember({"bdf", "density", "relaxation", "all"}))
+      ->capture_default_str();
+  app.add_option("--cells", cells, "cells per unit length")->check(CLI::Range(2, 1024))->capture_default_str();
+  app.add_option("--end", end_time, "the end time")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--method", form, "2p or 1p")->check(CLI::IsMember({"2p", "1p"}))->capture_default_str();
+  app.add_option("--coupling", coupling_name, "the bdf and density studies' coupling: aitken, quasi-newton, constant or explicit")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  one_projection = form == "1p";
+  const auto method = coupling::parse_method(coupling_name);
   const auto out = io::results_dir() / "rotating_ellipse";
-  const std::string form = one_projection ? "1p" : "2p";
   io::CsvWriter summary(out / ("rotating_ellipse_summary_" + form + ".csv"),
                         {"study", "density_ratio", "bdf_order", "coupling", "failed_at", "final_angle", "mean_subiterations",
                          "wall_seconds"});
@@ -118,7 +126,7 @@ int main(int argc, char** argv) try {
       report(2, 1.0, rigid::Scheme::Bdf3, m, run(1.0, rigid::Scheme::Bdf3, m, cells, end_time, &history, label++));
   fmt::print("CSV in {}\n", out.string());
   return 0;
-} catch (const dfsi::Error& e) {
+} catch (const std::exception& e) {
   fmt::print(stderr, "error: {}\n", e.what());
   return 1;
 }

@@ -7,7 +7,7 @@
 //   3. body forces: gravity, and whatever the caller adds (a collision law, user forces);
 //   4. body solve and relaxation (4-25)/(4-26), then the rest of the method's pass;
 //   5. 2–4 again until the bodies' velocities change by less than ε Δt² (4-27), or once for
-//      explicit coupling or when no body is free (nothing to couple); then accept.
+//      explicit coupling or when no body is free or rotating (nothing to couple); then accept.
 // The method supplies, by CRTP,
 //   void begin_coupled_step(Flow&, std::vector<Particle>&, Real dt)  phase 1: what the first pass needs
 //   void fluid_pass(Flow&, std::vector<Particle>&, Real dt)          phase 2: fills loads_
@@ -73,9 +73,10 @@ class CoupledStep {
     const Real t_new = flow.time() + dt;
     flow.begin_step(dt);
     derived().begin_coupled_step(flow, particles, dt);  // 1
-    // Without a free body nothing is coupled: one pass, unless the fluid itself is to converge.
+    // Without a body the fluid moves (free, or rotating under its torque) nothing is coupled: one
+    // pass, unless the fluid itself is to converge.
     const bool couples = options.converge_fluid || std::any_of(particles.begin(), particles.end(), [](const Particle& p) {
-                           return p.motion() == particles::Motion::Free;
+                           return p.motion() == particles::Motion::Free || p.motion() == particles::Motion::Rotating;
                          });
     const bool one_pass = options.method == Method::Explicit || !couples;
     const int max_k = one_pass ? 1 : options.max_subiterations;

@@ -186,3 +186,33 @@ TEST_CASE("Solver: a collision policy's force enters the step; a disk dropped on
                     })(),
                     Catch::Contains("outside the domain"));
 }
+
+// An ellipse at 45° in a stream turns under its torque: free and rotating bodies are coupled by
+// sub-iterations; with only fixed and prescribed ones there is nothing to couple and a step is one
+// pass.
+TEST_CASE("Solver: free and rotating bodies take sub-iterations, fixed and prescribed ones one pass", "[solver]") {
+  auto passes = [](particles::Motion motion) {
+    grid::Grid<2> g({48, 32}, Vec<2>(0, 0), Vec<2>(3, 2));
+    grid::BoundaryConditions<2> bc;
+    const auto stream = grid::BoundaryCondition<2>::dirichlet([](const Vec<2>&, double) { return Vec<2>(1, 0); });
+    bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<2>::convective_outflow());
+    spm::Parameters<2> p;
+    p.interface_thickness = g.spacing(0);
+    Solver<2> solver(g, bc, 0.05, p);
+    solver.flow().set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
+    rigid::State<2> s;
+    s.position = Vec<2>(1, 1);
+    s.orientation = rigid::Orientation<2>(M_PI / 4);
+    if (motion == particles::Motion::Prescribed)
+      solver.add(particles::Particle<2>(0, geometry::Ellipsoid<2>{Vec<2>(0.4, 0.1)}, 1.0, [s](double) { return s; }));
+    else
+      solver.add(particles::Particle<2>(0, geometry::Ellipsoid<2>{Vec<2>(0.4, 0.1)}, 1.0, s, motion));
+    int most = 0;
+    for (int n = 0; n < 3; ++n) most = std::max(most, solver.step(0.02));
+    return most;
+  };
+  CHECK(passes(particles::Motion::Free) > 1);
+  CHECK(passes(particles::Motion::Rotating) > 1);
+  CHECK(passes(particles::Motion::Fixed) == 1);
+  CHECK(passes(particles::Motion::Prescribed) == 1);
+}
