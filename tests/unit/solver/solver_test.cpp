@@ -205,8 +205,7 @@ TEST_CASE("Solver: free and rotating bodies take sub-iterations, fixed and presc
     s.orientation = rigid::Orientation<2>(M_PI / 4);
     if (motion == particles::Motion::Prescribed)
       solver.add(particles::Particle<2>(0, geometry::Ellipsoid<2>{Vec<2>(0.4, 0.1)}, 1.0, [s](double) { return s; }));
-    else
-      solver.add(particles::Particle<2>(0, geometry::Ellipsoid<2>{Vec<2>(0.4, 0.1)}, 1.0, s, motion));
+    else solver.add(particles::Particle<2>(0, geometry::Ellipsoid<2>{Vec<2>(0.4, 0.1)}, 1.0, s, motion));
     int most = 0;
     for (int n = 0; n < 3; ++n) most = std::max(most, solver.step(0.02));
     return most;
