@@ -35,6 +35,17 @@ target_link_libraries(dfsi INTERFACE Eigen3::Eigen fmt::fmt FFTW3::fftw3)
 set(_dfsi_targets dfsi)
 set(_dfsi_find_modules cmake/FindFFTW3.cmake)
 
+# The case definitions (include/dfsi/cases) and the published reference data the examples ship:
+# read from the source tree in a build, from share/dfsi/examples once installed.
+add_library(dfsi_cases INTERFACE)
+add_library(dfsi::cases ALIAS dfsi_cases)
+set_target_properties(dfsi_cases PROPERTIES EXPORT_NAME cases)
+target_link_libraries(dfsi_cases INTERFACE dfsi)
+target_compile_definitions(
+  dfsi_cases INTERFACE DFSI_CASES_DATA_DIR="$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/examples>$<INSTALL_INTERFACE:$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/dfsi/examples>")
+list(APPEND _dfsi_targets dfsi_cases)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dfsi/examples FILES_MATCHING PATTERN "*.csv" PATTERN "*.dat")
+
 if(DFSI_WITH_CHOLMOD)
   find_package(CHOLMOD REQUIRED)
   add_library(dfsi_cholmod INTERFACE)
@@ -97,7 +108,7 @@ install(FILES ${PROJECT_BINARY_DIR}/dfsiConfig.cmake ${PROJECT_BINARY_DIR}/dfsiC
 if(DFSI_BUILD_TESTS OR DFSI_BUILD_EXAMPLES OR DFSI_BUILD_BENCHMARKS)
   set(DFSI_RESULTS_DIR_DEFAULT "${PROJECT_BINARY_DIR}/results")
   add_library(dfsi_dev INTERFACE)  # warnings and the default results folder for our own programs
-  target_link_libraries(dfsi_dev INTERFACE dfsi)
+  target_link_libraries(dfsi_dev INTERFACE dfsi dfsi_cases)
   target_compile_options(dfsi_dev INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${DFSI_WERROR}>:-Werror>)
   target_compile_definitions(dfsi_dev INTERFACE DFSI_RESULTS_DIR_DEFAULT="${DFSI_RESULTS_DIR_DEFAULT}"
                              DFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,8 +12,13 @@ target_link_libraries(particle_terms PRIVATE dfsi_dev)
 
 add_executable(accuracy_cost accuracy_cost.cpp)
 target_link_libraries(accuracy_cost PRIVATE dfsi_dev)
-target_include_directories(accuracy_cost PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 add_executable(hydrodynamic_radius hydrodynamic_radius.cpp)
-target_link_libraries(hydrodynamic_radius PRIVATE dfsi_dev)
-target_include_directories(hydrodynamic_radius PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+find_package(CLI11 CONFIG REQUIRED)
+target_link_libraries(hydrodynamic_radius PRIVATE dfsi_dev CLI11::CLI11)
+
+add_executable(sphere_studies sphere_studies.cpp)
+target_link_libraries(sphere_studies PRIVATE dfsi_dev CLI11::CLI11)
+
+add_executable(oscillating_study oscillating_study.cpp)
+target_link_libraries(oscillating_study PRIVATE dfsi_dev CLI11::CLI11)

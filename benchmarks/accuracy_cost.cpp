@@ -22,15 +22,17 @@
 #include <cstdlib>
 #include <string>
 
-#include "04-cylinder/bluff_body.hpp"
-#include "05-settling-disk/settling_disk.hpp"
-#include "08-oscillating-cylinder/oscillating_cylinder.hpp"
-#include "09-disk-in-channel/disk_in_channel.hpp"
+#include "dfsi/cases/bluff_body.hpp"
+#include "dfsi/cases/disk_in_channel.hpp"
+#include "dfsi/cases/oscillating_cylinder.hpp"
+#include "dfsi/cases/settling_disk.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 namespace {
 
 using namespace dfsi;
-using examples::Interface;
+using dfsi::methods::Interface;
 
 struct Row {
   std::string study, form, coupling;
@@ -39,13 +41,12 @@ struct Row {
   std::string status = "ok";
 };
 
-Row settling_disk_row(const std::string& study, int cells, examples::Method form, coupling::Method method, int rep) {
+Row settling_disk_row(const std::string& study, int cells, dfsi::methods::Method form, coupling::Method method, int rep) {
   settling_disk::Case c;
   c.cells_per_diameter = cells;
-  c.interface = form.interface;
-  c.calibrated = form.calibrated;
-  c.method = method;
-  Row row{study, examples::label(form), coupling::name(method), cells, rep};
+  c.method = form;
+  c.coupling = method;
+  Row row{study, dfsi::methods::label(form), coupling::name(method), cells, rep};
   try {
     const auto r = settling_disk::run(c);
     row.error = settling_disk::compare(r).max_dy;
@@ -57,12 +58,11 @@ Row settling_disk_row(const std::string& study, int cells, examples::Method form
   return row;
 }
 
-Row sphere_row(const std::string& study, int cells, examples::Method form, double end_time, int rep) {
-  auto c = bluff_body::sphere_case(50, cells, 0.4, form.interface, end_time);
-  c.calibrated = form.calibrated;
+Row sphere_row(const std::string& study, int cells, dfsi::methods::Method form, double end_time, int rep) {
+  auto c = bluff_body::sphere_case(50, cells, 0.4, form, end_time);
   const double reference = bluff_body::johnson_patel_cd(c.reynolds);
   const auto r = bluff_body::run<3>(c);
-  return {study, examples::label(form), "explicit", cells, rep, std::abs(r.cd / reference - 1), r.wall_seconds, 1};
+  return {study, dfsi::methods::label(form), "explicit", cells, rep, std::abs(r.cd / reference - 1), r.wall_seconds, 1};
 }
 
 Row oscillating_row(int cells, Interface form, int rep) {
@@ -71,7 +71,7 @@ Row oscillating_row(int cells, Interface form, int rep) {
   c.cfl = 0.2;
   c.method = form;
   const auto r = oscillating_cylinder::run(c);
-  return {"oscillating", examples::label(form), "prescribed", cells, rep, r.max_deviation, r.wall_seconds, 1};
+  return {"oscillating", dfsi::methods::label(form), "prescribed", cells, rep, r.max_deviation, r.wall_seconds, 1};
 }
 
 Row columns_row(int cells, bool green, int rep) {
@@ -102,7 +102,7 @@ disk_in_channel::Form channel_form(Interface form) {
 
 Row heavy_disk_row(Interface form, double reference_velocity, int rep) {
   const auto r = disk_in_channel::run(20, coupling::Method::Aitken, channel_form(form), 16, 3);
-  Row row{"heavy disk",   examples::label(form), "aitken", 16, rep, std::abs(r.final_velocity - reference_velocity),
+  Row row{"heavy disk",   dfsi::methods::label(form), "aitken", 16, rep, std::abs(r.final_velocity - reference_velocity),
           r.wall_seconds, r.mean_subiterations};
   if (!r.stable) row.status = "diverged";
   return row;
@@ -138,10 +138,10 @@ int main(int argc, char** argv) try {
   }
   // SPM with (3-29) and with the calibrated thickness where the case has both, and SIM
   const bool both_thicknesses = study == "disk" || study == "sphere";
-  std::vector<examples::Method> forms{{Interface::Spm2P}, {Interface::Spm1P}, {Interface::Sim}};
+  std::vector<dfsi::methods::Method> forms{{Interface::Spm2P}, {Interface::Spm1P}, {Interface::Sim}};
   if (both_thicknesses) forms.insert(forms.begin() + 2, {{Interface::Spm2P, true}, {Interface::Spm1P, true}});
   for (int rep = 0; rep < reps; ++rep)
-    for (const examples::Method& form : forms) {
+    for (const dfsi::methods::Method& form : forms) {
       if (study == "disk")
         for (int cells : {12, 16, 24}) record(settling_disk_row(study, cells, form, coupling::Method::Aitken, rep));
       else if (study == "sphere")

@@ -13,7 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-RULES = {"2p": (0.17, 1.5, 0.75), "1p": (0.17, 2.24, 0.77)}  # spm::TwoProjection / OneProjection
+RULES = {"spm-2p": (0.17, 1.5, 0.75), "spm-1p": (0.17, 2.24, 0.77)}  # spm::TwoProjection / OneProjection
 
 
 def main():
@@ -45,7 +45,7 @@ def main():
         print(f"| {key[0]}D | {key[1]} | {key[2]} | {key[3]:g} | {errors[key][xs[0]]:+.3f} (ξ/Δx {xs[0]:g}) | "
               f"{'—' if root is None else f'{root:.2f}'} | {rule} |")
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
-    for ax, form in zip(axes, ("2p", "1p")):
+    for ax, form in zip(axes, ("spm-2p", "spm-1p")):
         for (dim, f, cells) in sorted({k[:3] for k in roots if k[1] == form}):
             pts = sorted((k[3], v) for k, v in roots.items() if k[:3] == (dim, f, cells) and v is not None)
             if pts:

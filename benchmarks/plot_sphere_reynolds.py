@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The fixed sphere's drag error against the Reynolds number, one line per method and grid, from
-the CSVs of `build/examples/sphere reynolds` (benchmarks/results/sphere_reynolds.csv) and of
+the CSVs of `build/benchmarks/sphere_studies reynolds` (benchmarks/results/sphere_reynolds.csv) and of
 `build/benchmarks/hydrodynamic_radius drag 3` (array_drag.csv: the sphere in a periodic array
 against the array's Stokes drag); prints the table it draws, as Markdown.
   usage: plot_sphere_reynolds.py <csv>... [-o chart.png]"""
@@ -14,9 +14,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-LABELS = {"2p": "SPM 2P, (3-29)", "1p": "SPM 1P, (3-29)", "2p-cal": "SPM 2P calibrated at Re",
-          "1p-cal": "SPM 1P calibrated at Re", "2p-cal-re0": "SPM 2P calibrated, Re 0",
-          "1p-cal-re0": "SPM 1P calibrated, Re 0", "sim": "SIM", "sim-fresh": "SIM fresh only"}
+LABELS = {"spm-2p": "SPM 2P, (3-29)", "spm-1p": "SPM 1P, (3-29)", "spm-2p-cal": "SPM 2P calibrated at Re",
+          "spm-1p-cal": "SPM 1P calibrated at Re", "spm-2p-cal-re0": "SPM 2P calibrated, Re 0",
+          "spm-1p-cal-re0": "SPM 1P calibrated, Re 0", "sim": "SIM", "sim-fresh": "SIM fresh only"}
 
 
 def main():

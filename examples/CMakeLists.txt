@@ -1,10 +1,21 @@
 # One executable per case folder: dfsi_example(<target> <folder>/main.cpp); named command-line
-# options by CLI11 (header only).
+# options by CLI11 (header only). Built with dfsi, or on their own against an installed dfsi:
+#   cmake -S examples -B build-examples -DCMAKE_PREFIX_PATH=<dfsi's prefix>
+if(NOT TARGET dfsi)
+  cmake_minimum_required(VERSION 3.16)
+  project(dfsi_examples LANGUAGES CXX)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
+  find_package(dfsi CONFIG REQUIRED)
+  add_library(dfsi_dev INTERFACE)
+  target_link_libraries(dfsi_dev INTERFACE dfsi::dfsi dfsi::cases)
+  target_compile_options(dfsi_dev INTERFACE -Wall -Wextra -Wpedantic)
+endif()
 find_package(CLI11 CONFIG REQUIRED)
 function(dfsi_example name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE dfsi_dev CLI11::CLI11)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # interface_method.hpp
 endfunction()
 
 dfsi_example(lid_driven_cavity 01-lid-driven-cavity/main.cpp)

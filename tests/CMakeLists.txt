@@ -5,7 +5,7 @@ include(Catch)
 function(dfsi_test name label)
   add_executable(${name} ${ARGN} support/catch_main.cpp)
   target_link_libraries(${name} PRIVATE dfsi_dev Catch2::Catch2)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   catch_discover_tests(${name} PROPERTIES LABELS ${label}
                        ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endfunction()
@@ -25,7 +25,6 @@ dfsi_test(dfsi_convergence convergence
 dfsi_test(dfsi_validation validation
           validation/cavity_test.cpp validation/channel_test.cpp validation/cylinder_test.cpp
           validation/settling_disk_test.cpp validation/stability_map_test.cpp validation/hydrodynamic_radius_test.cpp)
-target_include_directories(dfsi_validation PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)
 if(DFSI_WITH_CHOLMOD)
   dfsi_test(dfsi_unit_cholmod unit-cholmod unit/linalg/cholmod_test.cpp)
   target_link_libraries(dfsi_unit_cholmod PRIVATE dfsi::cholmod)

@@ -1,15 +1,24 @@
-// Lid-driven cavity at Re = 1000 (or the Re given as first argument, 100 or 1000) on 128²
-// cells: runs to a steady state, writes VTI frames for ParaView, the centreline profiles as
-// CSV beside Ghia, Ghia & Shin (1982), and prints the largest deviation from their table.
-//   usage: lid_driven_cavity [Re] [cells] [output folder]
-#include <cstdlib>
+// Lid-driven cavity at Re = 1000 (or 100) on 128² cells: runs to a steady state, writes VTI
+// frames for ParaView, the centreline profiles as CSV beside Ghia, Ghia & Shin (1982), and prints
+// the largest deviation from their table.
+//   lid_driven_cavity [--reynolds 1000] [--cells 128] [--output DIR]   (--help lists them)
+#include <CLI/CLI.hpp>
 
-#include "cavity.hpp"
+#include "dfsi/cases/cavity.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 int main(int argc, char** argv) try {
-  const double reynolds = argc > 1 ? std::atof(argv[1]) : 1000;
-  const int n = argc > 2 ? std::atoi(argv[2]) : 128;
-  const std::filesystem::path out = argc > 3 ? std::filesystem::path(argv[3]) : dfsi::io::results_dir() / "cavity";
+  double reynolds = 1000;
+  int n = 128;
+  std::filesystem::path out = dfsi::io::results_dir() / "cavity";
+  CLI::App app{"The lid-driven cavity against Ghia, Ghia & Shin (1982)"};
+  app.add_option("--reynolds", reynolds, "Re = U L / ν: Ghia et al.'s table has 100 and 1000")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--cells", n, "cells on each side")->check(CLI::Range(8, 4096))->capture_default_str();
+  app.add_option("--output", out, "the folder of the frames and profiles")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
   auto solver = cavity::make_solver(n, reynolds);
   dfsi::io::VtiWriter<2> vti(solver.grid());
   auto write_frame = [&](const cavity::Solver& s, int frame) {
@@ -35,7 +44,7 @@ int main(int argc, char** argv) try {
       "(1982): u {:.4f}, v {:.4f} (of the lid velocity); output in {}\n",
       reynolds, n, solver.time(), solver.steps(), c.max_u_deviation, c.max_v_deviation, out.string());
   return 0;
-} catch (const dfsi::Error& e) {
-  fmt::print(stderr, "error: {}\n", e.what());
+} catch (const std::exception& e) {
+  fmt::print(stderr, "lid_driven_cavity: {}\n", e.what());
   return 1;
 }

@@ -1,15 +1,22 @@
 // Channel flow with convective outflow: a plug inflow at Re = 100 (based on the channel width
 // and mean velocity) develops into Poiseuille flow; the outflow lets it leave undisturbed.
 // Writes VTI frames and the outlet profile against the fully developed one.
-//   usage: channel [cells across] [length]
-#include <cstdlib>
+//   channel [--cells 32] [--length 8]   (--help lists them)
+#include <CLI/CLI.hpp>
 
-#include "channel.hpp"
+#include "dfsi/cases/channel.hpp"
 #include "dfsi/diagnostics/mass.hpp"
 
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
+
 int main(int argc, char** argv) try {
-  const int ny = argc > 1 ? std::atoi(argv[1]) : 32;
-  const double length = argc > 2 ? std::atof(argv[2]) : 8.0, nu = 0.01;
+  int ny = 32;
+  double length = 8.0;
+  const double nu = 0.01;
+  CLI::App app{"A plug inflow developing into Poiseuille flow, leaving through a convective outflow"};
+  app.add_option("--cells", ny, "cells across the channel")->check(CLI::Range(4, 4096))->capture_default_str();
+  app.add_option("--length", length, "the channel's length in widths")->check(CLI::PositiveNumber)->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
   auto solver = channel::make_solver(length, ny, nu, [](double) { return 1.0; });
   solver.set_initial([](const dfsi::Vec<2>&) { return dfsi::Vec<2>(1, 0); });
   const auto out = dfsi::io::results_dir() / "channel";
@@ -37,7 +44,7 @@ int main(int argc, char** argv) try {
       solver.grid().cells(0), ny, solver.time(), deviation, dfsi::diagnostics::boundary_outflux(solver),
       dfsi::diagnostics::max_divergence(solver));
   return 0;
-} catch (const dfsi::Error& e) {
-  fmt::print(stderr, "error: {}\n", e.what());
+} catch (const std::exception& e) {
+  fmt::print(stderr, "channel: {}\n", e.what());
   return 1;
 }

@@ -2,9 +2,9 @@
 //  - 2D, Re = 100: the exact decaying vortex; prints the velocity error at t = 1.
 //  - 3D, Re = 1600 (Brachet et al. 1983): the vortex breaks down towards turbulence; writes the
 //    kinetic energy and its dissipation rate −dE/dt as CSV, and VTI frames.
-//   usage: taylor_green [cells per axis in 3D, default 32] [end time in 3D, default 10]
+//   taylor_green [--cells 32] [--end 10]   (the 3D run's; --help lists them)
+#include <CLI/CLI.hpp>
 #include <cmath>
-#include <cstdlib>
 
 #include "dfsi/dfsi.hpp"
 
@@ -89,10 +89,16 @@ void run(int n, double end_time) {
 }  // namespace
 
 int main(int argc, char** argv) try {
+  int cells = 32;
+  double end_time = 10;
+  CLI::App app{"Taylor-Green vortices: the exact 2D decay, then the 3D breakdown at Re 1600 (Brachet et al. 1983)"};
+  app.add_option("--cells", cells, "the 3D run's cells per axis")->check(CLI::Range(8, 1024))->capture_default_str();
+  app.add_option("--end", end_time, "the 3D run's end time")->check(CLI::PositiveNumber)->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
   run<2>(64, 1.0);
-  run<3>(argc > 1 ? std::atoi(argv[1]) : 32, argc > 2 ? std::atof(argv[2]) : 10.0);
+  run<3>(cells, end_time);
   return 0;
-} catch (const dfsi::Error& e) {
-  fmt::print(stderr, "error: {}\n", e.what());
+} catch (const std::exception& e) {
+  fmt::print(stderr, "taylor_green: {}\n", e.what());
   return 1;
 }

@@ -1,22 +1,23 @@
 // Steady flow past a fixed cylinder with SPM (two projections or one) or SIM (hybridised or with
-// fresh nodes alone): drag against Dennis & Chang (1970).
-//   usage: cylinder [Re = 20] [cells per diameter = 16] [CFL = 0.5] [xi/dx, 0 = (3-29)] [2p|1p|sim|sim-fresh|2p-cal|1p-cal]
-//                   [SIM's pressure ghost: extrapolated|neumann|wall-momentum] [end time = 40]
-//          cylinder impulsive [cells per diameter = 32] [2p|1p|sim|sim-fresh] [CFL = 0.2] [T = Ut/R to 4.9]
-//                   the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard
-//                   (1995), C_D history (with SIM's pressure and friction parts) as CSV
-//          cylinder moving-frame [cells per diameter = 16] [cells crossed a step = 0.25] [2p|1p|sim|sim-fresh]
-//                   [SIM's pressure ghost = wall-momentum] [SIM's hybrid C_H = 0.25; 0 the thesis's, inf]:
-//                   the Galilean check of moving_frame.hpp
-//          cylinder moving-frame sweep: D/dx 16, 32 × 0.05, 0.1, 0.25, 0.5 cells a step × SIM with the
-//                   wall-momentum ghost and the hybrid blends C_H = 0.25, 0, inf, with the
-//                   extrapolated ghost, fresh-only SIM and SPM, as CSV
-#include <cstdlib>
+// fresh nodes alone): drag against Dennis & Chang (1970); and two more cases of a cylinder, as
+// subcommands (--help lists the options of each):
+//   cylinder [--reynolds 20] [--cells 16] [--cfl 0.5] [--method spm-2p] [--pressure-ghost …] [--end 40]
+//   cylinder impulsive [--cells 32] [--method spm-2p] [--cfl 0.2] [--until 4.9]
+//            the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard (1995),
+//            C_D history (with SIM's pressure and friction parts) as CSV
+//   cylinder moving-frame [--cells 16] [--cells-a-step 0.25] [--method sim] [--pressure-ghost wall-momentum]
+//            [--hybrid 0.25; 0 the thesis's blend, inf]: the Galilean check of cases/moving_frame.hpp;
+//            moving-frame --sweep: D/dx 16, 32 × 0.05, 0.1, 0.25, 0.5 cells a step × SIM with the
+//            wall-momentum ghost and the hybrid blends C_H = 0.25, 0, inf, with the extrapolated
+//            ghost, fresh-only SIM and SPM, as CSV
 #include <string>
 
-#include "bluff_body.hpp"
+#include "dfsi/cases/bluff_body.hpp"
+#include "dfsi/cases/moving_frame.hpp"
+#include "dfsi/io/command_line.hpp"
 #include "dfsi/io/reference_curve.hpp"
-#include "moving_frame.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 namespace {
 
@@ -24,8 +25,7 @@ using namespace dfsi;
 
 // Koumoutsakos & Leonard's curves for Re 1000 beside this file, in their time T = U t / R.
 dfsi::io::ReferenceCurve koumoutsakos_leonard(const char* part) {
-  return dfsi::io::ReferenceCurve(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder" /
-                                  fmt::format("kl1995_cylinder_cd{}_Re1000.dat", part));
+  return dfsi::io::ReferenceCurve(data_file(fmt::format("04-cylinder/kl1995_cylinder_cd{}_Re1000.dat", part)));
 }
 
 // Deviation of a history from a reference over the reference's range from T = 1 (before it the
@@ -43,15 +43,9 @@ struct Deviation {
   double root_mean_square() const { return points > 0 ? std::sqrt(rms / points) : NAN; }
 };
 
-int impulsive(int argc, char** argv) {
-  bluff_body::Case c;
+// The cylinder started impulsively at Re 1000 until T = U t / R = until.
+int impulsive(bluff_body::Case c, double end_T) {
   c.reynolds = 1000;
-  c.cells_per_diameter = argc > 2 ? std::atoi(argv[2]) : 32;
-  c.method = argc > 3 ? examples::parse_interface(argv[3]) : examples::Interface::Spm2P;
-  // The extrapolated central convection is stable to CFL 0.2 here and not at 0.25 (D/dx 32,
-  // 2P): at Re 1000 viscosity no longer damps what it excites near the body, where |u| ≈ 2 U.
-  c.cfl = argc > 4 ? std::atof(argv[4]) : 0.2;
-  const double end_T = argc > 5 ? std::atof(argv[5]) : 4.9;
   c.end_time = end_T / 2;  // t U / D = T / 2
   // Short times: the wake is some 2.5 D long at T = 5, so a 12 × 12 D box (blockage 1/12) does.
   c.upstream = 4;
@@ -60,7 +54,7 @@ int impulsive(int argc, char** argv) {
   const auto total = koumoutsakos_leonard(""), pressure = koumoutsakos_leonard("_pressure"),
              friction = koumoutsakos_leonard("_friction");
   io::CsvWriter csv(io::results_dir() /
-                        fmt::format("impulsive_cylinder_{}_{}.csv", examples::command_name(c.method), c.cells_per_diameter),
+                        fmt::format("impulsive_cylinder_{}_{}.csv", dfsi::methods::name(c.method), c.cells_per_diameter),
                     {"T", "cd", "cd_pressure", "cd_friction", "cd_kl", "cd_pressure_kl", "cd_friction_kl"});
   Deviation d_total, d_pressure, d_friction;
   const auto r = bluff_body::run(c, [&](double t, const bluff_body::Result& now) {
@@ -75,7 +69,7 @@ int impulsive(int argc, char** argv) {
   fmt::print(
       "impulsive cylinder Re 1000, D/dx = {}, CFL {:g}, {}: C_D(T = {:g}) = {:.4f} (K&L {:.4f}); from T = 1, |C_D - K&L| "
       "largest {:.4f}, RMS {:.4f}",
-      c.cells_per_diameter, c.cfl, examples::command_name(c.method), end_T, r.cd, total(end_T), d_total.largest,
+      c.cells_per_diameter, c.cfl, dfsi::methods::name(c.method), end_T, r.cd, total(end_T), d_total.largest,
       d_total.root_mean_square());
   if (d_pressure.points > 0)
     fmt::print("; pressure part largest {:.4f}, RMS {:.4f}; friction part largest {:.4f}, RMS {:.4f}", d_pressure.largest,
@@ -85,24 +79,24 @@ int impulsive(int argc, char** argv) {
 }
 
 void print(const moving_frame::Case& c, const moving_frame::Result& r) {
-  const std::string variant = c.method == examples::Interface::Sim
+  const std::string variant = c.method.interface == dfsi::methods::Interface::Sim
                                   ? fmt::format(", {}, hybrid C_H {:g}", sim::name(c.pressure_ghost), c.hybrid_cells_a_step)
-                              : c.method == examples::Interface::SimFresh ? fmt::format(", {}", sim::name(c.pressure_ghost))
-                                                                          : "";
+                              : c.method.interface == dfsi::methods::Interface::SimFresh
+                                  ? fmt::format(", {}", sim::name(c.pressure_ghost))
+                                  : "";
   fmt::print(
       "moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
       "largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
-      c.reynolds, c.cells_per_diameter, c.cells_per_step, examples::command_name(c.method), variant, r.mean_difference,
+      c.reynolds, c.cells_per_diameter, c.cells_per_step, dfsi::methods::name(c.method), variant, r.mean_difference,
       r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
 }
 
-int moving(int argc, char** argv) {
-  moving_frame::Case c;
-  if (argc > 2 && std::string(argv[2]) == "sweep") {
+int moving(moving_frame::Case c, bool sweep) {
+  if (sweep) {
     io::CsvWriter csv(io::results_dir() / "moving_frame.csv",
                       {"cells_per_diameter", "cells_per_step", "method", "pressure_ghost", "hybrid_cells_a_step",
                        "mean_difference", "spurious_rms", "largest_difference", "fixed_cd_end", "wall_seconds"});
-    using examples::Interface;
+    using dfsi::methods::Interface;
     using Ghost = sim::PressureGhost;
     const double thesis = 0, spatial = INFINITY, bounded = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;
     struct Variant {
@@ -134,11 +128,6 @@ int moving(int argc, char** argv) {
                csv.path().string());
     return 0;
   }
-  if (argc > 2) c.cells_per_diameter = std::atoi(argv[2]);
-  if (argc > 3) c.cells_per_step = std::atof(argv[3]);
-  if (argc > 4) c.method = examples::parse_interface(argv[4]);
-  if (argc > 5) c.pressure_ghost = sim::parse_pressure_ghost(argv[5]);
-  if (argc > 6) c.hybrid_cells_a_step = std::atof(argv[6]);
   print(c, moving_frame::run(c));
   return 0;
 }
@@ -146,30 +135,77 @@ int moving(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  if (argc > 1 && std::string(argv[1]) == "impulsive") return impulsive(argc, argv);
-  if (argc > 1 && std::string(argv[1]) == "moving-frame") return moving(argc, argv);
+  CLI::App app{"Flow past a cylinder: steady drag against Dennis & Chang (1970), and two more cases as subcommands"};
   bluff_body::Case c;
-  if (argc > 1) c.reynolds = std::atof(argv[1]);
-  if (argc > 2) c.cells_per_diameter = std::atoi(argv[2]);
-  if (argc > 3) c.cfl = std::atof(argv[3]);
-  if (argc > 4) c.xi_over_dx = std::atof(argv[4]);
-  const examples::Method method = argc > 5 ? examples::parse_method(argv[5]) : examples::Method{};
-  c.method = method.interface;
-  c.calibrated = method.calibrated;
-  if (method.xi_over_dx > 0) c.xi_over_dx = method.xi_over_dx;
-  if (argc > 6) c.pressure_ghost = dfsi::sim::parse_pressure_ghost(argv[6]);
-  if (argc > 7) c.end_time = std::atof(argv[7]);
+  std::string method = "spm-2p", ghost = sim::name(c.pressure_ghost);
+  app.add_option("--reynolds", c.reynolds, "Re = U D / ν")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 4096))->capture_default_str();
+  app.add_option("--cfl", c.cfl, "U Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
+  dfsi::io::add_method(app, method);
+  auto add_ghost = [](CLI::App& a, std::string& name) {
+    a.add_option("--pressure-ghost", name, "SIM's pressure ghost: by-motion, extrapolated, neumann or wall-momentum")
+        ->check(CLI::IsMember({"by-motion", "extrapolated", "neumann", "wall-momentum"}))
+        ->capture_default_str();
+  };
+  add_ghost(app, ghost);
+  app.add_option("--end", c.end_time, "the end time in D / U")->check(CLI::PositiveNumber)->capture_default_str();
+
+  CLI::App* impulsive_app =
+      app.add_subcommand("impulsive", "the cylinder started impulsively at Re 1000 (Koumoutsakos & Leonard 1995)");
+  bluff_body::Case start;
+  start.cells_per_diameter = 32;
+  // The extrapolated central convection is stable to CFL 0.2 here and not at 0.25 (D/dx 32,
+  // 2P): at Re 1000 viscosity no longer damps what it excites near the body, where |u| ≈ 2 U.
+  start.cfl = 0.2;
+  double until = 4.9;
+  impulsive_app->add_option("--cells", start.cells_per_diameter, "cells per diameter")
+      ->check(CLI::Range(2, 4096))
+      ->capture_default_str();
+  impulsive_app->add_option("--cfl", start.cfl, "U Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
+  impulsive_app->add_option("--until", until, "the end in T = U t / R")->check(CLI::PositiveNumber)->capture_default_str();
+  dfsi::io::add_method(*impulsive_app, method);
+
+  CLI::App* moving_app =
+      app.add_subcommand("moving-frame",
+                         "the Galilean check: a cylinder moving through fluid at rest and a fixed one in a stream");
+  moving_frame::Case frame;
+  std::string frame_method = "sim", frame_ghost = sim::name(frame.pressure_ghost);
+  bool sweep = false;
+  moving_app->add_option("--cells", frame.cells_per_diameter, "cells per diameter")
+      ->check(CLI::Range(2, 4096))
+      ->capture_default_str();
+  moving_app->add_option("--cells-a-step", frame.cells_per_step, "V Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
+  dfsi::io::add_method(*moving_app, frame_method);
+  add_ghost(*moving_app, frame_ghost);
+  moving_app->add_option("--hybrid", frame.hybrid_cells_a_step, "SIM's hybrid blend C_H (0: the thesis's, inf)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  moving_app->add_flag("--sweep", sweep, "the whole check over grids, steps and methods, as CSV");
+  CLI11_PARSE(app, argc, argv);
+
+  const auto parsed = dfsi::methods::parse_method(method);
+  if (impulsive_app->parsed()) {
+    start.method = parsed;
+    return impulsive(start, until);
+  }
+  if (moving_app->parsed()) {
+    frame.method = dfsi::methods::parse_method(frame_method);
+    frame.pressure_ghost = sim::parse_pressure_ghost(frame_ghost);
+    return moving(frame, sweep);
+  }
+  c.method = parsed;
+  c.pressure_ghost = sim::parse_pressure_ghost(ghost);
   const auto r = bluff_body::run(c);
   const double ref = bluff_body::reference_cd(c.reynolds);
   fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}, {}: C_D = {:.4f}", c.reynolds, c.cells_per_diameter, c.cfl,
-             examples::name(method), r.cd);
+             dfsi::methods::name(c.method), r.cd);
   if (!std::isnan(ref)) fmt::print(" (Dennis & Chang {:.3f}, {:+.1f}%)", ref, 100 * (r.cd / ref - 1));
   fmt::print(", C_L = {:.1e}, drift {:+.1e}", r.cl, r.drift);
   if (std::isfinite(r.cd_pressure)) fmt::print(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);
   if (r.xi_over_dx > 0) fmt::print(", xi/dx = {:.3f}", r.xi_over_dx);
   fmt::print(", {} steps in {:.1f} s\n", r.steps, r.wall_seconds);
   return 0;
-} catch (const dfsi::Error& e) {
-  fmt::print(stderr, "error: {}\n", e.what());
+} catch (const std::exception& e) {
+  fmt::print(stderr, "cylinder: {}\n", e.what());
   return 1;
 }

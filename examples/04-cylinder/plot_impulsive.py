@@ -25,7 +25,7 @@ for path in sorted(glob.glob(os.path.join(args.folder, "impulsive_cylinder_*.csv
 if not runs:
     raise SystemExit(f"no impulsive_cylinder_*.csv in {args.folder}")
 
-labels = {"2p": "SPM 2P", "1p": "SPM 1P", "sim": "SIM", "sim-fresh": "SIM fresh only"}
+labels = {"spm-2p": "SPM 2P", "spm-1p": "SPM 1P", "sim": "SIM", "sim-fresh": "SIM fresh only"}
 fig, (total, parts) = plt.subplots(1, 2, figsize=(12, 4.5))
 reference = runs[0][2]
 T = [float(r["T"]) for r in reference]

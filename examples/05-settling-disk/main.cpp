@@ -1,20 +1,21 @@
 // The settling disk of Glowinski et al. (2001): writes VTI frames and the trajectory as CSV, and
 // prints the largest deviation of its height from Bergmann et al. (2014).
-//   settling_disk [--cells 16] [--coupling aitken] [--method 2p] [--output DIR] ...   (--help lists them)
+//   settling_disk [--cells 16] [--coupling aitken] [--method spm-2p] [--output DIR] ...   (--help lists them)
 #include <CLI/CLI.hpp>
 
-#include "settling_disk.hpp"
+#include "dfsi/cases/settling_disk.hpp"
+#include "dfsi/io/command_line.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 int main(int argc, char** argv) try {
   settling_disk::Case c;
-  std::string coupling = "aitken", method_name = "2p";
+  std::string coupling = "aitken", method_name = "spm-2p";
   std::filesystem::path out = dfsi::io::results_dir() / "settling_disk";
   CLI::App app{"The settling disk of Glowinski et al. (2001) against the trajectory of Bergmann et al. (2014)"};
   app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 4096))->capture_default_str();
   app.add_option("--coupling", coupling, "aitken, quasi-newton, constant or explicit")->capture_default_str();
-  app.add_option("--method", method_name,
-                 "2p, 1p, sim or sim-fresh; SPM's with -cal (the calibrated thickness) or -xi<ξ/Δx> (a fixed one)")
-      ->capture_default_str();
+  dfsi::io::add_method(app, method_name);
   app.add_option("--output", out, "the folder of the frames and the trajectory")->capture_default_str();
   app.add_option("--penalty", c.penalty, "SPM 1P's penalty η")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--thickness-factor", c.thickness_factor, "ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)")
@@ -22,11 +23,8 @@ int main(int argc, char** argv) try {
       ->capture_default_str();
   app.add_option("--cfl", c.cfl, "the disk's CFL number")->check(CLI::PositiveNumber)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  c.method = dfsi::coupling::parse_method(coupling);
-  const examples::Method method = examples::parse_method(method_name);
-  c.interface = method.interface;
-  c.calibrated = method.calibrated;
-  c.xi_over_dx = method.xi_over_dx;
+  c.coupling = dfsi::coupling::parse_method(coupling);
+  c.method = dfsi::methods::parse_method(method_name);
 
   std::unique_ptr<dfsi::io::VtiWriter<2>> vti;
   auto frame = [&](const dfsi::flow::FractionalStep<2>& flow, int n) {
@@ -45,7 +43,7 @@ int main(int argc, char** argv) try {
       "settling disk, {}, d/dx = {}: reached y = {:.3f} at t = {:.4f} s; peak fall speed {:.2f} cm/s "
       "(Re = {:.0f}); {:.1f} sub-iterations per step; largest |y - y_Bergmann| = {:.4f} cm at t = {:.3f} s "
       "over {} reference points; {:.0f} s; output in {}\n",
-      examples::label(method), c.cells_per_diameter, r.trajectory.back().y, r.trajectory.back().t, r.peak_fall_speed,
+      dfsi::methods::label(c.method), c.cells_per_diameter, r.trajectory.back().y, r.trajectory.back().t, r.peak_fall_speed,
       r.peak_fall_speed * settling_disk::diameter / settling_disk::nu, r.mean_subiterations, d.max_dy, d.at, d.points,
       r.wall_seconds, out.string());
   return 0;

@@ -85,7 +85,7 @@ Run run(double density_ratio, rigid::Scheme scheme, coupling::Method method, int
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::string study = "all", form = "2p", coupling_name = "aitken";
+  std::string study = "all", form = "spm-2p", coupling_name = "aitken";
   int cells = 12;
   double end_time = 10;
   CLI::App app{"An ellipse free to rotate about its centre in a uniform stream, Re 100 (thesis section 4.2.5)"};
@@ -94,11 +94,11 @@ int main(int argc, char** argv) try {
       ->capture_default_str();
   app.add_option("--cells", cells, "cells per unit length")->check(CLI::Range(2, 1024))->capture_default_str();
   app.add_option("--end", end_time, "the end time")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--method", form, "2p or 1p")->check(CLI::IsMember({"2p", "1p"}))->capture_default_str();
+  app.add_option("--method", form, "spm-2p or spm-1p")->check(CLI::IsMember({"spm-2p", "spm-1p"}))->capture_default_str();
   app.add_option("--coupling", coupling_name, "the bdf and density studies' coupling: aitken, quasi-newton, constant or explicit")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  one_projection = form == "1p";
+  one_projection = form == "spm-1p";
   const auto method = coupling::parse_method(coupling_name);
   const auto out = io::results_dir() / "rotating_ellipse";
   io::CsvWriter summary(out / ("rotating_ellipse_summary_" + form + ".csv"),

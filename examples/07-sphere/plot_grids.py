@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The fixed sphere's drag over grids (build/examples/sphere grids 3|150 ..., sphere_grids.csv), the
+"""The fixed sphere's drag over grids (build/benchmarks/sphere_studies grids --reynolds 3|150 --cells ..., --methods sphere_grids.csv), the
 analogue of the thesis's Figures 3-8 and 3-9: C_D against dx per method with SIM's pressure and
 viscous parts, and the error against the reference ((3-28) at Re 3, Johnson & Patel at Re 150).
 Runs in a box smaller than the largest of their Re (the thesis's, in the committed CSV) are dotted

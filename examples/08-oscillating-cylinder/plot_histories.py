@@ -2,8 +2,8 @@
 """The oscillating cylinder's drag over the last cycle against Dütsch et al. (1998), one panel a
 run, laid out as thesis Figures 3-18 (grids down, one CFL number) and 3-19 (CFL numbers down, one
 grid), with a column for each method: SPM 2P, SIM with fresh nodes only, hybridised SIM.
-It reads the histories `oscillating_cylinder study` writes (oscillating_cylinder_<method>_dx<D/dx>
-_cfl<CFL>_xi0.csv) and, from its oscillating_study.csv, each run's largest deviation / spurious RMS
+It reads the histories `build/benchmarks/oscillating_study` writes (oscillating_cylinder_<method>
+_dx<D/dx>_cfl<CFL>.csv) and, from its oscillating_study.csv, each run's largest deviation / spurious RMS
 for the panel's title; a run that blew up writes no history, and its panel says so.
 usage: plot_histories.py <results folder> grids <CFL> [-o out.png]     (Figure 3-18)
        plot_histories.py <results folder> cfls <D/dx> [-o out.png]     (Figure 3-19)"""
@@ -25,10 +25,10 @@ parser.add_argument("fixed", type=float, help="the CFL number (grids) or D/dx (c
 parser.add_argument("-o", "--output")
 args = parser.parse_args()
 
-methods = [("2p", "SPM 2P"), ("sim-fresh", "SIM, fresh nodes only"), ("sim", "SIM, hybridised")]
+methods = [("spm-2p", "SPM 2P"), ("sim-fresh", "SIM, fresh nodes only"), ("sim", "SIM, hybridised")]
 runs = {}  # (method, D/dx, CFL) -> (phase, C_D) of the last cycle
-pattern = re.compile(r"oscillating_cylinder_(.+)_dx(\d+)_cfl([\d.]+)_xi0\.csv")
-for path in glob.glob(os.path.join(args.folder, "oscillating_cylinder_*_xi0.csv")):
+pattern = re.compile(r"oscillating_cylinder_(.+)_dx(\d+)_cfl([\d.]+)\.csv")
+for path in glob.glob(os.path.join(args.folder, "oscillating_cylinder_*.csv")):
     match = pattern.fullmatch(os.path.basename(path))
     if not match:
         continue
@@ -38,14 +38,13 @@ for path in glob.glob(os.path.join(args.folder, "oscillating_cylinder_*_xi0.csv"
 # The study's own numbers (its latest row for each run), so that they are not computed a second way
 # here; a run that blew up has a row but no history, and still gets its panel.
 numbers = {}  # (method, D/dx, CFL) -> "max deviation / RMS", or "blew up"
-study_names = {0: "2p", 1: "1p", 2: "sim", 3: "sim-fresh"}
 study = os.path.join(args.folder, "oscillating_study.csv")
 for r in csv.DictReader(open(study)) if os.path.exists(study) else []:
-    run = (study_names[int(float(r["method"]))], int(float(r["cells_per_diameter"])), float(r["cfl"]))
+    run = (r["method"], int(float(r["cells_per_diameter"])), float(r["cfl"]))
     deviation, rms = float(r["max_deviation"]), float(r["spurious_rms"])
     numbers[run] = "blew up" if deviation != deviation else f"{deviation:.3f} / {rms:.3f}"
 if not runs:
-    raise SystemExit(f"no oscillating_cylinder_*_xi0.csv in {args.folder}")
+    raise SystemExit(f"no oscillating_cylinder_*.csv in {args.folder}")
 
 here = os.path.dirname(os.path.abspath(__file__))
 reference = [line.split() for line in open(os.path.join(here, "dutsch1998_fig10_Re100_KC5_inline_force.csv"))

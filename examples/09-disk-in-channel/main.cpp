@@ -4,37 +4,50 @@
 // coupling (explicit, constant, Aitken, quasi-Newton) with each SPM form (2P; 1P as the thesis
 // has it; 1P with the loads' damping) still runs through the start-up transient (the thesis:
 // 0.009 for SPM, 0.025 for SIM).
-//   usage: disk_in_channel map [cells per diameter = 8] [end time = 3]
-//          disk_in_channel run <ρs/ρf> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged|sim> [cells = 8] [end time = 3]
-//          disk_in_channel map [cells] [end time] sim        the map of SIM alone
-#include <cstdlib>
+//   disk_in_channel map [--cells 8] [--end 3] [--sim]   the map (--sim: of SIM alone)
+//   disk_in_channel run --ratio 0.001 --coupling quasi-newton --method spm-1p [--cells 8] [--end 3]
+//            one run; the methods are spm-2p, spm-1p, spm-1p-lagged (the thesis's 1P) and sim
+#include <CLI/CLI.hpp>
+#include <string>
 
-#include "disk_in_channel.hpp"
+#include "dfsi/cases/disk_in_channel.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 using namespace disk_in_channel;
 
 int main(int argc, char** argv) try {
-  const std::string mode = argc > 1 ? argv[1] : "map";
+  CLI::App app{"A free disk released in a uniform stream between moving walls, Re 400: the stability map of the couplings"};
+  app.require_subcommand(1);
+  int cells = 8;
+  double end_time = 3, gamma = 1;
+  bool sim_only = false;
+  std::string coupling_name = "aitken", form_name = "spm-1p";
+  auto common = [&](CLI::App* c) {
+    c->add_option("--cells", cells, "cells per diameter")->check(CLI::Range(2, 256))->capture_default_str();
+    c->add_option("--end", end_time, "the end time in d / U")->check(CLI::PositiveNumber)->capture_default_str();
+  };
+  CLI::App* map_app = app.add_subcommand("map", "the smallest density ratio each coupling and method runs at, by bisection");
+  common(map_app);
+  map_app->add_flag("--sim", sim_only, "the map of SIM alone");
+  CLI::App* run_app = app.add_subcommand("run", "one run");
+  common(run_app);
+  run_app->add_option("--ratio", gamma, "the density ratio ρs/ρf")->required()->check(CLI::PositiveNumber);
+  run_app->add_option("--coupling", coupling_name, "explicit, constant, aitken or quasi-newton")->capture_default_str();
+  run_app->add_option("--method", form_name, "spm-2p, spm-1p, spm-1p-lagged or sim")
+      ->check(CLI::IsMember({"spm-2p", "spm-1p", "spm-1p-lagged", "sim"}))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
   const auto out = io::results_dir() / "disk_in_channel";
-  if (mode == "run") {
-    if (argc < 5)
-      fail(
-          "usage: disk_in_channel run <density ratio> <explicit|constant|aitken|quasi-newton> <2p|1p|1p-lagged|sim> [cells] "
-          "[end time]");
-    const double gamma = std::atof(argv[2]);
-    const auto method = coupling::parse_method(argv[3]);
-    const Form form = parse_form(argv[4]);
-    const int cells = argc > 5 ? std::atoi(argv[5]) : 8;
-    const double end_time = argc > 6 ? std::atof(argv[6]) : 3;
+  if (run_app->parsed()) {
+    const auto method = coupling::parse_method(coupling_name);
+    const Form form = parse_form(form_name);
     const Run r = run(gamma, method, form, cells, end_time);
     fmt::print("ρs/ρf {:g}, {} {}: {}; V = {:.4f} at the end, {:.1f} sub-iterations, {:.0f} s\n", gamma, label(form),
                coupling::name(method), r.stable ? "runs" : r.failure, r.final_velocity, r.mean_subiterations, r.wall_seconds);
     return r.stable ? 0 : 1;
   }
-  if (mode != "map") fail("disk_in_channel: the mode is map or run, not '{}'", mode);
-  const int cells = argc > 2 ? std::atoi(argv[2]) : 8;
-  const double end_time = argc > 3 ? std::atof(argv[3]) : 3;
-  const bool sim_only = argc > 4 && std::string(argv[4]) == "sim";
   const std::string suffix = sim_only ? "_sim" : "";
   io::CsvWriter runs(out / fmt::format("stability_runs_{}{}.csv", cells, suffix),
                      {"coupling", "form", "density_ratio", "stable", "failed_at", "mean_subiterations", "wall_seconds"});
@@ -53,7 +66,7 @@ int main(int argc, char** argv) try {
     }
   fmt::print("CSV in {}\n", out.string());
   return 0;
-} catch (const dfsi::Error& e) {
-  fmt::print(stderr, "error: {}\n", e.what());
+} catch (const std::exception& e) {
+  fmt::print(stderr, "disk_in_channel: {}\n", e.what());
   return 1;
 }

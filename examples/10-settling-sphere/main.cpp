@@ -1,43 +1,50 @@
-// The settling sphere (settling_sphere.hpp): writes the fall history as CSV and prints the
-// terminal velocity.
-//   usage: settling_sphere [cells per diameter = 6] [2p|1p|sim|sim-fresh|2p-cal|1p-cal|2p-xi<ξ/Δx>|1p-xi<ξ/Δx>] [explicit|aitken]
-//   [width = 15] [height = 40]
-//                          [end time = 40] [CFL = 0.2] [SIM's hybrid blend C_H = 0.25; 0 the thesis's, inf the spatial]
-//                          [checkpoint minutes = 0: none; with them (results/checkpoints/) a run that dies goes
-//                          on from its last one when started again, and may be given a later end]
-#include <cstdlib>
+// The settling sphere of thesis section 3.2.3.1 (cases/settling_sphere.hpp): writes the fall
+// history as CSV and prints the terminal velocity.
+//   settling_sphere [--cells 6] [--method spm-2p] [--coupling explicit] [--width 15] [--height 40] [--end 40]
+//                   [--cfl 0.2] [--hybrid 0.25] [--checkpoint-minutes 0]   (--help lists them)
+//   with checkpoints (results/checkpoints/) a run that dies goes on from its last one when started
+//   again, and may be given a later end
+#include <CLI/CLI.hpp>
 #include <string>
 
-#include "settling_sphere.hpp"
+#include "dfsi/cases/settling_sphere.hpp"
+#include "dfsi/io/command_line.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 int main(int argc, char** argv) try {
   using namespace settling_sphere;
   Case c;
-  if (argc > 1) c.cells_per_diameter = std::atoi(argv[1]);
-  const examples::Method method = argc > 2 ? examples::parse_method(argv[2]) : examples::Method{};
-  c.interface = method.interface;
-  c.calibrated = method.calibrated;
-  c.xi_over_dx = method.xi_over_dx;
-  if (argc > 3 && std::string(argv[3]) == "aitken") c.coupling = coupling::Method::Aitken;
-  if (argc > 4) c.width = std::atof(argv[4]);
-  if (argc > 5) c.height = std::atof(argv[5]);
-  if (argc > 6) c.end_time = std::atof(argv[6]);
-  if (argc > 7) c.cfl = std::atof(argv[7]);
-  if (!(c.cfl > 0 && c.cfl <= 1)) fail("settling_sphere: the CFL number is in (0, 1], not {}", c.cfl);
   const double default_blend = c.hybrid_cells_a_step;
-  if (argc > 8) c.hybrid_cells_a_step = std::atof(argv[8]);
-  const double checkpoint_minutes = argc > 9 ? std::atof(argv[9]) : 0;
-  if (!(checkpoint_minutes >= 0)) fail("settling_sphere: the checkpoint interval is minutes >= 0, not '{}'", argv[9]);
+  std::string method = "spm-2p", coupling_name = "explicit";
+  double checkpoint_minutes = 0;
+  CLI::App app{"The settling sphere of thesis section 3.2.3.1: its terminal velocity"};
+  app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 256))->capture_default_str();
+  dfsi::io::add_method(app, method);
+  app.add_option("--coupling", coupling_name, "explicit or aitken")
+      ->check(CLI::IsMember({"explicit", "aitken"}))
+      ->capture_default_str();
+  app.add_option("--width", c.width, "the box's width in d")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--height", c.height, "the box's height in d")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--end", c.end_time, "the end time in d / U")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--cfl", c.cfl, "the CFL number")->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  app.add_option("--hybrid", c.hybrid_cells_a_step, "SIM's hybrid blend C_H (0: the thesis's, inf: the spatial)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--checkpoint-minutes", checkpoint_minutes, "checkpoints every so many minutes (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  c.method = dfsi::methods::parse_method(method);
+  c.coupling = dfsi::coupling::parse_method(coupling_name);
   const std::string tag = std::string(c.coupling == coupling::Method::Aitken ? "_aitken" : "") +
                           (c.cfl == 0.2 ? "" : fmt::format("_cfl{:g}", c.cfl)) +
                           (c.hybrid_cells_a_step == default_blend ? "" : fmt::format("_ch{:g}", c.hybrid_cells_a_step));
-  const std::string name = fmt::format("settling_sphere_{}_{}{}", c.cells_per_diameter, examples::name(method), tag);
+  const std::string name = fmt::format("settling_sphere_{}_{}{}", c.cells_per_diameter, dfsi::methods::name(c.method), tag);
   const auto out = io::results_dir() / "settling_sphere";
   c.csv = out / (name + ".csv");
-  if (checkpoint_minutes > 0) {
-    c.checkpoint = io::results_dir() / "checkpoints" / (name + ".checkpoint");
-    c.checkpoint_seconds = 60 * checkpoint_minutes;
-  }
+  if (checkpoint_minutes > 0)
+    c.checkpoint = {io::results_dir() / "checkpoints" / (name + ".checkpoint"), 60 * checkpoint_minutes};
   const Result r = run(c);
   fmt::print("{} steps, {:.1f} sub-iterations a step, {:.0f} s\n", r.steps, r.subiterations_a_step, r.wall_seconds);
   // terminal velocity: the speed at the end, with its change over the last 2 time units
@@ -46,14 +53,14 @@ int main(int argc, char** argv) try {
   while (i > 0 && r.history[i].t > last.t - 2) --i;
   const double change = (last.w - r.history[i].w) / (last.t - r.history[i].t);
   const std::string blend =
-      c.interface == examples::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
+      c.method.interface == dfsi::methods::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
   fmt::print(
       "settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}{}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
       "still changing by {:.2e} per unit time); CSV in {}\n",
-      c.cells_per_diameter, examples::label(method), c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit", c.cfl, blend,
-      last.w, last.t, 100 * (last.w - 1), change, out.string());
+      c.cells_per_diameter, dfsi::methods::label(c.method), c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit", c.cfl,
+      blend, last.w, last.t, 100 * (last.w - 1), change, out.string());
   return 0;
-} catch (const dfsi::Error& e) {
-  fmt::print(stderr, "error: {}\n", e.what());
+} catch (const std::exception& e) {
+  fmt::print(stderr, "settling_sphere: {}\n", e.what());
   return 1;
 }

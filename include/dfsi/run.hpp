@@ -37,6 +37,12 @@ namespace dfsi {
 // has finished).
 enum class Restart { Never, Required, IfFound };
 
+// Where a study keeps its checkpoints (empty: none) and how often, in seconds of wall time.
+struct Checkpoints {
+  std::filesystem::path path;
+  double seconds = 600;
+};
+
 template <class Solver>
 struct RunSettings {
   double end_time = 1;
@@ -67,6 +73,14 @@ struct RunSettings {
   void keep(Visit visit) {
     save_also = visit;
     restore_also = visit;
+  }
+  // A study rerun until it ends: checkpoints as `every` says, of the run `what` names, and a
+  // rerun goes on from the one it finds.
+  void resume_from(const Checkpoints& every, std::string what) {
+    checkpoint = every.path;
+    checkpoint_seconds = every.seconds;
+    key = std::move(what);
+    restart = Restart::IfFound;
   }
   // FFTW's plans (linalg::export_fft_wisdom): empty, output/fftw_wisdom, read on a restart and
   // removed at the end; given, read if there and written, so that runs given it plan alike.

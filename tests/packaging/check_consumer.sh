@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the configured dfsi build into a scratch prefix, then builds and runs the consumer
-# project against it; and checks that asking for a component that was not built fails with
+# project and an example against it; and checks that asking for a component that was not built fails with
 # the option that would build it.  usage: check_consumer.sh <dfsi build dir> <scratch dir>
 set -euo pipefail
 build=$1 scratch=$2 here=$(cd "$(dirname "$0")" && pwd)
@@ -13,6 +13,11 @@ cmake -S "$here/consumer" -B "$scratch/consumer" -DCMAKE_PREFIX_PATH="$scratch/p
       -DDFSI_COMPONENTS="$components" > "$scratch/configure.log"
 cmake --build "$scratch/consumer" > "$scratch/build.log"
 "$scratch/consumer/consumer"
+# An example built against the install reads the reference data installed beside the cases.
+cmake -S "$here/../../examples" -B "$scratch/examples" -DCMAKE_PREFIX_PATH="$scratch/prefix" > "$scratch/examples.log"
+cmake --build "$scratch/examples" --target lid_driven_cavity >> "$scratch/examples.log"
+"$scratch/examples/lid_driven_cavity" --reynolds 100 --cells 32 --output "$scratch/cavity" | tee "$scratch/cavity.log"
+grep -q "largest deviation from Ghia" "$scratch/cavity.log"
 if grep -q "DFSI_WITH_PETSC:BOOL=OFF" "$build/CMakeCache.txt"; then
   if cmake -S "$here/consumer" -B "$scratch/missing" -DCMAKE_PREFIX_PATH="$scratch/prefix" \
        -DDFSI_COMPONENTS="cholmod;petsc" > "$scratch/missing.log" 2>&1; then

@@ -2,7 +2,9 @@
 // Ghia & Shin (1982) at Re = 100 and Re = 1000.
 #include <catch2/catch.hpp>
 
-#include "01-lid-driven-cavity/cavity.hpp"
+#include "dfsi/cases/cavity.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 TEST_CASE("Lid-driven cavity matches Ghia et al. (1982) within 2 percent", "[validation][cavity]") {
   dfsi::io::CsvWriter csv(dfsi::io::results_dir() / "cavity_ghia.csv",

@@ -2,8 +2,10 @@
 // it enters.
 #include <catch2/catch.hpp>
 
-#include "02-channel/channel.hpp"
+#include "dfsi/cases/channel.hpp"
 #include "dfsi/diagnostics/mass.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 using namespace dfsi;
 

@@ -5,8 +5,10 @@
 
 #include <map>
 
-#include "04-cylinder/bluff_body.hpp"
-#include "04-cylinder/moving_frame.hpp"
+#include "dfsi/cases/bluff_body.hpp"
+#include "dfsi/cases/moving_frame.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 // The lateral free-stream boundaries at ±8 D confine the flow (blockage 1/16): SPM 2P converges
 // to about 6% above the unbounded drag, so the gate is 10% against Dennis & Chang, and the two
@@ -24,7 +26,7 @@ TEST_CASE("Cylinder drag with SPM 1P and 2P at three resolutions is within 10 pe
         bluff_body::Case c;
         c.reynolds = re;
         c.cells_per_diameter = ppd;
-        c.method = one ? bluff_body::Interface::Spm1P : bluff_body::Interface::Spm2P;
+        c.method = one ? dfsi::methods::Interface::Spm1P : dfsi::methods::Interface::Spm2P;
         const auto r = bluff_body::run(c);
         const double ref = bluff_body::reference_cd(re), error = r.cd / ref - 1;
         csv.row({one ? 1.0 : 2.0, re, double(ppd), 1.0 / ppd, c.cfl / ppd, r.xi_over_dx, r.cd, ref, error, r.wall_seconds});
@@ -46,7 +48,7 @@ TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL nu
     bluff_body::Case c;
     c.cells_per_diameter = 10;
     c.end_time = 25;
-    c.xi_over_dx = xi;
+    c.method.xi_over_dx = xi;
     by_xi.push_back(bluff_body::run(c).cd);
     csv.row({0, c.reynolds, c.cfl, xi, by_xi.back()});
     fmt::print("xi/dx {:.2f}: C_D {:.4f}\n", xi, by_xi.back());
@@ -56,7 +58,7 @@ TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL nu
     c.cells_per_diameter = 10;
     c.end_time = 25;
     c.cfl = cfl;
-    c.xi_over_dx = 1.0;
+    c.method.xi_over_dx = 1.0;
     by_cfl.push_back(bluff_body::run(c).cd);
     csv.row({1, c.reynolds, cfl, 1.0, by_cfl.back()});
     fmt::print("CFL {:.2f}: C_D {:.4f}\n", cfl, by_cfl.back());
@@ -71,7 +73,7 @@ TEST_CASE("SIM cylinder drag: pressure and viscous parts", "[validation][sim]") 
   bluff_body::Case c;
   c.reynolds = 20;
   c.cells_per_diameter = 8;
-  c.method = bluff_body::Interface::Sim;
+  c.method = dfsi::methods::Interface::Sim;
   const auto r = bluff_body::run(c);
   const double ref = bluff_body::reference_cd(20);
   fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (pressure {:.4f}, viscous {:.4f}) in {:.1f} s\n", r.cd, r.cd_pressure,
@@ -95,7 +97,7 @@ TEST_CASE("SIM moving body: the Galilean check, and what keeps it stable", "[val
   c.pressure_ghost = dfsi::sim::PressureGhost::WallMomentum;
   c.cells_per_step = 0.25;
   const auto hybridised = moving_frame::run(c);
-  c.method = examples::Interface::SimFresh;
+  c.method = dfsi::methods::Interface::SimFresh;
   const auto fresh_only = moving_frame::run(c);
   fmt::print(
       "moving frame D/dx 16: 0.5 cells a step, mean difference {:+.4f}, spurious RMS {:.4f} (extrapolated ghost: {}); "

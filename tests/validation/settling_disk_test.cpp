@@ -3,7 +3,9 @@
 // it too once its loads take the inner fluid's momentum rate (spm/one_projection.hpp).
 #include <catch2/catch.hpp>
 
-#include "05-settling-disk/settling_disk.hpp"
+#include "dfsi/cases/settling_disk.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 TEST_CASE("The settling disk with Aitken coupling follows Bergmann et al. (2014)", "[validation][settling-disk]") {
   settling_disk::Case c;
@@ -25,8 +27,7 @@ TEST_CASE("The settling disk with Aitken coupling follows Bergmann et al. (2014)
 TEST_CASE("The settling disk with SPM 1P follows Bergmann et al. (2014) as closely as 2P's first grids",
           "[validation][settling-disk]") {
   settling_disk::Case c;
-  c.interface = examples::Interface::Spm1P;
-  c.calibrated = true;
+  c.method = {dfsi::methods::Interface::Spm1P, true};  // the calibrated thickness
   const auto r = settling_disk::run(c);
   const auto d = settling_disk::compare(r);
   fmt::print("settling disk, SPM 1P calibrated: max |y - y_B| {:.4f} cm at t = {:.3f}, peak fall speed {:.2f} cm/s\n", d.max_dy,
@@ -39,6 +40,6 @@ TEST_CASE("The settling disk with SPM 1P follows Bergmann et al. (2014) as close
 
 TEST_CASE("The settling disk diverges with explicit coupling", "[validation][settling-disk]") {
   settling_disk::Case c;
-  c.method = dfsi::coupling::Method::Explicit;
+  c.coupling = dfsi::coupling::Method::Explicit;
   CHECK_THROWS_WITH(settling_disk::run(c), Catch::Contains("diverged"));  // the CFL limit, before it leaves the box
 }

@@ -4,7 +4,9 @@
 // with explicit coupling; all run a heavy disk.
 #include <catch2/catch.hpp>
 
-#include "09-disk-in-channel/disk_in_channel.hpp"
+#include "dfsi/cases/disk_in_channel.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 TEST_CASE("Stability map: 1P runs to 1e-6, 1P lagged stops above 1e-3, 2P explicit above 0.2", "[validation][stability]") {
   using disk_in_channel::Form;

@@ -5,11 +5,13 @@
 #include <fstream>
 #include <sstream>
 
-#include "04-cylinder/bluff_body.hpp"
-#include "08-oscillating-cylinder/oscillating_cylinder.hpp"
-#include "10-settling-sphere/settling_sphere.hpp"
+#include "dfsi/cases/bluff_body.hpp"
+#include "dfsi/cases/oscillating_cylinder.hpp"
+#include "dfsi/cases/settling_sphere.hpp"
 #include "dfsi/dfsi.hpp"
 #include "support/scratch.hpp"
+
+using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 using namespace dfsi;
 namespace fs = std::filesystem;
@@ -53,9 +55,9 @@ double largest_difference(const grid::Field<2>& a, const grid::Field<2>& b) {
 // for SIM, the previous step's levels all change from step to step. Steps from a restored
 // checkpoint if `restore` is given (the flow's part alone if not `bodies_too`), writes one after
 // step `save_after` to `save`; returns the body's state and the flow's velocity at the end.
-std::pair<rigid::State<2>, grid::VectorField<2>> falling_disk(examples::Interface method, long steps, const fs::path& save = {},
-                                                              long save_after = 0, const fs::path& restore = {},
-                                                              bool bodies_too = true) {
+std::pair<rigid::State<2>, grid::VectorField<2>> falling_disk(dfsi::methods::Interface method, long steps,
+                                                              const fs::path& save = {}, long save_after = 0,
+                                                              const fs::path& restore = {}, bool bodies_too = true) {
   grid::Grid<2> g({24, 40}, Vec<2>(0, 0), Vec<2>(1.5, 2.5));
   flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, 0.02);
   flow.set_initial([](const Vec<2>&) { return Vec<2>(0, 0); });
@@ -63,12 +65,12 @@ std::pair<rigid::State<2>, grid::VectorField<2>> falling_disk(examples::Interfac
   start.position = Vec<2>(0.6, 1.7);
   std::vector<particles::Particle<2>> body;
   body.emplace_back(0, geometry::Sphere<2>{0.25}, 1.5, start);
-  examples::InterfaceSettings<2> settings;
+  dfsi::methods::Settings<2> settings;
   settings.length = 0.5;
   settings.reynolds = 10;
   settings.cfl = 0.2;
   settings.spm.gravity = settings.sim.gravity = Vec<2>(0, -2);
-  return examples::with_interface(method, g, settings, [&](auto& coupling) {
+  return dfsi::methods::with_interface(method, g, settings, [&](auto& coupling) {
     const auto visit = [&](auto& archive) {
       flow.checkpoint(archive);
       coupling.checkpoint(archive, body);
@@ -89,9 +91,9 @@ std::pair<rigid::State<2>, grid::VectorField<2>> falling_disk(examples::Interfac
 }  // namespace
 
 TEST_CASE("A free body's run restored from a checkpoint takes the steps of the run that never stopped", "[flow][checkpoint]") {
-  for (const auto method : {examples::Interface::Spm1P, examples::Interface::Sim}) {
-    INFO(examples::label(method));
-    const fs::path path = scratch(fmt::format("falling_disk_{}.checkpoint", examples::command_name(method)));
+  for (const auto method : {dfsi::methods::Interface::Spm1P, dfsi::methods::Interface::Sim}) {
+    INFO(dfsi::methods::label(method));
+    const fs::path path = scratch(fmt::format("falling_disk_{}.checkpoint", dfsi::methods::name(method)));
     const auto [straight, u_straight] = falling_disk(method, 16, path, 8);
     const auto [resumed, u_resumed] = falling_disk(method, 16, {}, 0, path);
     CHECK(straight.velocity.norm() > 0.01);                // it fell
@@ -110,7 +112,7 @@ TEST_CASE("A free body's run restored from a checkpoint takes the steps of the r
 
 TEST_CASE("A moving body's checkpoint is refused by a run whose bodies differ", "[flow][checkpoint]") {
   const fs::path path = scratch("falling_disk_refused.checkpoint");
-  falling_disk(examples::Interface::Spm2P, 2, path, 1);
+  falling_disk(dfsi::methods::Interface::Spm2P, 2, path, 1);
   grid::Grid<2> g({24, 40}, Vec<2>(0, 0), Vec<2>(1.5, 2.5));
   flow::FractionalStep<2> flow(g, grid::BoundaryConditions<2>{}, 0.02);
   spm::TwoProjection<2> coupling(g, spm::Parameters<2>{0.1});
@@ -130,24 +132,24 @@ TEST_CASE("A moving body's checkpoint is refused by a run whose bodies differ", 
 
 TEST_CASE("An oscillating-cylinder run that dies goes on from its checkpoint to the answer of one that did not",
           "[flow][checkpoint]") {
-  for (const auto method : {examples::Interface::Spm2P, examples::Interface::Sim}) {
-    INFO(examples::label(method));
+  for (const auto method : {dfsi::methods::Interface::Spm2P, dfsi::methods::Interface::Sim}) {
+    INFO(dfsi::methods::label(method));
     oscillating_cylinder::Case c;
     c.cells_per_diameter = 4;
     c.cfl = 0.4;
     c.cycles = 1;
     c.method = method;
     const auto straight = oscillating_cylinder::run(c);
-    c.checkpoint = scratch(fmt::format("oscillating_{}.checkpoint", examples::command_name(method)));
-    fs::remove(c.checkpoint);
-    c.checkpoint_seconds = 0;  // after every step
+    c.checkpoint.path = scratch(fmt::format("oscillating_{}.checkpoint", dfsi::methods::name(method)));
+    fs::remove(c.checkpoint.path);
+    c.checkpoint.seconds = 0;  // after every step
     struct Died {};
     CHECK_THROWS_AS(oscillating_cylinder::run(c,
                                               [](double t) {
                                                 if (t > 3.05) throw Died{};
                                               }),
                     Died);
-    REQUIRE(fs::exists(c.checkpoint));
+    REQUIRE(fs::exists(c.checkpoint.path));
     int resumed_steps = 0;
     const auto resumed = oscillating_cylinder::run(c, [&](double) { ++resumed_steps; });
     CHECK(resumed_steps == int(straight.history.size()) - 30);  // after the last checkpoint, at step 30 (t = 3)
@@ -155,7 +157,7 @@ TEST_CASE("An oscillating-cylinder run that dies goes on from its checkpoint to 
     CHECK(resumed.history.back()[2] == Approx(straight.history.back()[2]).epsilon(1e-12));
     CHECK(resumed.spurious_rms == Approx(straight.spurious_rms).epsilon(1e-10));
     CHECK(resumed.max_deviation == Approx(straight.max_deviation).epsilon(1e-10));
-    CHECK_FALSE(fs::exists(c.checkpoint));
+    CHECK_FALSE(fs::exists(c.checkpoint.path));
   }
 }
 
@@ -166,21 +168,21 @@ TEST_CASE("A settling-sphere run that dies goes on from its checkpoint to the fa
   c.width = 4;
   c.height = 14;
   c.end_time = 0.6;
-  c.interface = examples::Interface::Sim;
+  c.method = dfsi::methods::Interface::Sim;
   c.coupling = coupling::Method::Aitken;  // the sub-iteration count is part of the loop's state
   const auto straight = settling_sphere::run(c);
   REQUIRE(straight.history.back().w > 0.05);  // it does fall
   c.csv = scratch("settling_sphere.csv");
-  c.checkpoint = scratch("settling_sphere.checkpoint");
-  fs::remove(c.checkpoint);
-  c.checkpoint_seconds = 0;  // after every step
+  c.checkpoint.path = scratch("settling_sphere.checkpoint");
+  fs::remove(c.checkpoint.path);
+  c.checkpoint.seconds = 0;  // after every step
   struct Died {};
   CHECK_THROWS_AS(settling_sphere::run(c,
                                        [](double t) {
                                          if (t > 0.3) throw Died{};
                                        }),
                   Died);
-  REQUIRE(fs::exists(c.checkpoint));
+  REQUIRE(fs::exists(c.checkpoint.path));
   int resumed_steps = 0;
   const auto resumed = settling_sphere::run(c, [&](double) { ++resumed_steps; });
   CHECK(resumed_steps > 0);
@@ -190,7 +192,7 @@ TEST_CASE("A settling-sphere run that dies goes on from its checkpoint to the fa
   CHECK(resumed.history.back().t == Approx(straight.history.back().t).epsilon(1e-14));
   CHECK(resumed.history.back().w == Approx(straight.history.back().w).epsilon(1e-12));
   CHECK(resumed.subiterations_a_step == Approx(straight.subiterations_a_step).epsilon(1e-14));
-  CHECK_FALSE(fs::exists(c.checkpoint));
+  CHECK_FALSE(fs::exists(c.checkpoint.path));
   const auto rows = io::read_table(c.csv);  // the rows before the checkpoint are written again
   REQUIRE(rows.size() == straight.history.size());
   CHECK(rows.back()[2] == Approx(straight.history.back().w).epsilon(1e-9));
@@ -253,7 +255,7 @@ TEST_CASE("A checkpoint of another run, or one cut short, is refused with a mess
 }
 
 TEST_CASE("A bluff-body run that dies goes on from its checkpoint to the answer of one that did not", "[flow][checkpoint]") {
-  for (const auto method : {examples::Interface::Spm2P, examples::Interface::Sim}) {
+  for (const auto method : {dfsi::methods::Interface::Spm2P, dfsi::methods::Interface::Sim}) {
     bluff_body::Case c;
     c.reynolds = 20;
     c.cells_per_diameter = 8;
@@ -264,23 +266,23 @@ TEST_CASE("A bluff-body run that dies goes on from its checkpoint to the answer 
     c.end_time = 1.5;  // 24 steps at CFL 0.5, and a drift over the last 16
     const auto straight = bluff_body::run(c);
 
-    c.checkpoint = scratch(fmt::format("bluff_body_{}.checkpoint", examples::command_name(method)));
-    fs::remove(c.checkpoint);
-    c.checkpoint_seconds = 0;  // after every step
+    c.checkpoint.path = scratch(fmt::format("bluff_body_{}.checkpoint", dfsi::methods::name(method)));
+    fs::remove(c.checkpoint.path);
+    c.checkpoint.seconds = 0;  // after every step
     struct Died {};
     CHECK_THROWS_AS(bluff_body::run(c,
                                     [](double t, const bluff_body::Result&) {
                                       if (t > 0.6) throw Died{};
                                     }),
                     Died);
-    REQUIRE(fs::exists(c.checkpoint));
+    REQUIRE(fs::exists(c.checkpoint.path));
     int resumed_steps = 0;
     const auto resumed = bluff_body::run(c, [&](double, const bluff_body::Result&) { ++resumed_steps; });
-    INFO(examples::label(method));
+    INFO(dfsi::methods::label(method));
     CHECK(resumed_steps == 15);  // the steps after the last checkpoint, at step 9 (t = 0.5625)
     CHECK(resumed.cd == Approx(straight.cd).epsilon(1e-12));
     CHECK(resumed.drift == Approx(straight.drift).epsilon(1e-12));
-    CHECK_FALSE(fs::exists(c.checkpoint));  // removed at the end: the next run starts afresh
+    CHECK_FALSE(fs::exists(c.checkpoint.path));  // removed at the end: the next run starts afresh
 
     bluff_body::Case other = c;  // a checkpoint of another case is not taken for this one
     other.cfl = 0.25;
@@ -290,6 +292,6 @@ TEST_CASE("A bluff-body run that dies goes on from its checkpoint to the answer 
                                     }),
                     Died);
     CHECK_THROWS_WITH(bluff_body::run(other), Catch::Contains("CFL 0.5"));
-    fs::remove(c.checkpoint);
+    fs::remove(c.checkpoint.path);
   }
 }

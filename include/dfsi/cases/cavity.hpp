@@ -7,9 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "dfsi/cases/common.hpp"
 #include "dfsi/dfsi.hpp"
 
-namespace cavity {
+namespace dfsi::cases::cavity {
 
 using namespace dfsi;
 using Solver = flow::FractionalStep<2>;
@@ -24,7 +25,7 @@ struct Comparison {
   double max_u_deviation = 0, max_v_deviation = 0;
 };
 
-inline std::filesystem::path reference_dir() { return std::filesystem::path(DFSI_SOURCE_DIR) / "examples/01-lid-driven-cavity"; }
+inline std::filesystem::path reference_dir() { return data_file("01-lid-driven-cavity"); }
 
 inline Solver make_solver(int n, double reynolds) {
   grid::Grid<2> g({n, n}, Vec<2>(0, 0), Vec<2>(1, 1));
@@ -103,4 +104,4 @@ inline flow::RunSummary run_to_steady(Solver& s, double cfl, double t_max, doubl
   return summary;
 }
 
-}  // namespace cavity
+}  // namespace dfsi::cases::cavity

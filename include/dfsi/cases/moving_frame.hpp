@@ -7,9 +7,12 @@
 #include <cmath>
 #include <vector>
 
-#include "interface_method.hpp"
+#include "dfsi/cases/common.hpp"
+#include "dfsi/dfsi.hpp"
+#include "dfsi/methods.hpp"
+#include "dfsi/run.hpp"
 
-namespace moving_frame {
+namespace dfsi::cases::moving_frame {
 
 using namespace dfsi;
 
@@ -18,7 +21,7 @@ struct Case {
   double cells_per_step = 0.25;  // V Δt / Δx
   double reynolds = 100;
   double end_time = 2;  // in D / V
-  examples::Interface method = examples::Interface::Sim;
+  methods::Method method{methods::Interface::Sim};
   sim::PressureGhost pressure_ghost = sim::PressureGhost::WallMomentum;
   double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // 0: the thesis's blend
 };
@@ -41,12 +44,12 @@ inline std::vector<double> drag_history(const Case& c, bool moving, double& seco
   grid::Grid<2> g({8 * c.cells_per_diameter, 4 * c.cells_per_diameter}, Vec<2>(0, 0), Vec<2>(8, 4));
   grid::BoundaryConditions<2> bc;
   bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
-  examples::InterfaceSettings<2> settings;
+  methods::Settings<2> settings;
   settings.reynolds = c.reynolds;
   settings.cfl = c.cells_per_step;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
-  return examples::with_solver(c.method, g, bc, V / c.reynolds, settings, [&](auto& solver) {
+  return methods::with_solver(c.method, g, bc, V / c.reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     solver.flow().set_initial([&](const Vec<2>&) { return moving ? Vec<2>(0, 0) : Vec<2>(-V, 0); });
     rigid::State<2> start;
@@ -100,4 +103,4 @@ inline Result run(const Case& c) {
   return r;
 }
 
-}  // namespace moving_frame
+}  // namespace dfsi::cases::moving_frame

@@ -10,9 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "interface_method.hpp"
+#include "dfsi/cases/common.hpp"
+#include "dfsi/dfsi.hpp"
+#include "dfsi/methods.hpp"
+#include "dfsi/run.hpp"
 
-namespace oscillating_cylinder {
+namespace dfsi::cases::oscillating_cylinder {
 
 using namespace dfsi;
 constexpr double U = 1, f = 0.2, period = 1 / f;
@@ -21,13 +24,9 @@ struct Case {
   int cells_per_diameter = 16;
   double cfl = 0.1;
   int cycles = 4;
-  examples::Interface method = examples::Interface::Spm2P;
-  double xi_over_dx = 0;      // SPM: 0 is (3-29) (× 1.3 for one projection)
+  methods::Method method;     // SPM 2P with ξ from (3-29) unless set
   bool green_columns = true;  // SIM: the capacitance columns from the FFT's Green's function, or solved for
-  // Checkpoints (dfsi/io/checkpoint.hpp): written to this path every checkpoint_seconds of wall
-  // time; a run that finds one there goes on from it, and removes it when it ends. Empty: none.
-  std::filesystem::path checkpoint;
-  double checkpoint_seconds = 600;
+  Checkpoints checkpoint;     // none unless given a path; a rerun goes on from the one it finds
 };
 
 struct Result {
@@ -58,8 +57,7 @@ inline void measure(Result& r) {
     ++count;
   }
   r.spurious_rms = std::sqrt(rms / std::max(1, count));
-  for (const auto& row : io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) /
-                                        "examples/08-oscillating-cylinder/dutsch1998_fig10_Re100_KC5_inline_force.csv")) {
+  for (const auto& row : io::read_table(data_file("08-oscillating-cylinder/dutsch1998_fig10_Re100_KC5_inline_force.csv"))) {
     const double ph = row[0], ref = 2 * row[1];
     if (ph < 0 || ph >= 1 || phase.size() < 2) continue;
     std::size_t i = 1;
@@ -73,23 +71,22 @@ inline void measure(Result& r) {
 
 // What a checkpoint must match: everything of the case but the checkpoint's own settings.
 inline std::string checkpoint_key(const Case& c) {
-  return fmt::format("oscillating cylinder, D/dx {}, CFL {:g}, {} cycles, {}, xi/dx {:g}, Green's columns {}",
-                     c.cells_per_diameter, c.cfl, c.cycles, examples::command_name(c.method), c.xi_over_dx, c.green_columns);
+  return fmt::format("oscillating cylinder, D/dx {}, CFL {:g}, {} cycles, {}, Green's columns {}", c.cells_per_diameter, c.cfl,
+                     c.cycles, methods::name(c.method), c.green_columns);
 }
 
 // The run from rest, in fixed steps; on_step(t) is called after every step of this process (a run
 // resumed from a checkpoint calls it for the steps after it only).
-template <class OnStep = examples::NoObserver>
+template <class OnStep = NoObserver>
 Result run(const Case& c, OnStep&& on_step = {}) {
   const double h = 1.0 / c.cells_per_diameter;
   grid::Grid<2> g({20 * c.cells_per_diameter, 20 * c.cells_per_diameter}, Vec<2>(0, 0), Vec<2>(20, 20));
-  examples::InterfaceSettings<2> settings;
+  methods::Settings<2> settings;
   settings.reynolds = 100;
   settings.cfl = c.cfl;
-  settings.xi_over_dx = c.xi_over_dx;
   settings.sim.ghost.solver.green_columns = c.green_columns;
   // a closed box, the fluid at rest
-  return examples::with_solver(c.method, g, grid::BoundaryConditions<2>{}, U * 1.0 / 100, settings, [&](auto& solver) {
+  return methods::with_solver(c.method, g, grid::BoundaryConditions<2>{}, U * 1.0 / 100, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     rigid::State<2> centre;
     centre.position = Vec<2>(10, 10);
@@ -103,10 +100,7 @@ Result run(const Case& c, OnStep&& on_step = {}) {
     run.end_time = double(steps) * dt;
     run.step = [dt](const Solver&) { return dt; };
     run.progress_seconds = 10;
-    run.checkpoint = c.checkpoint;
-    run.checkpoint_seconds = c.checkpoint_seconds;
-    run.key = checkpoint_key(c);
-    run.restart = Restart::IfFound;
+    run.resume_from(c.checkpoint, checkpoint_key(c));
     run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.history", r.history); });
     run.observe = [&](const Solver& s) {
       if (s.flow().steps() == 0) return;  // the start: no loads yet
@@ -119,4 +113,21 @@ Result run(const Case& c, OnStep&& on_step = {}) {
   });
 }
 
-}  // namespace oscillating_cylinder
+// The run's C_D(t) as CSV in folder, named by its method, grid and CFL number.
+inline std::filesystem::path write_history(const Case& c, const Result& r, const std::filesystem::path& folder) {
+  io::CsvWriter csv(folder / fmt::format("oscillating_cylinder_{}_dx{}_cfl{:g}.csv", methods::name(c.method),
+                                         c.cells_per_diameter, c.cfl),
+                    {"t", "phase", "cd"});
+  for (const auto& [t, phase, cd] : r.history) csv.row({t, phase, cd});
+  return csv.path();
+}
+
+// One line: the last cycle's deviation from Dütsch et al. and the spurious oscillation.
+inline std::string summary(const Case& c, const Result& r) {
+  return fmt::format(
+      "oscillating cylinder {}, D/dx = {}, CFL {:g}: last cycle max |C_D - C_D,Dutsch| = {:.3f} over {} points "
+      "(C_D range ±3.3), spurious oscillation RMS {:.4f}; {:.0f} s",
+      methods::label(c.method), c.cells_per_diameter, c.cfl, r.max_deviation, r.reference_points, r.spurious_rms, r.wall_seconds);
+}
+
+}  // namespace dfsi::cases::oscillating_cylinder

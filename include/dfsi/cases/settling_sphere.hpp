@@ -9,29 +9,27 @@
 #include <string>
 #include <vector>
 
+#include "dfsi/cases/common.hpp"
+#include "dfsi/dfsi.hpp"
 #include "dfsi/diagnostics/drag_law.hpp"
-#include "interface_method.hpp"
+#include "dfsi/methods.hpp"
+#include "dfsi/run.hpp"
 
-namespace settling_sphere {
+namespace dfsi::cases::settling_sphere {
 
 using namespace dfsi;
 constexpr double reynolds = 30, density_ratio = 10;
 
 struct Case {
   int cells_per_diameter = 6;
-  examples::Interface interface = examples::Interface::Spm2P;
-  bool calibrated = false;  // SPM: the form's calibrated thickness instead of (3-29)
-  double xi_over_dx = 0;    // SPM: > 0, ξ/Δx fixed instead
+  methods::Method method;  // SPM 2P with ξ from (3-29) unless set
   coupling::Method coupling = coupling::Method::Explicit;
   double width = 15, height = 40;  // the sphere starts 8 d below the lid and stops 4 d above the floor
   double end_time = 40, cfl = 0.2;
   double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step;  // SIM's blend C_H
   // The fall history (t, z, fall speed), written row by row so that a run that dies keeps it. Empty: none.
   std::filesystem::path csv;
-  // Checkpoints (dfsi/io/checkpoint.hpp): written to this path every checkpoint_seconds of wall
-  // time; a run that finds one there goes on from it, and removes it when it ends. Empty: none.
-  std::filesystem::path checkpoint;
-  double checkpoint_seconds = 600;
+  Checkpoints checkpoint;  // none unless given a path; a rerun goes on from the one it finds
 };
 
 struct Sample {
@@ -49,28 +47,25 @@ struct Result {
 // move, and where its files go.
 inline std::string checkpoint_key(const Case& c) {
   return fmt::format("settling sphere, d/dx {}, {}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}", c.cells_per_diameter,
-                     examples::name(examples::Method{c.interface, c.calibrated, c.xi_over_dx}), int(c.coupling), c.width,
-                     c.height, c.cfl, c.hybrid_cells_a_step);
+                     methods::name(c.method), int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step);
 }
 
 // The fall from rest; on_step(t) is called after every step of this process (a run resumed from
 // a checkpoint calls it for the steps after it only).
-template <class OnStep = examples::NoObserver>
+template <class OnStep = NoObserver>
 Result run(const Case& c, OnStep&& on_step = {}) {
   const double h = 1.0 / c.cells_per_diameter,
                gravity = 0.75 * diagnostics::sphere_drag_coefficient(reynolds) / (density_ratio - 1);
   grid::Grid<3> g({int(c.width * c.cells_per_diameter), int(c.width * c.cells_per_diameter),
                    int(c.height * c.cells_per_diameter)},
                   Vec<3>(0, 0, 0), Vec<3>(c.width, c.width, c.height));
-  examples::InterfaceSettings<3> settings;
+  methods::Settings<3> settings;
   settings.reynolds = reynolds;
   settings.cfl = c.cfl;
-  settings.calibrated = c.calibrated;
-  settings.xi_over_dx = c.xi_over_dx;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   settings.spm.gravity = settings.sim.gravity = Vec<3>(0, 0, -gravity);
   // six walls, the fluid at rest
-  return examples::with_solver(c.interface, g, grid::BoundaryConditions<3>{}, 1.0 / reynolds, settings, [&](auto& solver) {
+  return methods::with_solver(c.method, g, grid::BoundaryConditions<3>{}, 1.0 / reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     rigid::State<3> start;
     start.position = Vec<3>(c.width / 2, c.width / 2, c.height - 8);  // 8 diameters below the lid, as in the thesis
@@ -91,10 +86,7 @@ Result run(const Case& c, OnStep&& on_step = {}) {
                                                      double(s.interface().max_time_step(s.flow()))));
     };
     run.stop = [](const Solver& s) { return s.particles()[0].state().position[2] <= 4; };  // 4 d above the floor
-    run.checkpoint = c.checkpoint;
-    run.checkpoint_seconds = c.checkpoint_seconds;
-    run.key = checkpoint_key(c);
-    run.restart = Restart::IfFound;
+    run.resume_from(c.checkpoint, checkpoint_key(c));
     run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.history", r.history); });
     run.observe = [&](const Solver& s) {
       const auto& st = s.particles()[0].state();
@@ -115,4 +107,4 @@ Result run(const Case& c, OnStep&& on_step = {}) {
   });
 }
 
-}  // namespace settling_sphere
+}  // namespace dfsi::cases::settling_sphere

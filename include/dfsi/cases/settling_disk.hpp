@@ -6,25 +6,25 @@
 #include <functional>
 #include <vector>
 
+#include "dfsi/cases/common.hpp"
+#include "dfsi/dfsi.hpp"
+#include "dfsi/methods.hpp"
 #include "dfsi/run.hpp"
-#include "interface_method.hpp"
 
-namespace settling_disk {
+namespace dfsi::cases::settling_disk {
 
 using namespace dfsi;
 
 struct Case {
   int cells_per_diameter = 16;
   double cfl = 0.5;
-  coupling::Method method = coupling::Method::Aitken;
+  coupling::Method coupling = coupling::Method::Aitken;
   rigid::Scheme scheme = rigid::Scheme::Bdf3;
   double stop_height = 0.3;  // no collision model yet: stop before the disk touches the bottom
   double end_time = 0.5;
-  examples::Interface interface = examples::Interface::Spm2P;
+  methods::Method method;       // SPM 2P with ξ from (3-29) unless set
   double penalty = 1;           // η of spm::Parameters (one projection)
   double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
-  bool calibrated = false;      // the form's calibrated thickness instead of (3-29)
-  double xi_over_dx = 0;        // > 0: ξ/Δx fixed instead
 };
 
 struct Sample {
@@ -42,26 +42,24 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
                   double frame_interval = 0.05) {
   const double h = diameter / c.cells_per_diameter;
   grid::Grid<2> g({int(2 / h + 0.5), int(6 / h + 0.5)}, Vec<2>(0, 0), Vec<2>(2, 6));
-  examples::InterfaceSettings<2> settings;
+  methods::Settings<2> settings;
   settings.length = diameter;
   // (3-29) at the particle Reynolds number of the fall (~300; the correlation was fitted below
   // 100, so this is its extrapolation)
   settings.reynolds = 300;
   settings.cfl = c.cfl;
   settings.thickness_factor = c.thickness_factor;
-  settings.calibrated = c.calibrated;
-  settings.xi_over_dx = c.xi_over_dx;
   settings.spm.gravity = settings.sim.gravity = Vec<2>(0, -gravity);
   settings.spm.penalty = c.penalty;
   // a closed box, no-slip walls, fluid at rest
-  return examples::with_solver(c.interface, g, grid::BoundaryConditions<2>{}, nu, settings, [&](auto& solver) {
+  return methods::with_solver(c.method, g, grid::BoundaryConditions<2>{}, nu, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     rigid::State<2> start;
     start.position = Vec<2>(1, 4);
     solver.add(
         particles::Particle<2>(0, geometry::Sphere<2>{diameter / 2}, density_ratio, start, particles::Motion::Free, c.scheme));
     coupling::Options& options = solver.options();
-    options.method = c.method;
+    options.method = c.coupling;
     options.velocity_scale = 10;  // cm/s, the order of the fall speed
     options.length_scale = diameter;
     options.converge_fluid = false;  // see coupling::Options: the particle converges first
@@ -102,8 +100,7 @@ struct Deviation {
 
 inline Deviation compare(const Result& r) {
   Deviation d;
-  const auto ref = io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) /
-                                  "examples/05-settling-disk/bergmann2014_fig19_falling_disk_2x6_y_vs_t.csv");
+  const auto ref = io::read_table(data_file("05-settling-disk/bergmann2014_fig19_falling_disk_2x6_y_vs_t.csv"));
   const auto& tr = r.trajectory;
   for (const auto& row : ref) {
     const double t = row[0], y = row[1];
@@ -122,4 +119,4 @@ inline Deviation compare(const Result& r) {
   return d;
 }
 
-}  // namespace settling_disk
+}  // namespace dfsi::cases::settling_disk

@@ -5,7 +5,7 @@
 
 #include "dfsi/dfsi.hpp"
 
-namespace channel {
+namespace dfsi::cases::channel {
 
 using namespace dfsi;
 using Solver = flow::FractionalStep<2>;
@@ -49,4 +49,4 @@ inline std::function<double(double)> profile_function(const std::vector<double>&
   };
 }
 
-}  // namespace channel
+}  // namespace dfsi::cases::channel

@@ -6,9 +6,12 @@
 #include <map>
 #include <string>
 
-#include "interface_method.hpp"
+#include "dfsi/cases/common.hpp"
+#include "dfsi/dfsi.hpp"
+#include "dfsi/methods.hpp"
+#include "dfsi/run.hpp"
 
-namespace disk_in_channel {
+namespace dfsi::cases::disk_in_channel {
 
 using namespace dfsi;
 
@@ -27,11 +30,11 @@ inline const char* label(Form f) {
   return "?";
 }
 inline Form parse_form(const std::string& text) {
-  if (text == "2p") return Form::TwoProjection;
-  if (text == "1p-lagged") return Form::OneProjectionLagged;
-  if (text == "1p") return Form::OneProjection;
+  if (text == "spm-2p") return Form::TwoProjection;
+  if (text == "spm-1p-lagged") return Form::OneProjectionLagged;
+  if (text == "spm-1p") return Form::OneProjection;
   if (text == "sim") return Form::SharpInterface;
-  fail("disk in channel: the form is 2p, 1p, 1p-lagged or sim, not '{}'", text);
+  fail("disk in channel: the form is spm-2p, spm-1p, spm-1p-lagged or sim, not '{}'", text);
 }
 
 struct Run {
@@ -49,15 +52,17 @@ inline Run run(double density_ratio, coupling::Method method, Form form, int cel
   const auto stream = grid::BoundaryCondition<2>::dirichlet([](const Vec<2>&, double) { return Vec<2>(1, 0); });
   grid::BoundaryConditions<2> bc;
   bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<2>::convective_outflow()).set_axis(1, stream);
-  examples::InterfaceSettings<2> settings;
+  methods::Settings<2> settings;
   settings.reynolds = reynolds;
   settings.cfl = cfl;
   settings.spm.linearised_loads = form != Form::OneProjectionLagged;
-  const auto interface = form == Form::TwoProjection    ? examples::Interface::Spm2P
-                         : form == Form::SharpInterface ? examples::Interface::Sim
-                                                        : examples::Interface::Spm1P;
+  const methods::Method interface {
+    form == Form::TwoProjection    ? methods::Interface::Spm2P
+    : form == Form::SharpInterface ? methods::Interface::Sim
+                                   : methods::Interface::Spm1P
+  };
   Run r;
-  examples::with_solver(interface, g, bc, 1.0 / reynolds, settings, [&](auto& solver) {
+  methods::with_solver(interface, g, bc, 1.0 / reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     solver.flow().set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });  // the stream everywhere, the disk at rest
     rigid::State<2> start;
@@ -145,4 +150,4 @@ inline Threshold bisect(coupling::Method method, Form form, int cells, double en
   }
 }
 
-}  // namespace disk_in_channel
+}  // namespace dfsi::cases::disk_in_channel

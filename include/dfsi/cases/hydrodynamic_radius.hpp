@@ -10,10 +10,13 @@
 #include <limits>
 #include <vector>
 
+#include "dfsi/cases/common.hpp"
+#include "dfsi/dfsi.hpp"
 #include "dfsi/diagnostics/periodic_array.hpp"
-#include "interface_method.hpp"
+#include "dfsi/methods.hpp"
+#include "dfsi/run.hpp"
 
-namespace hydrodynamic_radius {
+namespace dfsi::cases::hydrodynamic_radius {
 
 using namespace dfsi;
 
@@ -25,7 +28,7 @@ struct Result {
 // SPM's ξ is the method's: calibrated, fixed in cells, or (3-29).
 // reynolds: U d / ν the force is set for by the array's drag; 0: f = 1e-3 (Re ≈ 4e-4).
 template <int dim>
-Result run(int cells, const examples::Method& method, double sigma, double side, double reynolds = 0) {
+Result run(int cells, const methods::Method& method, double sigma, double side, double reynolds = 0) {
   const int n = int(side * cells + 0.5);
   const double L = double(n) / cells, h = 1.0 / cells, nu = 1;
   const double force = reynolds > 0 ? diagnostics::array_drag<dim>(0.5, nu, reynolds * nu, L) / std::pow(L, dim) : 1e-3;
@@ -44,12 +47,10 @@ Result run(int cells, const examples::Method& method, double sigma, double side,
   std::vector<particles::Particle<dim>> body;
   body.emplace_back(0, geometry::Sphere<dim>{0.5}, 1.0, at, particles::Motion::Fixed);
   const double dt = sigma * h * h / nu;
-  examples::InterfaceSettings<dim> settings;
-  settings.xi_over_dx = method.xi_over_dx;
-  settings.calibrated = method.calibrated;
+  methods::Settings<dim> settings;
   settings.reynolds = reynolds;           // 0: Stokes flow, the calibrated thickness as it was fitted
   settings.cfl = reynolds * nu * dt / h;  // of (3-29): U Δt / Δx at U = Re ν / d
-  return examples::with_interface(method.interface, g, settings, [&](auto& coupling) {
+  return methods::with_interface(method, g, settings, [&](auto& coupling) {
     coupling::Options options;
     options.method = coupling::Method::Explicit;
     // U: the volume flux through the face x = 0 (exact for the projected face velocities) per area
@@ -88,4 +89,4 @@ Result run(int cells, const examples::Method& method, double sigma, double side,
   });
 }
 
-}  // namespace hydrodynamic_radius
+}  // namespace dfsi::cases::hydrodynamic_radius

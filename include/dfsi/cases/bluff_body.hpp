@@ -10,29 +10,26 @@
 #include <type_traits>
 #include <vector>
 
-#include "interface_method.hpp"
+#include "dfsi/cases/common.hpp"
+#include "dfsi/dfsi.hpp"
+#include "dfsi/diagnostics/drag_law.hpp"
+#include "dfsi/methods.hpp"
+#include "dfsi/run.hpp"
 
-namespace bluff_body {
+namespace dfsi::cases::bluff_body {
 
 using namespace dfsi;
-
-using examples::Interface;
 
 struct Case {
   double reynolds = 20;
   int cells_per_diameter = 16;
   double cfl = 0.5;
-  double xi_over_dx = 0;    // SPM: 0 is the correlation (3-29) (× 1.3 for one projection)
-  bool calibrated = false;  // SPM: the form's calibrated thickness instead (spm/indicator.hpp)
-  Interface method = Interface::Spm2P;
+  methods::Method method;                                                          // SPM 2P with ξ from (3-29) unless set
   sim::PressureGhost pressure_ghost = sim::PressureGhost::ByMotion;                // SIM
   double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // SIM; 0: the thesis's blend
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
-  // Checkpoints (dfsi/io/checkpoint.hpp): written to this path every checkpoint_seconds of wall
-  // time; a run that finds one there goes on from it, and removes it when it ends. Empty: none.
-  std::filesystem::path checkpoint;
-  double checkpoint_seconds = 600;
+  Checkpoints checkpoint;  // none unless given a path; a rerun goes on from the one it finds
 };
 
 struct Result {
@@ -49,22 +46,18 @@ Result loads_now(const Interface& interface) {
   const double area = dim == 2 ? 1.0 : M_PI / 4;
   r.cd = 2 * interface.loads()[0].force[0] / area;
   r.cl = 2 * interface.loads()[0].force[1] / area;
-  if constexpr (examples::is_sharp<Interface>) {
+  if constexpr (methods::is_sharp_policy<Interface>) {
     r.cd_pressure = 2 * interface.surface_loads()[0].pressure_force[0] / area;
     r.cd_viscous = 2 * interface.surface_loads()[0].viscous_force[0] / area;
   }
   return r;
 }
 
-using examples::NoObserver;
-
 // What a checkpoint must match: everything of the case but its end, which a restarted run may move.
 inline std::string checkpoint_key(int dim, const Case& c) {
-  return fmt::
-      format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, xi/dx {:g}, {}{}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}", dim,
-             c.reynolds, c.cells_per_diameter, c.cfl, c.xi_over_dx, examples::command_name(c.method),
-             c.calibrated ? " calibrated" : "", int(c.pressure_ghost), c.hybrid_cells_a_step, c.upstream, c.downstream,
-             c.half_height);
+  return fmt::format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, {}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}", dim,
+                     c.reynolds, c.cells_per_diameter, c.cfl, methods::name(c.method), int(c.pressure_ghost),
+                     c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
 }
 
 // The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time, in
@@ -86,14 +79,12 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<dim>::convective_outflow());
   for (int d = 1; d < dim; ++d) bc.set_axis(d, stream);
 
-  examples::InterfaceSettings<dim> settings;
+  methods::Settings<dim> settings;
   settings.reynolds = c.reynolds;
   settings.cfl = c.cfl;
-  settings.xi_over_dx = c.xi_over_dx;
-  settings.calibrated = c.calibrated;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
-  return examples::with_solver(c.method, g, bc, 1.0 / c.reynolds, settings, [&](auto& solver) {
+  return methods::with_solver(c.method, g, bc, 1.0 / c.reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     solver.flow().set_initial([U](const Vec<dim>&) { return U; });
     solver.add(particles::Particle<dim>(0, geometry::Sphere<dim>{0.5}, 1.0, rigid::State<dim>{}, particles::Motion::Fixed));
@@ -105,10 +96,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
     run.end_time = double(steps) * dt;
     run.step = [dt](const Solver&) { return dt; };
     run.progress_seconds = 5;
-    run.checkpoint = c.checkpoint;
-    run.checkpoint_seconds = c.checkpoint_seconds;
-    run.key = checkpoint_key(dim, c);
-    run.restart = Restart::IfFound;
+    run.resume_from(c.checkpoint, checkpoint_key(dim, c));
     run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.cd", cd_history); });
     run.observe = [&](const Solver& s) {
       if (s.flow().steps() == 0) return;  // the start: no loads yet
@@ -119,7 +107,8 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
     const RunSummary summary = dfsi::run(solver, run);
     on_end(solver.flow());
     Result r = loads_now<dim>(solver.interface());
-    if constexpr (!examples::is_sharp<typename Solver::Interface>) r.xi_over_dx = solver.interface().interface_thickness() / h;
+    if constexpr (!methods::is_sharp_policy<typename Solver::Interface>)
+      r.xi_over_dx = solver.interface().interface_thickness() / h;
     if (long(cd_history.size()) > steps_a_unit) r.drift = r.cd - cd_history[cd_history.size() - 1 - steps_a_unit];
     r.wall_seconds = summary.wall_seconds;
     r.steps = steps;
@@ -128,7 +117,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
 }
 
 // The sphere of thesis section 3.2.1: D = 1 at 6 D from the inflow of a 24 × 10 × 10 box.
-inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, Interface method, double end_time) {
+inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, methods::Method method, double end_time) {
   Case c;
   c.reynolds = reynolds;
   c.cells_per_diameter = cells_per_diameter;
@@ -144,18 +133,29 @@ inline Case sphere_case(double reynolds, int cells_per_diameter, double cfl, Int
 // Johnson & Patel's (1999) sphere C_D at Re, from the table in examples/07-sphere; 0 where
 // they give none.
 inline double johnson_patel_cd(double reynolds) {
-  for (const auto& row :
-       io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/07-sphere/johnson_patel_1999_sphere_cd.csv"))
+  for (const auto& row : io::read_table(data_file("07-sphere/johnson_patel_1999_sphere_cd.csv")))
     if (row[0] == reynolds) return row[1];
   return 0;
 }
 
 // C_D of Dennis & Chang (1970) at Re 20 or 40, from the table beside this file; NaN at other Re.
 inline double reference_cd(double reynolds) {
-  for (const auto& row :
-       io::read_table(std::filesystem::path(DFSI_SOURCE_DIR) / "examples/04-cylinder/cylinder_drag_references.csv"))
+  for (const auto& row : io::read_table(data_file("04-cylinder/cylinder_drag_references.csv")))
     if (row[0] == reynolds) return row[1];
   return NAN;
 }
 
-}  // namespace bluff_body
+// One line on a sphere's run: C_D against (3-28) and Johnson & Patel, SIM's parts, the drift.
+inline std::string sphere_summary(const Case& c, const Result& r) {
+  const double re = c.reynolds, correlation = diagnostics::sphere_drag_coefficient(re), jp = johnson_patel_cd(re);
+  std::string s =
+      fmt::format("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, c.cells_per_diameter, c.cfl, methods::label(c.method));
+  if (c.method.interface == methods::Interface::Sim) s += fmt::format(" (hybrid blend C_H {:g})", c.hybrid_cells_a_step);
+  if (r.xi_over_dx > 0) s += fmt::format(" (xi/dx {:.3f})", r.xi_over_dx);
+  s += fmt::format(": C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", r.cd, correlation, 100 * (r.cd / correlation - 1));
+  if (!std::isnan(r.cd_pressure)) s += fmt::format(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);
+  if (jp > 0) s += fmt::format("; Johnson & Patel {:.4f} ({:+.1f}%)", jp, 100 * (r.cd / jp - 1));
+  return s + fmt::format("; drift {:+.1e}; {} steps in {:.0f} s", r.drift, r.steps, r.wall_seconds);
+}
+
+}  // namespace dfsi::cases::bluff_body

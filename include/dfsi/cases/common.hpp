@@ -1,0 +1,34 @@
+#pragma once
+// What the case definitions share: where the published reference data they compare with is
+// read from, and the observer that looks at nothing.
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "dfsi/core/error.hpp"
+
+namespace dfsi::cases {
+
+// The published reference data the examples ship (examples/<case>/*.csv, each naming its
+// source), by its path below examples/: from DFSI_DATA_DIR if set, else from the source tree
+// (a build) or share/dfsi/examples (an install), as the dfsi::cases target defines it.
+inline std::filesystem::path data_file(const std::string& relative) {
+  const char* env = std::getenv("DFSI_DATA_DIR");
+#ifdef DFSI_CASES_DATA_DIR
+  const std::filesystem::path dir = env && *env ? env : DFSI_CASES_DATA_DIR;
+#else
+  const std::filesystem::path dir = env && *env ? env : "";
+#endif
+  if (dir.empty()) fail("reference data {}: set DFSI_DATA_DIR to the folder that holds it (link dfsi::cases)", relative);
+  const auto path = dir / relative;
+  if (!std::filesystem::exists(path)) fail("reference data {} is not in {} (DFSI_DATA_DIR)", relative, dir.string());
+  return path;
+}
+
+// An observer of a run's steps that looks at nothing: the default of the cases' on_step.
+struct NoObserver {
+  template <class... Args>
+  void operator()(const Args&...) const {}
+};
+
+}  // namespace dfsi::cases

@@ -1,0 +1,43 @@
+#pragma once
+// Command-line options for a program's method, with CLI11 (header only; a program that includes
+// this needs CLI11, Debian's libcli11-dev): the library's names (dfsi/methods.hpp), refused as
+// they are parsed when misspelt, one or a comma-separated list.
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "dfsi/methods.hpp"
+
+namespace dfsi::io {
+
+inline const char* method_help() {
+  return "spm-2p, spm-1p, sim or sim-fresh; SPM's with -cal (the calibrated thickness) or -xi<ξ/Δx> (a fixed one), "
+         "as spm-2p-cal, spm-1p-xi0.5";
+}
+
+inline CLI::Validator method_name() {
+  return CLI::Validator(
+      [](std::string& text) {
+        try {
+          dfsi::methods::parse_method(text);
+          return std::string();
+        } catch (const dfsi::Error& e) {
+          return std::string(e.what());
+        }
+      },
+      "METHOD");
+}
+
+// --method NAME (or another flag) into `name`.
+inline CLI::Option* add_method(CLI::App& app, std::string& name, const std::string& flag = "--method") {
+  return app.add_option(flag, name, method_help())->check(method_name())->capture_default_str();
+}
+// --methods A,B,… into `names`.
+inline CLI::Option* add_methods(CLI::App& app, std::vector<std::string>& names) {
+  return app.add_option("--methods", names, std::string("a list: ") + method_help())
+      ->delimiter(',')
+      ->check(method_name())
+      ->capture_default_str();
+}
+
+}  // namespace dfsi::io
