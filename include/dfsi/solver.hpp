@@ -1,7 +1,7 @@
 #pragma once
 // A solver is a composition of components named once, in a policy bundle (DESIGN): the
-// interface method, the coupling, the collision law and the flow's linear-solver backend. A
-// user overrides it alias by alias:
+// interface method, the coupling, the collision law, the domain decomposition and the flow's
+// linear-solver backend. A user overrides it alias by alias:
 //
 //   struct Mine : dfsi::DefaultPolicies {
 //     template <int d> using interface = dfsi::spm::TwoProjection<d>;
@@ -27,6 +27,7 @@
 #include "dfsi/flow/fractional_step.hpp"
 #include "dfsi/flow/step_size.hpp"
 #include "dfsi/linalg/fft.hpp"
+#include "dfsi/parallel/serial.hpp"
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/spm/one_projection.hpp"
 
@@ -48,13 +49,16 @@ struct QuasiNewton {
 };
 }  // namespace coupling
 
-// SPM with one projection, Aitken sub-iterations, no collisions, the FFT backend (uniform grids).
+// SPM with one projection, Aitken sub-iterations, no collisions, one rank (serial), the FFT
+// backend (uniform grids).
 struct DefaultPolicies {
   template <int d>
   using interface = spm::OneProjection<d>;
   template <int d>
   using collision = collision::None<d>;
   using coupling = dfsi::coupling::Aitken;
+  template <int d>
+  using decomposition = parallel::Serial<d>;
   using backend = linalg::Fft;
 };
 
@@ -83,7 +87,7 @@ class Solver {
 
  public:
   static constexpr int dimension = dim;
-  using Flow = flow::FractionalStep<dim, typename Policies::backend>;
+  using Flow = flow::FractionalStep<dim, typename Policies::backend, double, typename Policies::template decomposition<dim>>;
   using Interface = typename Policies::template interface<dim>;
   using Particle = particles::Particle<dim>;
   using Collision = typename Policies::template collision<dim>;

@@ -10,8 +10,8 @@
 namespace dfsi::diagnostics {
 
 // Largest |∇·U| of the face velocities: the projection makes it vanish to solver tolerance.
-template <int dim, class Backend, class Real>
-double max_divergence(const flow::FractionalStep<dim, Backend, Real>& flow) {
+template <int dim, class Backend, class Real, class Decomposition>
+double max_divergence(const flow::FractionalStep<dim, Backend, Real, Decomposition>& flow) {
   grid::Field<dim, Real> div(flow.grid().box(), 0);
   ops::divergence(flow.face_velocity(), flow.grid(), div);
   double worst = 0;
@@ -20,8 +20,8 @@ double max_divergence(const flow::FractionalStep<dim, Backend, Real>& flow) {
 }
 
 // Net volume flux out through the boundary faces (zero when mass is conserved).
-template <int dim, class Backend, class Real>
-double boundary_outflux(const flow::FractionalStep<dim, Backend, Real>& flow) {
+template <int dim, class Backend, class Real, class Decomposition>
+double boundary_outflux(const flow::FractionalStep<dim, Backend, Real, Decomposition>& flow) {
   const auto& g = flow.grid();
   const auto& faces = flow.face_velocity();
   double q = 0;

@@ -38,8 +38,26 @@
 
 namespace dfsi::flow {
 
-template <int dim, class Backend = linalg::Fft, class Real = double>
+namespace detail {
+template <class Decomposition, class Field, class Rules, class = void>
+struct decomposes : std::false_type {};
+template <class Decomposition, class Field, class Rules>
+struct decomposes<
+    Decomposition, Field, Rules,
+    std::void_t<decltype(std::declval<const Decomposition&>().local_box()),
+                decltype(std::declval<const Decomposition&>().global_box()),
+                decltype(std::declval<const Decomposition&>().fill_ghosts(std::declval<Field&>(), std::declval<const Rules&>()))>>
+    : std::true_type {};
+}  // namespace detail
+
+// The flow of one rank: its fields cover the decomposition's local box (DESIGN decision 3), and
+// their ghost layers are filled by the decomposition (parallel/serial.hpp says what one has).
+template <int dim, class Backend = linalg::Fft, class Real = double, class Decomposition = parallel::Serial<dim, Real>>
 class FractionalStep {
+  static_assert(detail::decomposes<Decomposition, grid::Field<dim, Real>, parallel::GhostRules<dim, Real>>::value,
+                "flow::FractionalStep: the decomposition must have local_box(), global_box() and fill_ghosts(field, "
+                "rules), as parallel::Serial does");
+
  public:
   using Grid = grid::Grid<dim, Real>;
   using Point = Vec<dim, Real>;
@@ -292,6 +310,7 @@ class FractionalStep {
   long steps() const { return steps_; }
   Real viscosity() const { return nu_; }
   const Grid& grid() const { return grid_; }
+  const Decomposition& decomposition() const { return decomposition_; }
   const BoundaryConditions& boundary_conditions() const { return bcs_; }
   const Field& velocity(int comp) const { return u_[comp]; }
   const grid::VectorField<dim, Real>& velocity() const { return u_; }
@@ -371,7 +390,7 @@ class FractionalStep {
   Grid grid_;
   BoundaryConditions bcs_;
   BoundaryValues<dim, Real> boundary_;
-  parallel::Serial<dim, Real> decomposition_;
+  Decomposition decomposition_;
   Real nu_;
   Point body_force_ = Point::Zero();
   Real t_ = 0, dt_old_ = 0, dt_ = 0, a_ = 0;

@@ -1,7 +1,8 @@
 #pragma once
 // The serial domain decomposition (DESIGN decision 3): one rank owns the whole box. Every loop
 // runs over local_box(), and ghost layers are filled by fill_ghosts(); an MPI decomposition
-// provides the same two calls, exchanging the periodic and inter-rank layers.
+// provides the same calls, exchanging the periodic and inter-rank layers. The decomposition is a
+// policy of the solver (DefaultPolicies::decomposition), handed to the flow it builds.
 #include <array>
 #include <vector>
 

@@ -17,6 +17,22 @@ struct TwoProjectionQuasiNewton : DefaultPolicies {
   using coupling = dfsi::coupling::QuasiNewton;
 };
 
+// The serial decomposition that counts the ghost fills it is asked for: whether the flow
+// fills its ghosts through the bundle's decomposition.
+template <int d>
+struct CountingSerial : parallel::Serial<d> {
+  explicit CountingSerial(const grid::Grid<d>& g) : parallel::Serial<d>(g) {}
+  void fill_ghosts(grid::Field<d>& f, const parallel::GhostRules<d>& rules) const {
+    ++fills;
+    parallel::Serial<d>::fill_ghosts(f, rules);
+  }
+  static inline long fills = 0;
+};
+struct Counted : DefaultPolicies {
+  template <int d>
+  using decomposition = CountingSerial<d>;
+};
+
 template <class Policies>
 Solver<2, Policies> box() {
   grid::Grid<2> g({32, 64}, Vec<2>(0, 0), Vec<2>(1, 2));
@@ -42,6 +58,22 @@ TEST_CASE("Solver: the bundle names the interface and the coupling", "[solver]")
   auto mine = box<TwoProjectionQuasiNewton>();
   CHECK(std::is_same<decltype(mine)::Interface, spm::TwoProjection<2>>::value);
   CHECK(mine.options().method == coupling::Method::QuasiNewton);
+}
+
+TEST_CASE("Solver: the bundle's decomposition is the flow's", "[solver]") {
+  auto counted = box<Counted>();
+  const long before = CountingSerial<2>::fills;
+  counted.add(disk(1, 0.5, 1.5));
+  counted.step(counted.time_step(0.5));
+  CHECK(CountingSerial<2>::fills > before);
+  auto plain = box<DefaultPolicies>();
+  plain.add(disk(1, 0.5, 1.5));
+  plain.step(plain.time_step(0.5));
+  // the same flow either way: the counting decomposition fills the ghosts as the serial one does
+  for (int c = 0; c < 2; ++c) {
+    const auto &a = counted.flow().velocity(c), &b = plain.flow().velocity(c);
+    CHECK(std::equal(a.data(), a.data() + a.size(), b.data()));
+  }
 }
 
 TEST_CASE("Solver: particles are added and removed while it runs", "[solver]") {
