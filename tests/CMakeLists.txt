@@ -17,8 +17,10 @@ dfsi_test(dfsi_unit unit
           unit/diagnostics/diagnostics_test.cpp unit/coupling/relaxation_test.cpp
           unit/solver/solver_test.cpp unit/sim/ghost_test.cpp)
 if(DFSI_WITH_SCENE)
-  dfsi_test(dfsi_unit_scene unit unit/scene/scene_test.cpp unit/scene/units_test.cpp)
+  dfsi_test(dfsi_unit_scene unit unit/scene/scene_test.cpp unit/scene/units_test.cpp unit/scene/broken_scenes_test.cpp)
   target_link_libraries(dfsi_unit_scene PRIVATE dfsi::scene)
+  target_compile_definitions(dfsi_unit_scene PRIVATE DFSI_RUN="$<TARGET_FILE:dfsi-run>")
+  add_dependencies(dfsi_unit_scene dfsi-run)
 endif()
 dfsi_test(dfsi_convergence convergence
           convergence/taylor_green_test.cpp convergence/ethier_steinman_test.cpp convergence/sim_couette_test.cpp)

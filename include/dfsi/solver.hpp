@@ -29,6 +29,7 @@
 #include "dfsi/linalg/fft.hpp"
 #include "dfsi/parallel/serial.hpp"
 #include "dfsi/particles/particle.hpp"
+#include "dfsi/particles/placement.hpp"
 #include "dfsi/spm/one_projection.hpp"
 
 namespace dfsi {
@@ -113,10 +114,13 @@ class Solver {
     flow_.set_initial([](const Vec<dim>&) { return Vec<dim>::Zero(); });
   }
 
-  // Particles may be added and removed between steps; their ids must stay unique.
+  // Particles may be added and removed between steps; their ids must stay unique. A body that
+  // moves must lie inside the domain, and bodies may not overlap unless the collision law lets
+  // them touch (particles/placement.hpp).
   Particle& add(Particle p) {
     for (const Particle& q : particles_)
       if (q.id() == p.id()) fail("solver: a particle with id {} is already there", p.id());
+    particles::check_placement(p, particles_, flow_.grid(), Collision::active);
     particles_.push_back(std::move(p));
     return particles_.back();
   }

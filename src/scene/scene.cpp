@@ -1,5 +1,6 @@
 #include "dfsi/scene/scene.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -12,14 +13,23 @@ namespace dfsi::scene {
 
 namespace {
 
-// One TOML table with the keys read from it; finish() refuses the rest.
+// "in [lo, hi]", "> 0", "≥ lo": what a range check would accept, for its message.
+std::string valid_range(double lo, double hi) {
+  if (lo == 1e-300 && hi == 1e300) return "> 0";
+  if (hi == 1e300) return fmt::format(">= {}", lo);
+  if (lo == -1e300) return fmt::format("<= {}", hi);
+  return fmt::format("in [{}, {}]", lo, hi);
+}
+
+// One TOML table with the keys read from it; finish() refuses the rest. A table built from a
+// CSV line has no source position: `line` gives it.
 class Section {
  public:
-  Section(const toml::table& t, std::string name, const std::filesystem::path& file)
-      : table_(t), name_(std::move(name)), file_(file) {}
+  Section(const toml::table& t, std::string name, const std::filesystem::path& file, int line = 0)
+      : table_(t), name_(std::move(name)), file_(file), line_(line) {}
 
   [[noreturn]] void error(const toml::node* n, const std::string& key, const std::string& reason) const {
-    const auto line = n ? n->source().begin.line : table_.source().begin.line;
+    const auto line = line_ > 0 ? line_ : n ? n->source().begin.line : table_.source().begin.line;
     fail("{}:{}: [{}] {}: {}", file_.string(), line, name_, key, reason);
   }
   const toml::node* node(const std::string& key) {
@@ -35,9 +45,25 @@ class Section {
       error(nullptr, key, "missing (a number is required)");
     }
     const auto v = n->value<double>();
-    if (!v) error(n, key, "must be a number");
-    if (*v < lo || *v > hi) error(n, key, fmt::format("{} is out of range [{}, {}]", *v, lo, hi));
+    if (!v) error(n, key, fmt::format("must be a number {}", valid_range(lo, hi)));
+    // NaN passes `x < lo || x > hi`: refuse it, and infinities, by name
+    if (!std::isfinite(*v)) error(n, key, fmt::format("must be a finite number {}, not {}", valid_range(lo, hi), *v));
+    if (*v < lo || *v > hi) error(n, key, fmt::format("must be {}, not {}", valid_range(lo, hi), *v));
     return *v;
+  }
+  // A whole number (2, not 2.5) in [lo, hi].
+  int integer(const std::string& key, std::optional<int> fallback, int lo, int hi) {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (fallback) return *fallback;
+      error(nullptr, key, fmt::format("missing (a whole number in [{}, {}])", lo, hi));
+    }
+    return whole(n, key, n->value<double>(), lo, hi);
+  }
+  int whole(const toml::node* n, const std::string& key, std::optional<double> v, int lo, int hi) const {
+    if (!v || !std::isfinite(*v) || *v != std::floor(*v) || *v < lo || *v > hi)
+      error(n, key, fmt::format("must be a whole number in [{}, {}], not {}", lo, hi, n ? format_node(*n) : "nothing"));
+    return int(*v);
   }
   std::string text(const std::string& key, std::optional<std::string> fallback, const std::set<std::string>& allowed) {
     const toml::node* n = node(key);
@@ -65,9 +91,18 @@ class Section {
     std::array<double, 3> out{};
     for (int d = 0; d < dim; ++d) {
       const auto v = (*a)[d].value<double>();
-      if (!v) error(n, key, "must hold numbers only");
+      if (!v || !std::isfinite(*v)) error(n, key, fmt::format("must hold {} finite numbers", dim));
       out[d] = *v;
     }
+    return out;
+  }
+  // An array of `dim` whole numbers in [lo, hi].
+  std::array<int, 3> integers(const std::string& key, int dim, int lo, int hi) {
+    const toml::node* n = node(key);
+    const toml::array* a = n ? n->as_array() : nullptr;
+    if (!a || int(a->size()) != dim) error(n, key, fmt::format("must be an array of {} whole numbers in [{}, {}]", dim, lo, hi));
+    std::array<int, 3> out{1, 1, 1};
+    for (int d = 0; d < dim; ++d) out[d] = whole(&(*a)[d], key, (*a)[d].value<double>(), lo, hi);
     return out;
   }
   // Numbers, or strings that are expressions of x, y, z and t (scene/expression.hpp); zeros if
@@ -80,8 +115,10 @@ class Section {
     if (!a || int(a->size()) != dim) error(n, key, fmt::format("must be an array of {} numbers or expressions", dim));
     for (int d = 0; d < dim; ++d) {
       const toml::node& e = (*a)[d];
-      if (const auto v = e.value<double>()) out[d] = *v;
-      else if (const auto text = e.value<std::string>())
+      if (const auto v = e.value<double>()) {
+        if (!std::isfinite(*v)) error(n, key, "must hold finite numbers, or expressions of x, y, z and t");
+        out[d] = *v;
+      } else if (const auto text = e.value<std::string>())
         out[d] =
             Expression::parse(*text, fmt::format("{}:{}: [{}] {}[{}]", file_.string(), e.source().begin.line, name_, key, d));
       else error(n, key, "must hold numbers, or strings that are expressions of x, y, z and t");
@@ -95,9 +132,16 @@ class Section {
   }
 
  private:
+  static std::string format_node(const toml::node& n) {
+    std::ostringstream out;
+    n.visit([&](const auto& value) { out << value; });
+    return out.str();
+  }
+
   const toml::table& table_;
   std::string name_;
   std::filesystem::path file_;
+  int line_ = 0;
   std::set<std::string> used_;
 };
 
@@ -156,34 +200,68 @@ ParticleSpec read_particle(Section& s, int dim) {
 
 // CSV particles: a header naming the columns, then one particle a line. Columns: shape,
 // size1[, size2, size3], density, x, y[, z][, vx, vy, vz][, angle | phi, theta, psi].
+// The cells of one CSV line, without a Windows line end.
+std::vector<std::string> csv_cells(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
+    cells.push_back(line.substr(start, comma - start));
+  cells.push_back(line.substr(start));
+  return cells;
+}
+
 std::vector<ParticleSpec> read_particle_csv(const std::filesystem::path& file, int dim) {
   std::ifstream in(file);
   if (!in) fail("{}: cannot open the particle file", file.string());
   std::string line;
-  std::getline(in, line);
-  std::vector<std::string> columns;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) columns.push_back(c);
-  }
+  if (!std::getline(in, line))
+    fail("{}:1: the particle file is empty: its first line names the columns (shape, size1, …, density, x, y, …)", file.string());
+  static const std::set<std::string> known{"shape",
+                                           "size1",
+                                           "size2",
+                                           "size3",
+                                           "density",
+                                           "x",
+                                           "y",
+                                           "z",
+                                           "vx",
+                                           "vy",
+                                           "vz",
+                                           "angle",
+                                           "phi",
+                                           "theta",
+                                           "psi",
+                                           "motion",
+                                           "hold_rotation_until"};
+  const std::vector<std::string> columns = csv_cells(line);
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (!known.count(columns[i]))
+      fail(
+          "{}:1: column {} '{}' is not one of shape, size1-3, density, x, y, z, vx, vy, vz, angle, phi, theta, psi, "
+          "motion, hold_rotation_until",
+          file.string(), i + 1, columns[i]);
   std::vector<ParticleSpec> out;
   int number = 1;
   while (std::getline(in, line)) {
     ++number;
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream ss(line);
-    std::string cell;
+    if (line.empty() || line == "\r" || line[0] == '#') continue;
+    const std::vector<std::string> cells = csv_cells(line);
+    if (cells.size() != columns.size())
+      fail("{}:{}: {} cells, where the header names {} columns", file.string(), number, cells.size(), columns.size());
     toml::table t;
-    for (std::size_t i = 0; i < columns.size() && std::getline(ss, cell, ','); ++i) {
-      if (columns[i] == "shape" || columns[i] == "motion") t.insert(columns[i], cell);
-      else {
-        try {
-          t.insert(columns[i], std::stod(cell));
-        } catch (const std::exception&) {
-          fail("{}:{}: column {}: '{}' is not a number", file.string(), number, columns[i], cell);
-        }
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      const std::string& cell = cells[i];
+      if (columns[i] == "shape" || columns[i] == "motion") {
+        t.insert(columns[i], cell);
+        continue;
       }
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      while (end && (*end == ' ' || *end == '\t')) ++end;
+      if (cell.empty() || end == cell.c_str() || *end != '\0' || !std::isfinite(v))
+        fail("{}:{}: column {} '{}': '{}' is not a finite number", file.string(), number, i + 1, columns[i], cell);
+      t.insert(columns[i], v);
     }
     // gather the vector columns the inline form has as arrays
     auto pack = [&](const std::string& key, std::vector<std::string> names) {
@@ -211,7 +289,7 @@ std::vector<ParticleSpec> read_particle_csv(const std::filesystem::path& file, i
            std::vector<std::string>(size.begin(), size.begin() + dim));
     }
     if (dim == 3) pack("euler", {"phi", "theta", "psi"});
-    Section s(t, fmt::format("particles line {}", number), file);
+    Section s(t, "particles", file, number);
     out.push_back(read_particle(s, dim));
     s.finish();
   }
@@ -238,13 +316,10 @@ Scene read(const std::filesystem::path& file) {
   }
   {
     Section s(sub_table(root, "domain", file, true), "domain", file);
-    sc.dimension = int(s.number("dimension", {}, 2, 3));
+    sc.dimension = s.integer("dimension", {}, 2, 3);
     const int dim = sc.dimension;
-    const auto cells = s.vector("cells", dim);
-    for (int d = 0; d < dim; ++d) {
-      if (cells[d] < 2 || cells[d] != std::floor(cells[d])) s.error(s.node("cells"), "cells", "entries must be integers >= 2");
-      sc.cells[d] = int(cells[d]);
-    }
+    const auto cells = s.integers("cells", dim, 2, 1 << 20);
+    for (int d = 0; d < dim; ++d) sc.cells[d] = cells[d];
     sc.lower = s.vector("lower", dim);
     sc.upper = s.vector("upper", dim);
     for (int d = 0; d < dim; ++d)
@@ -308,11 +383,10 @@ Scene read(const std::filesystem::path& file) {
     sc.epsilon = s.number("epsilon", 0.01, 1e-300);
     sc.velocity_scale = s.number("velocity_scale", 0.0, 1e-300);  // 0: the run's own (scene_run.cpp)
     sc.length_scale = s.number("length_scale", 0.0, 1e-300);
-    sc.max_subiterations = int(s.number("max_subiterations", 100.0, 1, 100000));
+    sc.max_subiterations = s.integer("max_subiterations", 100, 1, 100000);
     if (const toml::node* n = s.node("converge_fluid")) {
-      const auto b = n->value<bool>();
-      if (!b) s.error(n, "converge_fluid", "must be true or false");
-      sc.converge_fluid = *b;
+      if (!n->is_boolean()) s.error(n, "converge_fluid", "must be true or false");
+      sc.converge_fluid = *n->value<bool>();
     }
     s.finish();
   }

@@ -8,6 +8,8 @@
 #include "dfsi/methods.hpp"
 #include "dfsi/run.hpp"
 #include "dfsi/scene/scene.hpp"
+
+#include "dfsi/core/memory.hpp"
 #include "dfsi/sim/sharp_interface.hpp"
 #include "dfsi/solver.hpp"
 #include "dfsi/spm/one_projection.hpp"
@@ -104,7 +106,9 @@ std::string scene_key(const Scene& s) {
 template <int dim, class Policies>
 int run_scene(const Scene& s, const RunOptions& run_options) {
   std::array<int, dim> cells;
-  for (int d = 0; d < dim; ++d) cells[d] = s.cells[d];
+  double count = 1;
+  for (int d = 0; d < dim; ++d) count *= cells[d] = s.cells[d];
+  check_memory(count, dim);
   grid::Grid<dim> g(cells, vec<dim>(s.lower), vec<dim>(s.upper));
   using Form = typename Policies::template interface<dim>;
   const rigid::Scheme scheme = s.integrator == "bdf1"   ? rigid::Scheme::Bdf1
@@ -140,7 +144,11 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
     settings.probes.push_back(
         {p.name, vec<dim>(p.position),
          p.quantity == "pressure" ? diagnostics::ProbeQuantity::Pressure : diagnostics::ProbeQuantity::Velocity});
-  for (auto& p : bodies) solver.add(std::move(p));
+  for (auto& p : bodies) try {
+      solver.add(std::move(p));
+    } catch (const Error& e) {  // a body outside the domain or on another: name the scene
+      fail("{}: {}", s.file.string(), e.what());
+    }
 
   coupling::Options& options = solver.options();
   options.method = coupling::parse_method(s.coupling);  // the scene's choice, at run time

@@ -19,6 +19,11 @@ template <int dim, class Real>
 Real volume(const Shape<dim, Real>& s) {
   return std::visit([](const auto& shape) { return shape.volume(); }, s);
 }
+// Signed distance to the surface at a point in body coordinates: positive inside.
+template <int dim, class Real>
+Real signed_distance(const Shape<dim, Real>& s, const Vec<dim, Real>& x) {
+  return std::visit([&](const auto& shape) { return shape.signed_distance(x); }, s);
+}
 template <int dim, class Real>
 Vec<dim, Real> half_extent(const Shape<dim, Real>& s) {
   return std::visit([](const auto& shape) { return shape.half_extent(); }, s);

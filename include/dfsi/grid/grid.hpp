@@ -18,6 +18,8 @@ class Grid : DimensionCheck<dim> {
     static const char* axis_name = "xyz";
     for (int d = 0; d < dim; ++d) {
       if (cells[d] <= 0) fail("grid: the number of cells along {} must be positive, got {}", axis_name[d], cells[d]);
+      if (!std::isfinite(lower[d]) || !std::isfinite(upper[d]))
+        fail("grid: the bounds along {} must be finite numbers, got [{}, {}]", axis_name[d], lower[d], upper[d]);
       if (!(upper[d] > lower[d]))
         fail("grid: the upper bound along {} ({}) must exceed the lower bound ({})", axis_name[d], upper[d], lower[d]);
       box_.hi[d] = cells[d];

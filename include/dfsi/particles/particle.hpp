@@ -34,17 +34,27 @@ class Particle {
            rigid::Scheme scheme = rigid::Scheme::Bdf3)
       : id_(id),
         shape_(shape),
-        density_(density),
+        density_(checked_density(id, shape, density, initial)),
         motion_(motion),
         body_(scheme,
               rigid::MassProperties<dim, Real>{density * geometry::volume(shape), geometry::principal_inertia(shape, density)},
               initial) {
-    if (!(density > 0)) fail("particle {}: the density must be positive, got {}", id, density);
     if (std::holds_alternative<geometry::GaussianBump<dim, Real>>(shape) && motion != Motion::Fixed)
       fail("particle {}: a Gaussian bump is a fixed body (its origin is not its centroid)", id);
   }
 
   int id() const { return id_; }
+  // The density, once the particle's numbers are known to be usable: NaN passes every range
+  // test downstream (a body with a NaN angle would feel no fluid), so it is refused here.
+  static Real checked_density(int id, const Shape& shape, Real density, const State& initial) {
+    if (!(density > 0 && std::isfinite(density))) fail("particle {}: the density must be a positive number, got {}", id, density);
+    const Real v = geometry::volume(shape);
+    if (!(v > 0 && std::isfinite(v))) fail("particle {}: the shape's sizes must be positive numbers (its volume is {})", id, v);
+    if (!initial.position.allFinite() || !initial.velocity.allFinite() || !initial.angular_velocity.allFinite() ||
+        !initial.orientation.to_world(Vec<dim, Real>(Vec<dim, Real>::UnitX())).allFinite())
+      fail("particle {}: its position, velocity and orientation must be finite numbers", id);
+    return density;
+  }
   // A free body whose rotation is held (no torque, ω stays as it starts) up to time t: the
   // constraint of a body released to turn only once the flow has developed.
   void hold_rotation_until(Real t) { rotation_held_until_ = t; }
@@ -68,6 +78,10 @@ class Particle {
   rigid::Integrator<dim, Real>& body() { return body_; }
   const rigid::Integrator<dim, Real>& body() const { return body_; }
 
+  // Signed distance to its surface at a world point (positive inside), in its current state.
+  Real signed_distance(const Vec<dim, Real>& x) const {
+    return geometry::signed_distance(shape_, Vec<dim, Real>(state().orientation.to_body(Vec<dim, Real>(x - state().position))));
+  }
   // Half-extents of a world-axis box that contains the particle in its current orientation.
   Vec<dim, Real> world_half_extent() const {
     const Vec<dim, Real> h = geometry::half_extent(shape_);

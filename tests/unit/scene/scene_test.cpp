@@ -92,7 +92,7 @@ TEST_CASE("Scene errors name the file, line, key and reason", "[scene]") {
   SECTION("value out of range") {
     std::string text = base_scene;
     text.replace(text.find("viscosity = 0.05"), 16, "viscosity = -1.0");
-    CHECK_THROWS_WITH(dfsi::scene::read(write("range.toml", text)), Catch::Contains("[fluid] viscosity: -1 is out of range"));
+    CHECK_THROWS_WITH(dfsi::scene::read(write("range.toml", text)), Catch::Contains("[fluid] viscosity: must be > 0, not -1"));
   }
   SECTION("a choice that does not exist") {
     std::string text = base_scene;
@@ -136,7 +136,7 @@ TEST_CASE("Particles come from a CSV file, one line each", "[scene]") {
   CHECK(s.particles[0].velocity[1] == 0.1);
   write("bad.csv", "shape,size1,density,x,y\ndisk,0.05,heavy,0.3,0.4\n");
   const auto bad = write("bad.toml", std::string(base_scene) + "\n[particles]\nfile = \"bad.csv\"\n");
-  CHECK_THROWS_WITH(dfsi::scene::read(bad), Catch::Contains("bad.csv:2: column density: 'heavy' is not a number"));
+  CHECK_THROWS_WITH(dfsi::scene::read(bad), Catch::Contains("bad.csv:2: column 3 'density': 'heavy' is not a finite number"));
 }
 
 TEST_CASE("dfsi-run runs the solver a scene names", "[scene]") {

@@ -247,3 +247,48 @@ TEST_CASE("Solver: free and rotating bodies take sub-iterations, fixed and presc
   CHECK(passes(particles::Motion::Fixed) == 1);
   CHECK(passes(particles::Motion::Prescribed) == 1);
 }
+
+TEST_CASE("Solver: a body that moves lies inside the domain, and bodies do not overlap without a contact law", "[solver]") {
+  auto solver = box<DefaultPolicies>();  // the box is [0, 1] × [0, 2]
+  CHECK_THROWS_WITH(solver.add(disk(1, 0.05, 1)), Catch::Contains("leaves the domain"));
+  rigid::State<2> big;
+  big.position = Vec<2>(0.5, 1);
+  CHECK_THROWS_WITH(solver.add(particles::Particle<2>(2, geometry::Sphere<2>{0.6}, 2.0, big)),
+                    Catch::Contains("particle 2: its box [-0.1, 1.1] along x leaves the domain"));
+  // a fixed body may reach through the boundary, as a bump on a wall does
+  CHECK_NOTHROW(solver.add(particles::Particle<2>(
+      3, geometry::Sphere<2>{0.2}, 2.0,
+      [] {
+        rigid::State<2> s;
+        s.position = Vec<2>(0, 1);
+        return s;
+      }(),
+      particles::Motion::Fixed)));
+  solver.add(disk(4, 0.5, 0.5));
+  CHECK_THROWS_WITH(solver.add(disk(5, 0.55, 0.5)), Catch::Contains("particles 4 and 5 overlap by"));
+  CHECK_NOTHROW(solver.add(disk(6, 0.5, 0.75)));  // 0.05 apart: they do not touch
+  // with a contact law the bodies may touch
+  auto touching = box<Bouncing>();
+  touching.add(disk(1, 0.5, 0.5));
+  CHECK_NOTHROW(touching.add(disk(2, 0.55, 0.5)));
+  // an upright ellipse, and a lying one whose side reaches its lower tip
+  rigid::State<2> along;
+  along.position = Vec<2>(0.5, 1.5);
+  along.orientation = rigid::Orientation<2>(M_PI / 2);
+  CHECK_NOTHROW(solver.add(particles::Particle<2>(7, geometry::Ellipsoid<2>{Vec<2>(0.2, 0.05)}, 2.0, along)));
+  rigid::State<2> across = along;
+  across.position = Vec<2>(0.5, 1.32);
+  across.orientation = rigid::Orientation<2>(0);
+  CHECK_THROWS_WITH(solver.add(particles::Particle<2>(8, geometry::Ellipsoid<2>{Vec<2>(0.3, 0.05)}, 2.0, across)),
+                    Catch::Contains("particles 7 and 8 overlap"));
+}
+
+TEST_CASE("A particle with a NaN in its state or shape is refused", "[solver]") {
+  rigid::State<2> s;
+  s.orientation = rigid::Orientation<2>(std::nan(""));
+  CHECK_THROWS_WITH(particles::Particle<2>(1, geometry::Sphere<2>{0.1}, 2.0, s), Catch::Contains("finite"));
+  CHECK_THROWS_WITH(particles::Particle<2>(1, geometry::Sphere<2>{std::nan("")}, 2.0, rigid::State<2>{}),
+                    Catch::Contains("sizes must be positive"));
+  CHECK_THROWS_WITH(particles::Particle<2>(1, geometry::Sphere<2>{0.1}, std::nan(""), rigid::State<2>{}),
+                    Catch::Contains("density"));
+}

@@ -1,0 +1,214 @@
+// Broken scenes and particle files, each given to dfsi-run: every one must stop with exit code 1
+// and a message that names what is wrong (the key, the column, the folder), never crash and
+// never run (a NaN passes every range check unless it is refused by name).
+#include <sys/wait.h>
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+const std::string base = R"([domain]
+dimension = 2
+cells = [16, 24]
+lower = [0.0, 0.0]
+upper = [1.0, 1.5]
+
+[fluid]
+viscosity = 0.05
+density = 1.0
+gravity = [0.0, -1.0]
+
+[boundary]
+x_low = "wall"
+x_high = "wall"
+
+[method]
+interface = "spm-2p"
+coupling = "aitken"
+relaxation = 0.5
+epsilon = 0.01
+max_subiterations = 50
+
+[time]
+end = 0.01
+cfl = 0.4
+dt_max = 0.01
+
+[output]
+folder = "out"
+vti_interval = 0
+
+[[particle]]
+shape = "disk"
+radius = 0.1
+density = 1.5
+position = [0.5, 0.75]
+angle = 0.0
+hold_rotation_until = 0.0
+motion = "free"
+
+[[probe]]
+name = "p1"
+position = [0.5, 1.2]
+quantity = "velocity"
+)";
+
+const fs::path dir = fs::temp_directory_path() / "dfsi_broken_scenes";
+
+fs::path write(const std::string& name, const std::string& text) {
+  fs::create_directories(dir);
+  std::ofstream(dir / name, std::ios::binary) << text;
+  return dir / name;
+}
+
+// The base scene with one line replaced (it must be there, once).
+std::string with(const std::string& line, const std::string& replacement) {
+  const auto at = base.find(line + "\n");
+  if (at == std::string::npos || base.find(line + "\n", at + 1) != std::string::npos)
+    throw std::logic_error("broken_scenes_test: '" + line + "' is not one line of the base scene");
+  return base.substr(0, at) + replacement + "\n" + base.substr(at + line.size() + 1);
+}
+
+struct Outcome {
+  int code = -1;
+  std::string message;
+};
+
+Outcome run(const fs::path& scene) {
+  const fs::path err = scene.string() + ".err";
+  const std::string command = std::string(DFSI_RUN) + " '" + scene.string() + "' > /dev/null 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text.str()};
+}
+
+struct Broken {
+  std::string scene;     // the whole text
+  std::string expected;  // what the message must name (empty: the scene's file and a line)
+};
+}  // namespace
+
+TEST_CASE("dfsi-run runs the base scene of the broken ones", "[scene]") {
+  const Outcome o = run(write("base.toml", base));
+  INFO(o.message);
+  CHECK(o.code == 0);
+}
+
+TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]") {
+  const std::string second_disk = "\n[[particle]]\nshape = \"disk\"\nradius = 0.1\ndensity = 1.5\nposition = [0.55, 0.75]\n";
+  const std::string particles_from = "\n[particles]\nfile = ";
+  write("solid.csv", "shape,size1,density,x,y\ndisk,0.05,1.5abc,0.3,0.4\n");
+  write("long_row.csv", "shape,size1,density,x,y\ndisk,0.05,1.5,0.3,0.4,7\n");
+  write("empty.csv", "");
+  write("colour.csv", "shape,colour,density,x,y\ndisk,red,1.5,0.3,0.4\n");
+  write("nan.csv", "shape,size1,density,x,y\ndisk,0.05,1.5,nan,0.4\n");
+  write("negative.csv", "shape,size1,density,x,y\ndisk,-0.05,1.5,0.3,0.4\n");
+  write("a_file", "not a folder\n");
+  const std::vector<Broken> cases{
+      {with("dimension = 2", "dimension = 2.5"), "dimension"},
+      {with("dimension = 2", "dimension = 4"), "dimension"},
+      {with("dimension = 2", "dimension = \"2\""), "dimension"},
+      {with("cells = [16, 24]", "cells = [3e9, 24]"), "cells"},
+      {with("cells = [16, 24]", "cells = [16.5, 24]"), "cells"},
+      {with("cells = [16, 24]", "cells = [1, 24]"), "cells"},
+      {with("cells = [16, 24]", "cells = [16]"), "cells"},
+      {with("cells = [16, 24]", "cells = [16, -24]"), "cells"},
+      {with("cells = [16, 24]", "cells = [16, nan]"), "cells"},
+      {with("cells = [16, 24]", "cells = [1000000, 1000000]"), "needs about"},
+      {with("lower = [0.0, 0.0]", "lower = [0.0, nan]"), "lower"},
+      {with("upper = [1.0, 1.5]", "upper = [inf, 1.5]"), "upper"},
+      {with("upper = [1.0, 1.5]", "upper = [0.0, 1.5]"), "upper"},
+      {with("viscosity = 0.05", "viscosity = nan"), "viscosity"},
+      {with("viscosity = 0.05", "viscosity = -0.05"), "viscosity"},
+      {with("viscosity = 0.05", "viscosity = 0.0"), "viscosity"},
+      {with("viscosity = 0.05", "viscosity = \"thin\""), "viscosity"},
+      {with("density = 1.0", "density = inf"), "density"},
+      {with("gravity = [0.0, -1.0]", "gravity = [0.0]"), "gravity"},
+      {with("gravity = [0.0, -1.0]", "gravity = [0.0, nan]"), "gravity"},
+      {with("x_low = \"wall\"", "x_low = \"wal\""), "x_low"},
+      {with("x_low = \"wall\"", "x_low = 3"), "x_low"},
+      {with("x_low = \"wall\"", "x_low = { type = \"inflow\" }"), "velocity"},
+      {with("x_low = \"wall\"", "x_low = { type = \"inflow\", velocity = [\"1 +\", 0.0] }"), "velocity"},
+      {with("x_low = \"wall\"", "x_low = { type = \"moving_wall\", velocity = [\"y\", 0.0] }"), "velocity"},
+      {with("x_low = \"wall\"", "x_low = { type = \"inflow\", velocity = [nan, 0.0] }"), "velocity"},
+      {with("x_low = \"wall\"", "x_lo = \"wall\""), "x_lo"},
+      {with("interface = \"spm-2p\"", "interface = \"spm-3p\""), "interface"},
+      {with("coupling = \"aitken\"", "coupling = \"magic\""), "coupling"},
+      {with("relaxation = 0.5", "relaxation = nan"), "relaxation"},
+      {with("relaxation = 0.5", "relaxation = 5"), "relaxation"},
+      {with("epsilon = 0.01", "epsilon = 0"), "epsilon"},
+      {with("max_subiterations = 50", "max_subiterations = 1.5"), "max_subiterations"},
+      {with("max_subiterations = 50", "max_subiterations = 0"), "max_subiterations"},
+      {with("max_subiterations = 50", "max_subiterations = 50\nreynolds = -3"), "reynolds"},
+      {with("max_subiterations = 50", "max_subiterations = 50\nreynolds = nan"), "reynolds"},
+      {with("max_subiterations = 50", "max_subiterations = 50\nthickness = \"3-29\""), "thickness"},
+      {with("max_subiterations = 50", "max_subiterations = 50\nthickness = \"thin\""), "thickness"},
+      {with("max_subiterations = 50", "max_subiterations = 50\nconverge_fluid = 1"), "converge_fluid"},
+      {with("end = 0.01", "end = nan"), "end"},
+      {with("end = 0.01", "end = -1"), "end"},
+      {with("end = 0.01", "end = inf"), "end"},
+      {with("cfl = 0.4", "cfl = 0"), "cfl"},
+      {with("cfl = 0.4", "cfl = nan"), "cfl"},
+      {with("dt_max = 0.01", "dt_max = -1"), "dt_max"},
+      {with("folder = \"out\"", "folder = 3"), "folder"},
+      {with("folder = \"out\"", "folder = \"a_file/sub\""), "a_file"},
+      {with("vti_interval = 0", "vti_interval = -1"), "vti_interval"},
+      {with("vti_interval = 0", "vti_interval = nan"), "vti_interval"},
+      {with("shape = \"disk\"", "shape = \"cube\""), "shape"},
+      {with("radius = 0.1", "radius = nan"), "radius"},
+      {with("radius = 0.1", "radius = -0.1"), "radius"},
+      {with("radius = 0.1", ""), "radius"},
+      {with("density = 1.5", "density = 0"), "density"},
+      {with("density = 1.5", "density = nan"), "density"},
+      {with("position = [0.5, 0.75]", "position = [0.5]"), "position"},
+      {with("position = [0.5, 0.75]", "position = [0.5, nan]"), "position"},
+      {with("position = [0.5, 0.75]", "position = [2.0, 0.75]"), "outside the domain"},
+      {with("position = [0.5, 0.75]", "position = [0.05, 0.75]"), "leaves the domain"},
+      {with("radius = 0.1", "radius = 2.0"), "leaves the domain"},
+      {with("angle = 0.0", "angle = nan"), "angle"},
+      {with("angle = 0.0", "angle = inf"), "angle"},
+      {with("hold_rotation_until = 0.0", "hold_rotation_until = nan"), "hold_rotation_until"},
+      {with("motion = \"free\"", "motion = \"spinning\""), "motion"},
+      {with("motion = \"free\"", "motion = \"free\"\ncolour = \"red\""), "colour"},
+      {base + second_disk, "overlap"},
+      {with("[time]", "[timing]"), "timing"},
+      {with("[output]", "[outputs]"), "outputs"},
+      {with("cells = [16, 24]", "cells = [16, 24"), ""},  // a TOML syntax error: the file and line
+      {with("position = [0.5, 1.2]", "position = [0.5, 2.0]"), "position"},
+      {with("quantity = \"velocity\"", "quantity = \"vorticity\""), "quantity"},
+      {base + "\n[[probe]]\nname = \"p1\"\nposition = [0.5, 1.0]\n", "named twice"},
+      {base + particles_from + "\"solid.csv\"\n", "solid.csv:2: column 3 'density'"},
+      {base + particles_from + "\"long_row.csv\"\n", "long_row.csv:2: 6 cells"},
+      {base + particles_from + "\"empty.csv\"\n", "empty.csv:1"},
+      {base + particles_from + "\"colour.csv\"\n", "colour.csv:1: column 2 'colour'"},
+      {base + particles_from + "\"nan.csv\"\n", "nan.csv:2: column 4 'x'"},
+      {base + particles_from + "\"negative.csv\"\n", "negative.csv:2: [particles] radius"},
+      {base + particles_from + "\"missing.csv\"\n", "missing.csv"},
+  };
+  REQUIRE(cases.size() >= 60);
+  for (std::size_t n = 0; n < cases.size(); ++n) {
+    const auto file = write("broken_" + std::to_string(n) + ".toml", cases[n].scene);
+    const Outcome o = run(file);
+    INFO("case " << n << " (" << file.string() << "): " << o.message);
+    CHECK(o.code == 1);
+    const std::string expected = cases[n].expected.empty() ? file.filename().string() + ":" : cases[n].expected;
+    CHECK(o.message.find(expected) != std::string::npos);
+    CHECK(o.message.find("terminate") == std::string::npos);
+  }
+}
+
+TEST_CASE("A particle file with Windows line ends reads as one with Unix ones", "[scene]") {
+  write("crlf.csv", "shape,size1,density,x,y\r\ndisk,0.05,1.5,0.3,0.4\r\n");
+  const Outcome o = run(write("crlf.toml", with("[[particle]]", "[particles]\nfile = \"crlf.csv\"\n\n[[particle]]")));
+  INFO(o.message);
+  CHECK(o.code == 0);
+}
