@@ -22,3 +22,6 @@ target_link_libraries(sphere_studies PRIVATE dfsi_dev CLI11::CLI11)
 
 add_executable(oscillating_study oscillating_study.cpp)
 target_link_libraries(oscillating_study PRIVATE dfsi_dev CLI11::CLI11)
+
+add_executable(fft_planning fft_planning.cpp)
+target_link_libraries(fft_planning PRIVATE dfsi_dev)

@@ -56,6 +56,8 @@ int main(int argc, char** argv) try {
           oscillating_cylinder::write_history(c, r, folder);
           fmt::print("{}\n", oscillating_cylinder::summary(c, r));
           row(r.max_deviation, r.spurious_rms, r.wall_seconds);
+        } catch (const io::CheckpointError&) {  // a refused checkpoint would be refused on every rerun
+          throw;
         } catch (const Error& e) {  // a run that fails is a result of the study, not its end
           fmt::print("oscillating cylinder {}, D/dx = {}, CFL {:g}: failed: {}\n", methods::label(c.method), n, cfl, e.what());
           row(NAN, NAN, NAN);

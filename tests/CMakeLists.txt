@@ -56,4 +56,19 @@ if(DFSI_WITH_SCENE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validation/dfsi_run_restart.sh $<TARGET_FILE:dfsi-run>
                    ${PROJECT_SOURCE_DIR}/examples/05-settling-disk/settling_disk.toml ${CMAKE_CURRENT_BINARY_DIR}/dfsi_run_restart)
   set_tests_properties(dfsi_run.restart_after_sigkill PROPERTIES LABELS validation)
+  # Every shipped scene runs to a shortened end (a few steps; the whole runs are the examples'
+  # READMEs'): scene file and end time.
+  foreach(_scene 04-cylinder/cylinder.toml:0.3 04-cylinder/schafer_turek_2d1.toml:0.05
+                 05-settling-disk/settling_disk.toml:0.01 06-rotating-ellipse/rotating_ellipse.toml:0.2
+                 09-disk-in-channel/disk_in_channel.toml:0.1 10-settling-sphere/settling_sphere.toml:0.1
+                 12-bump-channel/bump_channel.toml:0.3)
+    string(REPLACE ":" ";" _parts ${_scene})
+    list(GET _parts 0 _file)
+    list(GET _parts 1 _end)
+    get_filename_component(_name ${_file} NAME_WE)
+    add_test(NAME scene.${_name}
+             COMMAND dfsi-run --end ${_end} --output ${CMAKE_CURRENT_BINARY_DIR}/scenes/${_name}
+                     ${PROJECT_SOURCE_DIR}/examples/${_file})
+    set_tests_properties(scene.${_name} PROPERTIES LABELS validation ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+  endforeach()
 endif()

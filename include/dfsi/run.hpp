@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "dfsi/core/progress.hpp"
+#include "dfsi/diagnostics/divergence.hpp"
 #include "dfsi/diagnostics/probes.hpp"
 #include "dfsi/diagnostics/trajectory.hpp"
 #include "dfsi/flow/step_size.hpp"
@@ -41,6 +42,12 @@ enum class Restart { Never, Required, IfFound };
 struct Checkpoints {
   std::filesystem::path path;
   double seconds = 600;
+};
+
+struct RunSummary {
+  long steps = 0;
+  double time = 0, wall_seconds = 0, mean_subiterations = 0;
+  bool stopped = false;  // by RunSettings::stop
 };
 
 template <class Solver>
@@ -88,12 +95,6 @@ struct RunSettings {
   double progress_seconds = 2;
 };
 
-struct RunSummary {
-  long steps = 0;
-  double time = 0, wall_seconds = 0, mean_subiterations = 0;
-  bool stopped = false;  // by RunSettings::stop
-};
-
 namespace detail {
 // Cuts a CSV series back to its header and the rows whose first column (t) is at most t_end.
 inline void keep_rows_until(const std::filesystem::path& path, double t_end) {
@@ -111,6 +112,33 @@ inline void keep_rows_until(const std::filesystem::path& path, double t_end) {
 template <class Solver>
 std::filesystem::path wisdom_file(const RunSettings<Solver>& s) {
   return s.fft_wisdom.empty() ? s.output / "fftw_wisdom" : s.fft_wisdom;
+}
+
+// A fresh run's folder holds none of an earlier run's files (its frames would lie beside the
+// new ones); a run in progress has no summary.toml, which is written last (write_summary).
+inline void clear_run_files(const std::filesystem::path& output, bool restarted) {
+  if (output.empty() || !std::filesystem::exists(output)) return;
+  std::filesystem::remove(output / "summary.toml");
+  if (restarted) return;
+  for (const auto& entry : std::filesystem::directory_iterator(output)) {
+    const std::string name = entry.path().filename().string();
+    if ((name.rfind("frame_", 0) == 0 && entry.path().extension() == ".vti") || name == "trajectory.csv" || name == "loads.csv" ||
+        name == "probes.csv")
+      std::filesystem::remove(entry.path());
+  }
+}
+
+// summary.toml: how the run ended (finished, stopped by its stop rule, diverged), where, and
+// what it cost; written last, so that a folder without it is of a run that was killed.
+inline void write_summary(const std::filesystem::path& output, const std::string& status, const std::string& reason,
+                          const RunSummary& r) {
+  if (output.empty()) return;
+  io::write_atomically(output / "summary.toml", [&](std::ostream& out) {
+    out << fmt::format("status = \"{}\"\n", status);
+    if (!reason.empty()) out << fmt::format("reason = \"{}\"\n", reason);
+    out << fmt::format("time = {:.17g}\nsteps = {}\nwall_seconds = {:.3f}\nmean_subiterations = {:.4f}\n", r.time, r.steps,
+                       r.wall_seconds, r.mean_subiterations);
+  });
 }
 
 template <class Solver>
@@ -172,7 +200,12 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
   } else {
     if (s.restart == Restart::Required && !(checkpoint.enabled() && std::filesystem::exists(checkpoint.path())))
       fail("restart: there is no checkpoint {} to go on from", checkpoint.path().string());
-    restarted = checkpoint.restore(visit);
+    try {
+      restarted = checkpoint.restore(visit);
+    } catch (const Error& e) {
+      throw io::CheckpointError(
+          fmt::format("{}\nTo start afresh, remove {} (dfsi-run: run without --restart).", e.what(), checkpoint.path().string()));
+    }
   }
   if (restarted) {
     if (flow.time() > s.end_time * (1 + 1e-12))
@@ -185,6 +218,10 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
     std::fflush(stdout);
   }
 
+  if (writes) {
+    std::filesystem::create_directories(s.output);
+    detail::clear_run_files(s.output, restarted);
+  }
   std::optional<diagnostics::TrajectoryWriter<dim>> trajectory;
   std::optional<io::CsvWriter> loads;
   std::optional<io::VtiWriter<dim>> vti;
@@ -230,6 +267,36 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
   RunSummary summary;
   Progress progress(s.end_time, s.progress_seconds);
   progress.set_start_time(flow.time());
+  const auto summarise = [&] {
+    summary.steps = flow.steps();
+    summary.time = flow.time();
+    summary.wall_seconds = checkpoint.earlier_seconds() + progress.elapsed();
+    summary.mean_subiterations = solver.mean_subiterations();
+  };
+  // A diverging run stops with the step and the reason; its series end at the state where the
+  // growth began, which is kept as the checkpoint, so that no diverged row follows it.
+  diagnostics::DivergenceWatch watch(s.cfl_limit, s.cfl, s.end_time);
+  long sign_step = -1;
+  double sign_time = 0;
+  const auto stop = [&](const std::string& what, const std::string& reason) {
+    trajectory.reset();
+    loads.reset();
+    probes.reset();
+    std::string kept;
+    if (sign_step >= 0) {
+      if (writes)
+        for (const char* series : {"trajectory.csv", "loads.csv", "probes.csv"})
+          if (std::filesystem::exists(s.output / series)) detail::keep_rows_until(s.output / series, sign_time);
+      kept = fmt::format("; the state of step {} (t = {:.6g}), where the growth began, is kept", sign_step, sign_time);
+      if (checkpoint.enabled()) kept += " in " + checkpoint.path().string();
+      if (writes) kept += ", and the series end there";
+    } else if (checkpoint.enabled() && std::filesystem::exists(checkpoint.path())) {
+      kept = "; the last checkpoint is kept in " + checkpoint.path().string();
+    }
+    summarise();
+    detail::write_summary(s.output, "diverged", reason, summary);
+    fail("run: {} at step {} (t = {:.6g}): {}{}", what, flow.steps(), flow.time(), reason, kept);
+  };
   for (bool last = !(flow.time() < s.end_time - 1e-12 * std::max(1.0, std::abs(s.end_time))); !last;) {
     if (s.stop && s.stop(solver)) {
       summary.stopped = true;
@@ -238,13 +305,21 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
     const double rule = std::min(s.step ? s.step(solver) : solver.time_step(s.cfl), s.dt_max);
     const double remaining = s.end_time - flow.time(), dt = flow::step_to_end(rule, remaining);
     last = flow::reaches_end(dt, remaining);
-    solver.step(dt);
+    try {
+      solver.step(dt);
+    } catch (const Error& e) {  // no convergence, a body leaving the domain: the step was not taken
+      stop("stopped", fmt::format("the step to t = {:.6g} failed: {}", flow.time() + dt, e.what()));
+    }
     const double cfl = flow.cfl(dt);
-    if (!(cfl <= s.cfl_limit))
-      fail(
-          "run: CFL {:.3g} above the limit {:g} at step {} (t = {:.6g}): the run diverged; the outputs and "
-          "checkpoint of the steps before are kept",
-          cfl, s.cfl_limit, flow.steps(), flow.time());
+    const std::string why = watch.after_step(flow.speed_over_spacing(), dt, flow.time());
+    if (!why.empty()) stop("diverged", why);
+    if (watch.growth_began()) {
+      sign_step = flow.steps();
+      sign_time = flow.time();
+      checkpoint.save(visit, progress.elapsed());
+    } else if (!watch.growing()) {
+      sign_step = -1;  // it grew, and settled: no sign
+    }
     write(true);
     progress.update(flow.steps(), flow.time(), dt, cfl, int(solver.mean_subiterations()));
     checkpoint.save_if_due(visit, progress.elapsed());
@@ -252,10 +327,11 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
   progress.update(flow.steps(), flow.time(), 0, 0, 0, true);
   checkpoint.remove();
   if (writes && own_wisdom) std::filesystem::remove(wisdom);
-  summary.steps = flow.steps();
-  summary.time = flow.time();
-  summary.wall_seconds = checkpoint.earlier_seconds() + progress.elapsed();
-  summary.mean_subiterations = solver.mean_subiterations();
+  summarise();
+  trajectory.reset();  // closed before the summary says the run is complete
+  loads.reset();
+  probes.reset();
+  detail::write_summary(s.output, summary.stopped ? "stopped" : "finished", "", summary);
   return summary;
 }
 

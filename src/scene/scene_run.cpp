@@ -131,7 +131,7 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   settings.checkpoint_seconds = run_options.checkpoint_seconds;
   settings.key = scene_key(s);
   settings.restart = run_options.restart ? Restart::Required : Restart::Never;
-  settings.fft_wisdom = run_options.fft_wisdom;
+  settings.fft_wisdom = run_options.fft_wisdom.empty() ? linalg::shared_fft_wisdom() : run_options.fft_wisdom;
   plan_as_before(settings);  // a restarted run plans as the run before and repeats its steps
   Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity,
                                interface_parameters<dim, Form>(s, g.min_spacing(), smallest));

@@ -14,14 +14,14 @@
 // gradient at an inflow survives. The face projection is exact (compact Laplacian, no
 // checker-boarding); the cell velocities take the averaged face gradients (an approximate
 // projection) of faces(u*), not Almgren–Bell–Colella's faces(u**) − G_f p^n, whose O(h² Δt)
-// error spoils the temporal order (docs/verification.md).
+// error spoils the temporal order (docs/verification.md). The fields cover the local box of the
+// decomposition (DESIGN decision 3), which fills their ghost layers.
 #include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
 #include <type_traits>
-#include <vector>
 
 #include "dfsi/bdf/bdf.hpp"
 #include "dfsi/core/stopwatch.hpp"
@@ -38,25 +38,10 @@
 
 namespace dfsi::flow {
 
-namespace detail {
-template <class Decomposition, class Field, class Rules, class = void>
-struct decomposes : std::false_type {};
-template <class Decomposition, class Field, class Rules>
-struct decomposes<
-    Decomposition, Field, Rules,
-    std::void_t<decltype(std::declval<const Decomposition&>().local_box()),
-                decltype(std::declval<const Decomposition&>().global_box()),
-                decltype(std::declval<const Decomposition&>().fill_ghosts(std::declval<Field&>(), std::declval<const Rules&>()))>>
-    : std::true_type {};
-}  // namespace detail
-
-// The flow of one rank: its fields cover the decomposition's local box (DESIGN decision 3), and
-// their ghost layers are filled by the decomposition (parallel/serial.hpp says what one has).
 template <int dim, class Backend = linalg::Fft, class Real = double, class Decomposition = parallel::Serial<dim, Real>>
 class FractionalStep {
-  static_assert(detail::decomposes<Decomposition, grid::Field<dim, Real>, parallel::GhostRules<dim, Real>>::value,
-                "flow::FractionalStep: the decomposition must have local_box(), global_box() and fill_ghosts(field, "
-                "rules), as parallel::Serial does");
+  static_assert(parallel::is_decomposition<Decomposition, dim, Real>::value,
+                "flow::FractionalStep: a decomposition has local_box(), global_box() and fill_ghosts(), as parallel::Serial");
 
  public:
   using Grid = grid::Grid<dim, Real>;
@@ -291,10 +276,8 @@ class FractionalStep {
   }
 
   const Field& trial_velocity(int comp) const { return w_[comp]; }
-  // u* of the last penalised iterate, before its projection.
-  const Field& provisional_velocity(int comp) const { return provisional_[comp]; }
-  // The open step's BDF coefficients c_0 … c_order (c_0 = α/Δt).
-  const std::array<Real, bdf::max_order + 1>& bdf_coefficients() const { return c_; }
+  const Field& provisional_velocity(int comp) const { return provisional_[comp]; }     // u* of the last penalised iterate
+  const std::array<Real, bdf::max_order + 1>& bdf_coefficients() const { return c_; }  // c_0 … c_order, c_0 = α/Δt
   int bdf_order() const { return order_; }
   // −Σ_{j≥1} c_j u^{n+1−j} of the open step (ghost-free cells).
   const Field& history_term(int comp) const { return history_[comp]; }
@@ -302,8 +285,7 @@ class FractionalStep {
   const Field& trial_pressure() const { return p_iter_; }
   int subiterations() const { return subiteration_; }
 
-  // α/Δt of the open (or last) step: the factor between a velocity change and the force
-  // density that made it in the BDF momentum equation.
+  // α/Δt of the open (or last) step: force density per velocity change in the BDF momentum equation.
   Real implicit_coefficient() const { return a_; }
 
   Real time() const { return t_; }

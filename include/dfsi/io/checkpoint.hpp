@@ -8,10 +8,11 @@
 // restores into it and checks that each block has the size it is read into, so a checkpoint of
 // another grid or build stops with a message instead of a scrambled run.
 //
-// The file: the line "dfsi-checkpoint 1", then blocks (name length u32, name, element size u8,
-// count u64, the elements as they lie in memory), then a block named "end" with no elements.
-// A file without it was cut short and is refused. Native byte order: a checkpoint is for the
-// machine that wrote it.
+// The file: the line "dfsi-checkpoint 2", then blocks (name length u32, name, element size u8,
+// count u64, the elements as they lie in memory), then a block named "end" holding one u64, the
+// FNV-1a hash of every byte between the first line and the end block. A file without the end
+// block was cut short, one whose hash differs was damaged: both are refused. Native byte order: a
+// checkpoint is for the machine that wrote it.
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -28,9 +29,28 @@
 
 namespace dfsi::io {
 
+// A checkpoint that cannot be gone on from (of another run, cut short, damaged): a run stops on
+// it, where a study would otherwise count it as one more failed case.
+class CheckpointError : public Error {
+ public:
+  using Error::Error;
+};
+
 namespace checkpoint_format {
-inline const std::string magic = "dfsi-checkpoint 1\n";
+inline const std::string magic = "dfsi-checkpoint 2\n";
 inline const std::string end_block = "end";
+
+// FNV-1a, 64 bits: cheap, and any changed or lost byte changes it.
+class Hash {
+ public:
+  void add(const char* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) value_ = (value_ ^ std::uint8_t(data[i])) * 0x100000001b3ull;
+  }
+  std::uint64_t value() const { return value_; }
+
+ private:
+  std::uint64_t value_ = 0xcbf29ce484222325ull;
+};
 }  // namespace checkpoint_format
 
 class CheckpointWriter {
@@ -45,7 +65,7 @@ class CheckpointWriter {
     if (name == checkpoint_format::end_block) fail("checkpoint: '{}' is the name of the closing block", name);
     if (!names_.insert(name).second) fail("checkpoint: block '{}' written twice", name);
     header(name, sizeof(T), count);
-    out_.write(reinterpret_cast<const char*>(data), std::streamsize(sizeof(T) * count));
+    put(reinterpret_cast<const char*>(data), sizeof(T) * count);
   }
   template <class T>
   void value(const std::string& name, const T& v) {
@@ -59,21 +79,31 @@ class CheckpointWriter {
   }
   void same(const std::string& name, const std::string& text) { array(name, text.data(), text.size()); }
 
-  // Closes the checkpoint; a file without this is refused on reading.
-  void finish() { header(checkpoint_format::end_block, 1, 0); }
+  // Closes the checkpoint with the hash of what it holds; a file without this is refused on
+  // reading.
+  void finish() {
+    const std::uint64_t sum = hash_.value();
+    header(checkpoint_format::end_block, sizeof sum, 1);
+    out_.write(reinterpret_cast<const char*>(&sum), sizeof sum);
+  }
 
  private:
   void header(const std::string& name, std::size_t element, std::uint64_t count) {
     const auto length = std::uint32_t(name.size());
     const auto size = std::uint8_t(element);
-    out_.write(reinterpret_cast<const char*>(&length), sizeof length);
-    out_.write(name.data(), length);
-    out_.write(reinterpret_cast<const char*>(&size), sizeof size);
-    out_.write(reinterpret_cast<const char*>(&count), sizeof count);
+    put(reinterpret_cast<const char*>(&length), sizeof length);
+    put(name.data(), length);
+    put(reinterpret_cast<const char*>(&size), sizeof size);
+    put(reinterpret_cast<const char*>(&count), sizeof count);
+  }
+  void put(const char* data, std::size_t n) {
+    hash_.add(data, n);
+    out_.write(data, std::streamsize(n));
   }
 
   std::ostream& out_;
   std::set<std::string> names_;
+  checkpoint_format::Hash hash_;
 };
 
 class CheckpointReader {
@@ -82,8 +112,10 @@ class CheckpointReader {
     if (!in_) fail("checkpoint: cannot open {}", path.string());
     std::string magic(checkpoint_format::magic.size(), '\0');
     in_.read(magic.data(), std::streamsize(magic.size()));
-    if (!in_ || magic != checkpoint_format::magic) fail("checkpoint: {} is not a dfsi checkpoint", path.string());
+    if (!in_ || magic != checkpoint_format::magic)
+      fail("checkpoint: {} is not a dfsi checkpoint of this version (remove it to start afresh)", path.string());
     index();
+    verify();
   }
 
   const std::filesystem::path& path() const { return path_; }
@@ -147,7 +179,14 @@ class CheckpointReader {
       in_.read(reinterpret_cast<char*>(&element), sizeof element);
       in_.read(reinterpret_cast<char*>(&count), sizeof count);
       if (!in_) cut_short();
-      if (name == checkpoint_format::end_block) return;
+      if (name == checkpoint_format::end_block) {
+        if (element != sizeof checksum_ || count != 1) cut_short();
+        in_.read(reinterpret_cast<char*>(&checksum_), sizeof checksum_);
+        if (!in_) cut_short();
+        end_ = std::streamoff(in_.tellg()) -
+               std::streamoff(sizeof length + length + sizeof element + sizeof count + sizeof checksum_);
+        return;
+      }
       const std::streamoff offset = in_.tellg();
       if (std::uintmax_t(offset) + std::uintmax_t(element) * count > file_size) cut_short();
       blocks_[name] = Block{offset, element, count};
@@ -155,11 +194,29 @@ class CheckpointReader {
     }
   }
 
+  // Hashes the file from its first line to the end block and compares with the stored hash.
+  void verify() {
+    checkpoint_format::Hash hash;
+    in_.seekg(std::streamoff(checkpoint_format::magic.size()));
+    std::vector<char> buffer(1 << 16);
+    for (std::streamoff left = end_ - std::streamoff(checkpoint_format::magic.size()); left > 0;) {
+      const auto n = std::min<std::streamoff>(left, std::streamoff(buffer.size()));
+      in_.read(buffer.data(), n);
+      if (!in_) break;
+      hash.add(buffer.data(), std::size_t(n));
+      left -= n;
+    }
+    if (!in_ || hash.value() != checksum_)
+      fail("checkpoint {}: damaged (its checksum does not match what it holds); remove it to start afresh", path_.string());
+  }
+
   static constexpr std::uint32_t max_name_length = 4096;  // longer: not a header, the file is damaged
 
   std::filesystem::path path_;
   std::ifstream in_;
   std::map<std::string, Block> blocks_;
+  std::uint64_t checksum_ = 0;
+  std::streamoff end_ = 0;  // where the end block starts
 };
 
 // A vector whose length is part of the state (a history that grows each step): the length as
@@ -213,7 +270,12 @@ class CheckpointFile {
   // process's wall time in the loop.
   template <class Visit>
   void save_if_due(Visit&& visit, double elapsed) {
-    if (!enabled() || elapsed - last_save_ < seconds_) return;
+    if (elapsed - last_save_ >= seconds_) save(visit, elapsed);
+  }
+  // Writes through visit now.
+  template <class Visit>
+  void save(Visit&& visit, double elapsed) {
+    if (!enabled()) return;
     write_checkpoint(path_, [&](CheckpointWriter& w) {
       visit(w);
       w.value("run.wall_seconds", earlier_seconds_ + elapsed);

@@ -6,8 +6,10 @@
 #include <fftw3.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -18,6 +20,13 @@
 #include "dfsi/linalg/grid_operator.hpp"
 
 namespace dfsi::linalg {
+
+// FFTW's planner is not thread-safe (only fftw_execute is): every plan made or destroyed, and
+// the wisdom read or written, holds this lock.
+inline std::mutex& fftw_planner() {
+  static std::mutex m;
+  return m;
+}
 
 template <int dim, class Real = double>
 class FftSolver {
@@ -59,8 +68,11 @@ class FftSolver {
       eigen_[axis] = eigenvalues(axis);
       norm_ *= op.side_of(axis, 0) == Side::Periodic ? op.cells[axis] : 2 * op.cells[axis];
     }
-    forward_ = fftw_plan_r2r(dim, size, buffer_, buffer_, forward, flags);
-    backward_ = fftw_plan_r2r(dim, size, buffer_, buffer_, backward, flags);
+    {
+      const std::lock_guard<std::mutex> lock(fftw_planner());
+      forward_ = fftw_plan_r2r(dim, size, buffer_, buffer_, forward, flags);
+      backward_ = fftw_plan_r2r(dim, size, buffer_, buffer_, backward, flags);
+    }
     if (!forward_ || !backward_) fail("fft: FFTW could not plan a transform of this size");
   }
 
@@ -134,6 +146,7 @@ class FftSolver {
   }
 
   void destroy() {
+    const std::lock_guard<std::mutex> lock(fftw_planner());
     if (forward_) fftw_destroy_plan(forward_);
     if (backward_) fftw_destroy_plan(backward_);
     if (buffer_) fftw_free(buffer_);
@@ -148,16 +161,20 @@ class FftSolver {
   fftw_plan forward_ = nullptr, backward_ = nullptr;
 };
 
-// FFTW's wisdom, the plans this process has measured, to a file (atomically) and back. The
+// FFTW's wisdom, the plans this process has measured, to a file (atomically; its folder made)
+// and back. The
 // backend plans with FFTW_MEASURE, which times candidate plans, so two processes may choose
 // different ones and their results differ at round-off; a run restarted from a checkpoint that
 // first imports the wisdom of the run before plans the same transforms and repeats its steps to
 // the last bit.
 inline void export_fft_wisdom(const std::filesystem::path& path) {
+  std::unique_lock<std::mutex> lock(fftw_planner());
   char* text = fftw_export_wisdom_to_string();
+  lock.unlock();
   if (!text) fail("fft: FFTW could not export its wisdom");
   const std::string wisdom(text);
   fftw_free(text);
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   io::write_atomically(path, [&](std::ostream& out) { out << wisdom; });
 }
 inline void import_fft_wisdom(const std::filesystem::path& path) {
@@ -165,7 +182,23 @@ inline void import_fft_wisdom(const std::filesystem::path& path) {
   if (!in) fail("fft: cannot read FFTW wisdom from {}", path.string());
   std::ostringstream text;
   text << in.rdbuf();
+  const std::lock_guard<std::mutex> lock(fftw_planner());
   if (!fftw_import_wisdom_from_string(text.str().c_str())) fail("fft: {} is not FFTW wisdom", path.string());
+}
+
+// The wisdom a program shares between its runs on this machine, so that two runs of one case
+// take the same plans and write the same bytes: $DFSI_FFT_WISDOM (empty or "none": no
+// sharing), else $XDG_CACHE_HOME/dfsi/fftw_wisdom, else ~/.cache/dfsi/fftw_wisdom. FFTW_MEASURE's
+// plans solve 8–35% faster than FFTW_ESTIMATE's, which would be deterministic without it
+// (build/benchmarks/fft_planning, docs/performance.md).
+inline std::filesystem::path shared_fft_wisdom() {
+  if (const char* own = std::getenv("DFSI_FFT_WISDOM"))
+    return std::string(own).empty() || std::string(own) == "none" ? std::filesystem::path() : std::filesystem::path(own);
+  const char* cache = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  if (cache && *cache) return std::filesystem::path(cache) / "dfsi" / "fftw_wisdom";
+  if (home && *home) return std::filesystem::path(home) / ".cache" / "dfsi" / "fftw_wisdom";
+  return {};
 }
 
 struct Fft {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dfsi/core/box.hpp"
+#include "dfsi/linalg/fft.hpp"
 #include "dfsi/linalg/grid_operator.hpp"
 
 namespace dfsi::linalg {
@@ -75,9 +76,14 @@ class GreenColumns {
       size[d] = extent_[dim - 1 - d];  // FFTW is row-major: the axes reversed
       kind[d] = FFTW_REDFT00;
     }
-    fftw_plan plan = fftw_plan_r2r(dim, size, table_.data(), table_.data(), kind, FFTW_ESTIMATE);
+    fftw_plan plan = nullptr;
+    {
+      const std::lock_guard<std::mutex> lock(fftw_planner());
+      plan = fftw_plan_r2r(dim, size, table_.data(), table_.data(), kind, FFTW_ESTIMATE);
+    }
     if (!plan) fail("green: FFTW could not plan a DCT-I of this size");
     fftw_execute(plan);
+    const std::lock_guard<std::mutex> lock(fftw_planner());
     fftw_destroy_plan(plan);
   }
 

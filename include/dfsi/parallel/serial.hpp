@@ -4,6 +4,8 @@
 // provides the same calls, exchanging the periodic and inter-rank layers. The decomposition is a
 // policy of the solver (DefaultPolicies::decomposition), handed to the flow it builds.
 #include <array>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dfsi/grid/boundary.hpp"
@@ -18,6 +20,18 @@ template <int dim, class Real = double>
 struct GhostRules {
   std::array<grid::Ghost, 2 * dim> rule{};
   std::array<const std::vector<Real>*, 2 * dim> value{};
+};
+
+// Whether D is a decomposition of dim-dimensional fields: local_box(), global_box(), and
+// fill_ghosts(field, rules) (checked where a flow is given one).
+template <class D, int dim, class Real, class = void>
+struct is_decomposition : std::false_type {};
+template <class D, int dim, class Real>
+struct is_decomposition<
+    D, dim, Real,
+    std::void_t<decltype(std::declval<const D&>().local_box()), decltype(std::declval<const D&>().global_box()),
+                decltype(std::declval<const D&>().fill_ghosts(std::declval<grid::Field<dim, Real>&>(),
+                                                              std::declval<const GhostRules<dim, Real>&>()))>> : std::true_type {
 };
 
 template <int dim, class Real = double>

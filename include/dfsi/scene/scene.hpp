@@ -82,7 +82,8 @@ struct RunOptions {
   bool restart = false;
   // FFTW's plans (linalg::export_fft_wisdom): read from this file if it is there, written to it
   // as the run plans, so that runs given the same file plan alike and agree to the last bit.
-  // Empty: <output>/fftw_wisdom, read on a restart and removed when the run ends.
+  // Empty: linalg::shared_fft_wisdom(), the plans shared by the runs on this machine (if that
+  // is off too, <output>/fftw_wisdom, read on a restart and removed when the run ends).
   std::filesystem::path fft_wisdom;
 };
 

@@ -243,6 +243,16 @@ TEST_CASE("A checkpoint of another run, or one cut short, is refused with a mess
   CHECK_THROWS_WITH(s.checkpoint(w), Catch::Contains("between steps"));
 
   const auto size = fs::file_size(path);
+  {  // one byte of the velocity changed: the checksum no longer matches
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(std::streamoff(size / 2));
+    char c = 0;
+    f.read(&c, 1);
+    c = char(c ^ 0x10);
+    f.seekp(std::streamoff(size / 2));
+    f.write(&c, 1);
+  }
+  CHECK_THROWS_WITH(io::CheckpointReader(path), Catch::Contains("damaged") && Catch::Contains("remove it to start afresh"));
   fs::resize_file(path, size / 2);
   CHECK_THROWS_WITH(io::CheckpointReader(path), Catch::Contains("cut short"));
   fs::resize_file(path, size - 1);  // only the closing block damaged

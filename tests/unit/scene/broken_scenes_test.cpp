@@ -212,3 +212,81 @@ TEST_CASE("A particle file with Windows line ends reads as one with Unix ones", 
   INFO(o.message);
   CHECK(o.code == 0);
 }
+
+namespace {
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+}  // namespace
+
+TEST_CASE("A diverging run stops within 10 steps of the first sign, with its last good state kept", "[scene]") {
+  // a disk 20 times lighter than the fluid under explicit coupling: the added-mass instability
+  const std::string light = R"([domain]
+dimension = 2
+cells = [32, 64]
+lower = [0.0, 0.0]
+upper = [1.0, 2.0]
+
+[fluid]
+viscosity = 0.01
+gravity = [0.0, -1.0]
+
+[method]
+interface = "spm-2p"
+coupling = "explicit"
+
+[time]
+end = 2.0
+
+[output]
+folder = "light"
+
+[[particle]]
+shape = "disk"
+radius = 0.1
+density = 0.05
+position = [0.5, 0.7]
+)";
+  const auto scene = write("light.toml", light);
+  fs::remove_all(dir / "light");
+  const Outcome o = run(scene);
+  INFO(o.message);
+  CHECK(o.code == 1);
+  const auto at = o.message.find("diverged at step "), sign = o.message.find("the state of step ");
+  REQUIRE(at != std::string::npos);
+  REQUIRE(sign != std::string::npos);
+  const long stopped = std::stol(o.message.substr(at + 17)), good = std::stol(o.message.substr(sign + 18));
+  CHECK(stopped - good <= 10);
+  CHECK(fs::exists(dir / "light" / "checkpoint"));
+  CHECK(read_text(dir / "light" / "summary.toml").find("status = \"diverged\"") != std::string::npos);
+  // no row after the kept state: the trajectory has the start and the good steps only
+  std::ifstream trajectory(dir / "light" / "trajectory.csv");
+  long rows = -1;  // the header
+  for (std::string line; std::getline(trajectory, line);) ++rows;
+  CHECK(rows == good + 1);
+}
+
+TEST_CASE("Two runs of the settling-disk scene write the same bytes", "[scene]") {
+  std::string text = read_text(fs::path(DFSI_SOURCE_DIR) / "examples/05-settling-disk/settling_disk.toml");
+  const auto end = text.find("end = 0.3");
+  REQUIRE(end != std::string::npos);
+  text.replace(end, 9, "end = 0.01");
+  for (const char* name : {"first", "second"}) {
+    const auto folder = text.find("folder = ");
+    REQUIRE(folder != std::string::npos);
+    const std::string scene = text.substr(0, folder) + "folder = \"" + name + "\"\n" + text.substr(text.find('\n', folder) + 1);
+    const Outcome o = run(write(std::string("disk_") + name + ".toml", scene));
+    INFO(o.message);
+    REQUIRE(o.code == 0);
+  }
+  for (const char* series : {"trajectory.csv", "loads.csv"}) {
+    INFO(series);
+    const auto a = read_text(dir / "first" / series), b = read_text(dir / "second" / series);
+    CHECK(a.size() > 100);
+    CHECK(a == b);
+  }
+  CHECK(read_text(dir / "first" / "summary.toml").find("status = \"finished\"") != std::string::npos);
+}

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# The unit suite and a short scene under AddressSanitizer and UndefinedBehaviorSanitizer, in
+# their own build folder (build-sanitize); any report fails.  usage: scripts/sanitize.sh
+# (scripts/test.sh runs it after the test suite; scripts/setup.sh must have run.)
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build="$here/build-sanitize"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
+      -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DDFSI_WITH_PETSC=OFF \
+      -DDFSI_BUILD_EXAMPLES=OFF -DDFSI_BUILD_BENCHMARKS=OFF > "$build.log"
+cmake --build "$build" -j"$(nproc)" --target dfsi_unit dfsi_unit_scene dfsi_unit_cholmod dfsi-run >> "$build.log"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+export OPENBLAS_NUM_THREADS=1
+for t in dfsi_unit dfsi_unit_scene dfsi_unit_cholmod; do
+  "$build/tests/$t" > "$build/$t.log" 2>&1 || { tail -40 "$build/$t.log"; echo "sanitize: $t failed"; exit 1; }
+  tail -2 "$build/$t.log"
+done
+"$build/dfsi-run" --end 0.02 --output "$build/settling_disk" "$here/examples/05-settling-disk/settling_disk.toml" \
+  > "$build/scene.log" 2>&1 || { tail -40 "$build/scene.log"; echo "sanitize: the scene failed"; exit 1; }
+echo "sanitize: the unit suite and the settling-disk scene ran clean under ASan and UBSan"
