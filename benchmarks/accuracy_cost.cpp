@@ -160,7 +160,7 @@ int main(int argc, char** argv) try {
     }
   fmt::print("CSV in {}\n", path.string());
   return 0;
-} catch (const dfsi::Error& e) {
+} catch (const std::exception& e) {
   fmt::print(stderr, "error: {}\n", e.what());
   return 1;
 }

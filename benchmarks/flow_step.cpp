@@ -133,7 +133,7 @@ int main(int argc, char** argv) try {
   else if (dim == 3) dispatch<3>(n, argv[3], csv);
   else fail("flow_step: dim must be 2 or 3, got {}", dim);
   return 0;
-} catch (const dfsi::Error& e) {
+} catch (const std::exception& e) {
   fmt::print(stderr, "error: {}\n", e.what());
   return 1;
 }

@@ -100,7 +100,7 @@ int main(int argc, char** argv) try {
   std::fclose(csv);
   fmt::print("CSV in {}\n", path);
   return 0;
-} catch (const dfsi::Error& e) {
+} catch (const std::exception& e) {
   fmt::print(stderr, "error: {}\n", e.what());
   return 1;
 }

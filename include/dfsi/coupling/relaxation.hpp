@@ -3,6 +3,7 @@
 // constant or Aitken relaxation of the structure's velocities (4-25)/(4-26), converged when
 // the changes of fluid velocity, pressure, particle velocity and angular velocity between
 // sub-iterations are all below ε Δt² (4-27).
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -49,9 +50,11 @@ struct Options {
   bool converge_fluid = false;
 
   double nondimensional_step(double dt) const { return dt * velocity_scale / length_scale; }
+  // (4-27), floored at 1e-10 U: on a far shorter step than the run's others the tolerance would
+  // fall to the round-off of the body solve and could not be met.
   double velocity_tolerance(double dt) const {
     const double s = nondimensional_step(dt);
-    return epsilon * s * s * velocity_scale;
+    return std::max(epsilon * s * s, 1e-10) * velocity_scale;
   }
   double pressure_tolerance(double dt) const { return velocity_tolerance(dt) * density_scale * velocity_scale; }
 };

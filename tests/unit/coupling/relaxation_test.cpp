@@ -44,3 +44,12 @@ TEST_CASE("Quasi-Newton relaxation solves a diverging linear fixed point in a fe
   CHECK(constant > quasi_newton);
   CHECK(passes(coupling::Method::Constant, 0.6) == -1);  // too large a factor diverges
 }
+
+TEST_CASE("The convergence test (4-27) scales with the step squared, down to a floor above round-off", "[coupling]") {
+  coupling::Options o;
+  o.epsilon = 0.01;
+  o.velocity_scale = 2;
+  o.length_scale = 0.5;
+  CHECK(o.velocity_tolerance(0.01) == Approx(0.01 * 0.04 * 0.04 * 2));  // Δt̂ = 0.04
+  CHECK(o.velocity_tolerance(1e-9) == Approx(1e-10 * 2));               // a sliver's would be 3e-19
+}
