@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "support/scratch.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -63,9 +65,9 @@ quantity = "velocity"
 const fs::path dir = fs::temp_directory_path() / "dfsi_broken_scenes";
 
 fs::path write(const std::string& name, const std::string& text) {
-  fs::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary) << text;
-  return dir / name;
+  const fs::path path = test_support::scratch(dir.filename().string(), name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
 }
 
 // The base scene with one line replaced (it must be there, once).
