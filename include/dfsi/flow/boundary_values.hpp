@@ -128,14 +128,16 @@ class BoundaryValues {
   }
 
   // The boundary value itself on the faces of axis d where the boundary prescribes the normal
-  // velocity.
+  // velocity (those of the faces' box: the local part of the boundary).
   void restore_prescribed_faces(grid::FaceField<dim, Real>& faces, int d) const {
+    const Box<dim>& box = faces[d].box();
     for (int s = 0; s < 2; ++s) {
       if (!bcs_.normal_velocity_prescribed(d, s)) continue;
-      const auto& v = values_[face(d, s)][d];
       const int index = s == 0 ? 0 : grid_.cells(d);
-      std::ptrdiff_t m = 0;
-      for_each_cell(faces[d].box().slab(d, index), [&](int i, int j, int k) { faces[d](i, j, k) = v[m++]; });
+      if (index < box.lo[d] || index >= box.hi[d]) continue;
+      const auto& v = values_[face(d, s)][d];
+      const Box<dim> boundary = grid_.box().faces(d).slab(d, index);  // in the order of the value arrays
+      for_each_cell(box.slab(d, index), [&](int i, int j, int k) { faces[d](i, j, k) = v[boundary.index(i, j, k)]; });
     }
   }
 

@@ -15,15 +15,20 @@
 // checker-boarding); the cell velocities take the averaged face gradients (an approximate
 // projection) of faces(u*), not Almgren–Bell–Colella's faces(u**) − G_f p^n, whose O(h² Δt)
 // error spoils the temporal order (docs/verification.md). The fields cover the local box of the
-// decomposition (DESIGN decision 3), which fills their ghost layers.
+// decomposition (DESIGN decision 3), which fills their ghost layers; the linear solvers see the
+// global box, gathered by the decomposition when it has more than one. Bodies (a penalty or an
+// embedded boundary) and convective outflows need the whole box on one rank for now.
 #include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <string>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "dfsi/bdf/bdf.hpp"
+#include "dfsi/core/memory.hpp"
 #include "dfsi/core/stopwatch.hpp"
 #include "dfsi/flow/boundary_values.hpp"
 #include "dfsi/flow/embedded_boundary.hpp"
@@ -41,7 +46,8 @@ namespace dfsi::flow {
 template <int dim, class Backend = linalg::Fft, class Real = double, class Decomposition = parallel::Serial<dim, Real>>
 class FractionalStep {
   static_assert(parallel::is_decomposition<Decomposition, dim, Real>::value,
-                "flow::FractionalStep: a decomposition has local_box(), global_box() and fill_ghosts(), as parallel::Serial");
+                "flow::FractionalStep: a decomposition has local_box(), global_box(), fill_ghosts(), gather(), scatter() "
+                "and maximum(), as parallel::Serial");
 
  public:
   using Grid = grid::Grid<dim, Real>;
@@ -53,11 +59,24 @@ class FractionalStep {
   static constexpr int ghost_layers = 2;
 
   FractionalStep(const Grid& g, const BoundaryConditions& bcs, Real viscosity)
-      : grid_(g), bcs_(bcs), boundary_(g, bcs), decomposition_(g), nu_(viscosity) {
+      : FractionalStep(g, bcs, viscosity, Decomposition(g)) {}
+  // The flow on the local box of `decomposition` (one of several ranks).
+  FractionalStep(const Grid& g, const BoundaryConditions& bcs, Real viscosity, Decomposition decomposition)
+      : grid_(g), bcs_(bcs), boundary_(g, bcs), decomposition_(std::move(decomposition)), nu_(viscosity) {
     if (!(viscosity > 0)) fail("flow: the viscosity must be positive, got {}", viscosity);
     for (int d = 0; d < dim; ++d)
       if (g.cells(d) < 2) fail("flow: at least 2 cells are needed along axis {}, got {}", d, g.cells(d));
     const Box<dim>& box = decomposition_.local_box();
+    check_memory(double(box.count()), dim);  // before the fields are allocated
+    whole_box_ = box.lo == g.box().lo && box.hi == g.box().hi;
+    if (!whole_box_) {
+      for (int d = 0; d < dim; ++d)
+        for (int s = 0; s < 2; ++s)
+          if (bcs.kind(d, s) == grid::BcKind::ConvectiveOutflow)
+            fail("flow: a convective outflow needs the whole box on one rank, the decomposition gives a part");
+      global_rhs_.resize(g.box().count());
+      global_solution_.resize(g.box().count());
+    }
     for (int c = 0; c < dim; ++c) {
       u_[c] = Field(box, ghost_layers);
       u_old_[c] = Field(box, ghost_layers);
@@ -112,6 +131,7 @@ class FractionalStep {
   // Bodies with a sharp interface: every later solve of the momentum and pressure increment
   // goes through `boundary` (nullptr: none). It must outlive its use.
   void embed(EmbeddedBoundary<dim, Real>* boundary) {
+    if (boundary && !whole_box_) fail("flow: an embedded boundary needs the whole box on one rank");
     embedded_ = boundary;
     if (boundary) boundary->set_fft_preconditioner(std::is_same<Backend, linalg::Fft>::value);
   }
@@ -164,6 +184,7 @@ class FractionalStep {
     if (subiteration_ > 0)
       for (int comp = 0; comp < dim; ++comp) ops::convection(w_[comp], face_u_, grid_, convection_[comp]);
     if (penalty && embedded_) fail("flow: a penalty (SPM) and a sharp embedded boundary (SIM) in one step");
+    if (penalty && !whole_box_) fail("flow: a penalty (SPM) needs the whole box on one rank");
     decomposition_.fill_ghosts(p_iter_, boundary_.pressure_rules());
     if (embedded_) embedded_->extend_pressure(p_iter_, subiteration_ == 0 ? u_ : w_, nu_);
     for (int d = 0; d < dim; ++d) ops::cell_gradient(p_iter_, d, grid_.spacing(d), grad_p_[d]);
@@ -172,26 +193,29 @@ class FractionalStep {
       const Real *history = history_[comp].data(), *convection = convection_[comp].data(), *gp = grad_p_[comp].data();
       const Real f = body_force_[comp];
       for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] = history[m] - convection[m] - gp[m] + f;
+      r = global(rhs_, global_rhs_);
       boundary_.add_dirichlet_lifting(comp, nu_, r);
       (subiteration_ == 0 ? u_ : w_)[comp].copy_interior_to(work_.data());  // guess for iterative backends
+      Real* x = global(work_, global_solution_);
       {
         ScopedTimer timer(times_.helmholtz);
         helmholtz_[comp].set_coefficients(a_, nu_);
         if (penalty && !penalty->split) {
           penalty->add_forcing(comp, r);
           auto& solver = helmholtz_[comp];
-          iterations_ += pcg_.solve(solver.op(), penalty->coefficient->data(), r, work_.data(),
+          iterations_ += pcg_.solve(solver.op(), penalty->coefficient->data(), r, x,
                                     [&solver](const Real* in, Real* out) { solver.solve(in, out); });
         } else if (embedded_) {
           auto& solver = helmholtz_[comp];
-          iterations_ += embedded_->solve_momentum(comp, solver.op(), r, work_.data(),
-                                                   [&solver](const Real* in, Real* out) { solver.solve(in, out); });
+          iterations_ +=
+              embedded_->solve_momentum(comp, solver.op(), r, x, [&solver](const Real* in, Real* out) { solver.solve(in, out); });
         } else {
-          helmholtz_[comp].solve(r, work_.data());
+          helmholtz_[comp].solve(r, x);
           iterations_ += helmholtz_[comp].iterations();
-          if (penalty) penalty->apply_split(comp, a_, work_.data());
+          if (penalty) penalty->apply_split(comp, a_, x);
         }
       }
+      local(x, work_);
       w_[comp].copy_interior_from(work_.data());
       if (penalty) provisional_[comp] = w_[comp];
     }
@@ -311,7 +335,8 @@ class FractionalStep {
       finite = finite && std::isfinite(s);
       worst = std::max(worst, s);
     });
-    return finite ? worst : std::numeric_limits<Real>::quiet_NaN();
+    worst = decomposition_.maximum(finite ? worst : std::numeric_limits<Real>::infinity());
+    return std::isfinite(worst) ? worst : std::numeric_limits<Real>::quiet_NaN();
   }
   Real cfl(Real dt) const { return dt * speed_over_spacing(); }
   // The largest speed the boundary prescribes now (inflow and moving walls): a speed scale of
@@ -319,6 +344,17 @@ class FractionalStep {
   Real boundary_speed() const { return boundary_.speed(); }
 
  private:
+  // The global-box array a linear solver works on: the local cells themselves on one box, else
+  // the decomposition's gather of them into `buffer`; local() takes the local part back.
+  Real* global(Field& cells, std::vector<Real>& buffer) const {
+    if (whole_box_) return cells.data();
+    decomposition_.gather(cells.data(), buffer.data());
+    return buffer.data();
+  }
+  void local(const Real* global, Field& cells) const {
+    if (global != cells.data()) decomposition_.scatter(global, cells.data());
+  }
+
   void fill_velocity_ghosts(grid::VectorField<dim, Real>& u) const {
     for (int comp = 0; comp < dim; ++comp) decomposition_.fill_ghosts(u[comp], boundary_.velocity_rules(comp));
   }
@@ -350,8 +386,10 @@ class FractionalStep {
                                                   [this](const Real* in, Real* out) { poisson_.solve(in, out); });
         std::swap(work_, increment_);
       } else {
-        poisson_.solve(work_.data(), work_.data());
+        Real* x = global(work_, global_solution_);
+        poisson_.solve(x, x);
         iterations_ += poisson_.iterations();
+        local(x, work_);
       }
     }
     phi_.copy_interior_from(work_.data());
@@ -373,6 +411,8 @@ class FractionalStep {
   BoundaryConditions bcs_;
   BoundaryValues<dim, Real> boundary_;
   Decomposition decomposition_;
+  bool whole_box_ = true;  // the local box is the global one
+  std::vector<Real> global_rhs_, global_solution_;
   Real nu_;
   Point body_force_ = Point::Zero();
   Real t_ = 0, dt_old_ = 0, dt_ = 0, a_ = 0;
