@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The unit suite and a short scene under AddressSanitizer and UndefinedBehaviorSanitizer, in
 # their own build folder (build-sanitize); any report fails.  usage: scripts/sanitize.sh
-# (scripts/test.sh runs it after the test suite; scripts/setup.sh must have run.)
+# (scripts/test.sh runs it after the test suite when DFSI_SANITIZE=ON, as in CI; scripts/setup.sh
+# must have run.)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build="$here/build-sanitize"
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# (-Wno-maybe-uninitialized: GCC 12 reports false positives in std::variant copies under ASan)
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized"
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DDFSI_WITH_PETSC=OFF \
       -DDFSI_BUILD_EXAMPLES=OFF -DDFSI_BUILD_BENCHMARKS=OFF > "$build.log"

@@ -9,7 +9,6 @@
 #include "dfsi/run.hpp"
 #include "dfsi/scene/scene.hpp"
 
-#include "dfsi/core/memory.hpp"
 #include "dfsi/sim/sharp_interface.hpp"
 #include "dfsi/solver.hpp"
 #include "dfsi/spm/one_projection.hpp"
@@ -72,27 +71,20 @@ particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Sch
   return particle;
 }
 
-// The parameters of the scene's interface form: SPM's with its thickness (given, (3-29) for the
-// smallest body's size d, or calibrated at the scene's Reynolds number), or SIM's.
+// The parameters of the scene's interface form, by the method table's one rule
+// (methods::parameters): SPM's thickness given, from (3-29) for the smallest body's size d, or
+// calibrated at the scene's Reynolds number; or SIM's.
 template <int dim, class Form>
-auto interface_parameters(const Scene& s, double h, double d) {
-  if constexpr (std::is_same_v<Form, sim::SharpInterface<dim>>) {
-    sim::Parameters<dim> parameters;
-    parameters.fluid_density = s.fluid_density;
-    parameters.gravity = vec<dim>(s.gravity);
-    parameters.ghost.hybridised = s.interface != "sim-fresh";
-    return parameters;
-  } else {
-    spm::Parameters<dim> parameters;
-    parameters.fluid_density = s.fluid_density;
-    parameters.gravity = vec<dim>(s.gravity);
-    parameters.reynolds = s.reynolds;
-    parameters.interface_thickness =  // 0: the form's calibrated thickness, step by step
-        s.interface_thickness > 0 ? s.interface_thickness
-        : s.thickness == "3-29"   ? Form::thickness_factor * spm::interface_thickness(h, d, s.reynolds, s.cfl)
-                                  : 0.0;
-    return parameters;
-  }
+auto interface_parameters(const Scene& s, const grid::Grid<dim>& g, double d) {
+  methods::Method method(methods::parse_interface(s.interface), s.thickness != "3-29" && !(s.interface_thickness > 0),
+                         s.interface_thickness / g.min_spacing());
+  methods::Settings<dim> settings;
+  settings.length = d;
+  settings.reynolds = s.reynolds;
+  settings.cfl = s.cfl;
+  settings.spm.fluid_density = settings.sim.fluid_density = s.fluid_density;
+  settings.spm.gravity = settings.sim.gravity = vec<dim>(s.gravity);
+  return methods::parameters<Form>(method, g, settings);
 }
 
 // What a checkpoint must be of: the scene file's text (a restarted run may not change it).
@@ -106,9 +98,7 @@ std::string scene_key(const Scene& s) {
 template <int dim, class Policies>
 int run_scene(const Scene& s, const RunOptions& run_options) {
   std::array<int, dim> cells;
-  double count = 1;
-  for (int d = 0; d < dim; ++d) count *= cells[d] = s.cells[d];
-  check_memory(count, dim);
+  for (int d = 0; d < dim; ++d) cells[d] = s.cells[d];
   grid::Grid<dim> g(cells, vec<dim>(s.lower), vec<dim>(s.upper));
   using Form = typename Policies::template interface<dim>;
   const rigid::Scheme scheme = s.integrator == "bdf1"   ? rigid::Scheme::Bdf1
@@ -133,8 +123,7 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   settings.restart = run_options.restart ? Restart::Required : Restart::Never;
   settings.fft_wisdom = run_options.fft_wisdom.empty() ? linalg::shared_fft_wisdom() : run_options.fft_wisdom;
   plan_as_before(settings);  // a restarted run plans as the run before and repeats its steps
-  Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity,
-                               interface_parameters<dim, Form>(s, g.min_spacing(), smallest));
+  Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity, interface_parameters<dim, Form>(s, g, smallest));
   solver.flow().set_initial([&s](const Vec<dim>& x) { return evaluate<dim>(s.initial_velocity, x, 0); });
   double initial_speed = 0;  // the fastest initial flow at the cell centres, for the velocity scale
   for_each_cell(g.box(), [&](int i, int j, int k) {

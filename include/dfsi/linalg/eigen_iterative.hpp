@@ -17,9 +17,11 @@ class EigenKrylovFactor {
     solver_->setMaxIterations(max_iterations);
   }
   void set_tolerance(Real tolerance) { solver_->setTolerance(tolerance); }
-  void analyze(const SparseMatrix<Real>& a) { solver_->analyzePattern(a); }
+  // The pattern is analysed with the values in factorize(): Eigen 3.4's analyzePattern() reads
+  // the preconditioner's status before anything set it (UBSan reports it for ILUT).
+  void analyze(const SparseMatrix<Real>&) {}
   void factorize(const SparseMatrix<Real>& a) {
-    solver_->factorize(a);
+    solver_->compute(a);
     if (solver_->info() != Eigen::Success)
       fail(
           "eigen iterative: the preconditioner could not be built (the matrix is not "
