@@ -50,7 +50,7 @@ int run(int cells, double end_time, dfsi::methods::Interface form) {
     RunSettings<Solver> run;
     run.end_time = end_time;
     run.progress_seconds = 10;
-    run.step = [h](const Solver& s) { return cfl / std::max(1.0 / h, s.flow().speed_over_spacing()); };
+    run.step = [h](const Solver& s) { return cfl / std::max(1.0 / h, flow::speed_over_spacing(s.flow())); };
     run.observe = [&](const Solver& s) {
       const auto& st = s.particles()[0].state();
       const auto q = st.orientation.coefficients();

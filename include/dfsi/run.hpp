@@ -310,8 +310,8 @@ RunSummary run(Solver& solver, const RunSettings<Solver>& s) {
     } catch (const Error& e) {  // no convergence, a body leaving the domain: the step was not taken
       stop("stopped", fmt::format("the step to t = {:.6g} failed: {}", flow.time() + dt, e.what()));
     }
-    const double cfl = flow.cfl(dt);
-    const std::string why = watch.after_step(flow.speed_over_spacing(), dt, flow.time());
+    const double speed = flow::speed_over_spacing(flow), cfl = dt * speed;
+    const std::string why = watch.after_step(speed, dt, flow.time());
     if (!why.empty()) stop("diverged", why);
     if (watch.growth_began()) {
       sign_step = flow.steps();

@@ -142,7 +142,7 @@ class Solver {
                                     for (const UserForce& f : user_forces_) f(bodies, t, forces);
                                   });
     last_step_ = dt;
-    if (!std::isfinite(flow_.speed_over_spacing()))
+    if (!std::isfinite(flow::speed_over_spacing(flow_)))
       fail("solver: the flow became NaN at step {} (t = {:.6g})", flow_.steps(), flow_.time());
     subiterations_ += k;
     return k;
@@ -158,7 +158,7 @@ class Solver {
   // Infinite when nothing moves or drives a motion and the interface sets no bound.
   double time_step(double cfl) const {
     const double h = flow_.grid().min_spacing();
-    double speed = std::max(flow_.speed_over_spacing() * h, flow_.boundary_speed());
+    double speed = std::max(flow::speed_over_spacing(flow_) * h, flow_.boundary_speed());
     for (const Particle& p : particles_) speed = std::max(speed, double(p.state().velocity.norm()));
     // a body accelerated by a from rest reaches the CFL number cfl (a Δt · Δt / h) at Δt = √(cfl h / a)
     speed = std::max(speed, std::sqrt(cfl * h * gravity_acceleration()));

@@ -77,7 +77,7 @@ inline Run run(double density_ratio, coupling::Method method, Form form, int cel
     RunSettings<Solver> run;
     run.end_time = end_time;
     run.progress_seconds = 10;
-    run.step = [h](const Solver& s) { return cfl / std::max(1.0 / h, s.flow().speed_over_spacing()); };
+    run.step = [h](const Solver& s) { return cfl / std::max(1.0 / h, flow::speed_over_spacing(s.flow())); };
     run.observe = [](const Solver& s) {
       const auto& state = s.particles()[0].state();
       // the disk is carried up to the stream's speed: anything far beyond it is the coupling's

@@ -82,7 +82,7 @@ Result run(const Case& c, OnStep&& on_step = {}) {
     run.progress_seconds = 10;
     // the CFL number of the fluid, at least that of U = 1, held while it may (SIM's columns are per Δt)
     run.step = [h, &c](const Solver& s) {
-      return flow::held_step(s.last_step(), std::min(c.cfl / std::max(1.0 / h, s.flow().speed_over_spacing()),
+      return flow::held_step(s.last_step(), std::min(c.cfl / std::max(1.0 / h, flow::speed_over_spacing(s.flow())),
                                                      double(s.interface().max_time_step(s.flow()))));
     };
     run.stop = [](const Solver& s) { return s.particles()[0].state().position[2] <= 4; };  // 4 d above the floor

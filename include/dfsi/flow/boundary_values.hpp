@@ -141,6 +141,12 @@ class BoundaryValues {
     }
   }
 
+  bool has_outflow() const {
+    for (int f = 0; f < 2 * dim; ++f)
+      if (bcs_.kind(f / 2, f % 2) == grid::BcKind::ConvectiveOutflow) return true;
+    return false;
+  }
+
   // The largest speed the boundary prescribes now (inflow and moving walls).
   Real speed() const {
     Real worst = 0;

@@ -9,23 +9,19 @@
 //   U* = faces(u*),  ∇²φ = a ∇·U*                      (3-10) for the increment φ = p_φ − p^n
 //   U^{n+1} = U* − G_f φ / a,  u^{n+1} = u* − G φ / a   (3-7)/(3-8) in one
 //   p^{n+1} = p^n + φ − ν ∇·U*                         (3-12)
-// Solving for the increment (Guermond & Shen's incremental form of (3-7)–(3-12)) gives φ
-// homogeneous Neumann data where the boundary prescribes the normal velocity, so the pressure
-// gradient at an inflow survives. The face projection is exact (compact Laplacian, no
-// checker-boarding); the cell velocities take the averaged face gradients (an approximate
-// projection) of faces(u*), not Almgren–Bell–Colella's faces(u**) − G_f p^n, whose O(h² Δt)
+// The increment (Guermond & Shen's incremental form) has homogeneous Neumann data where the
+// normal velocity is prescribed, so the pressure gradient at an inflow survives. The face
+// projection is exact (compact Laplacian, no checker-boarding); the cell velocities take the
+// averaged face gradients of faces(u*), not Almgren–Bell–Colella's faces(u**) − G_f p^n, whose O(h² Δt)
 // error spoils the temporal order (docs/verification.md). The fields cover the local box of the
-// decomposition (DESIGN decision 3), which fills their ghost layers; the linear solvers see the
-// global box, gathered by the decomposition when it has more than one. Bodies (a penalty or an
-// embedded boundary) and convective outflows need the whole box on one rank for now.
+// decomposition (DESIGN decision 3), which fills their ghosts; the linear solvers see the global
+// box (parallel::GlobalView). Bodies and convective outflows need the whole box on one rank.
 #include <array>
 #include <cmath>
 #include <functional>
-#include <limits>
 #include <string>
 #include <type_traits>
 #include <utility>
-#include <vector>
 
 #include "dfsi/bdf/bdf.hpp"
 #include "dfsi/core/memory.hpp"
@@ -39,6 +35,7 @@
 #include "dfsi/linalg/grid_operator.hpp"
 #include "dfsi/linalg/pcg.hpp"
 #include "dfsi/ops/operators.hpp"
+#include "dfsi/parallel/global_view.hpp"
 #include "dfsi/parallel/serial.hpp"
 
 namespace dfsi::flow {
@@ -57,6 +54,7 @@ class FractionalStep {
   using BoundaryConditions = grid::BoundaryConditions<dim, Real>;
   using LinearSolver = typename Backend::template solver<dim, Real>;
   static constexpr int ghost_layers = 2;
+  static constexpr int dimension = dim;
 
   FractionalStep(const Grid& g, const BoundaryConditions& bcs, Real viscosity)
       : FractionalStep(g, bcs, viscosity, Decomposition(g)) {}
@@ -68,34 +66,16 @@ class FractionalStep {
       if (g.cells(d) < 2) fail("flow: at least 2 cells are needed along axis {}, got {}", d, g.cells(d));
     const Box<dim>& box = decomposition_.local_box();
     check_memory(double(box.count()), dim);  // before the fields are allocated
-    whole_box_ = box.lo == g.box().lo && box.hi == g.box().hi;
-    if (!whole_box_) {
-      for (int d = 0; d < dim; ++d)
-        for (int s = 0; s < 2; ++s)
-          if (bcs.kind(d, s) == grid::BcKind::ConvectiveOutflow)
-            fail("flow: a convective outflow needs the whole box on one rank, the decomposition gives a part");
-      global_rhs_.resize(g.box().count());
-      global_solution_.resize(g.box().count());
-    }
+    solver_view_ = parallel::GlobalView<Real>(box, g.box());
+    if (!solver_view_.whole_box() && boundary_.has_outflow())
+      fail("flow: a convective outflow needs the whole box on one rank, the decomposition gives a part");
     for (int c = 0; c < dim; ++c) {
-      u_[c] = Field(box, ghost_layers);
-      u_old_[c] = Field(box, ghost_layers);
-      w_[c] = Field(box, ghost_layers);
-      conv_[c] = Field(box, 0);
-      conv_old_[c] = Field(box, 0);
-      grad_p_[c] = Field(box, 0);
-      history_[c] = Field(box, 0);
-      convection_[c] = Field(box, 0);
+      for (auto* v : {&u_, &u_old_, &w_}) (*v)[c] = Field(box, ghost_layers);
+      for (auto* v : {&conv_, &conv_old_, &grad_p_, &history_, &convection_}) (*v)[c] = Field(box, 0);
     }
-    p_ = Field(box, ghost_layers);
-    p_iter_ = Field(box, ghost_layers);
-    phi_ = Field(box, ghost_layers);
-    rhs_ = Field(box, 0);
-    work_ = Field(box, 0);
-    increment_ = Field(box, 0);
-    face_u_ = grid::make_face_field<dim, Real>(box);
-    face_star_ = grid::make_face_field<dim, Real>(box);
-    face_grad_ = grid::make_face_field<dim, Real>(box);
+    for (Field* f : {&p_, &p_iter_, &phi_}) *f = Field(box, ghost_layers);
+    for (Field* f : {&rhs_, &work_, &increment_}) *f = Field(box, 0);
+    for (FaceField* f : {&face_u_, &face_star_, &face_grad_}) *f = grid::make_face_field<dim, Real>(box);
     for (int comp = 0; comp < dim; ++comp)
       helmholtz_[comp].setup(linalg::GridOperator<dim, Real>(grid_, boundary_.velocity_sides(comp), Real(1), nu_));
     poisson_.setup(linalg::GridOperator<dim, Real>(grid_, boundary_.increment_sides(), Real(0), Real(1)));
@@ -131,7 +111,7 @@ class FractionalStep {
   // Bodies with a sharp interface: every later solve of the momentum and pressure increment
   // goes through `boundary` (nullptr: none). It must outlive its use.
   void embed(EmbeddedBoundary<dim, Real>* boundary) {
-    if (boundary && !whole_box_) fail("flow: an embedded boundary needs the whole box on one rank");
+    if (boundary && !solver_view_.whole_box()) fail("flow: an embedded boundary needs the whole box on one rank");
     embedded_ = boundary;
     if (boundary) boundary->set_fft_preconditioner(std::is_same<Backend, linalg::Fft>::value);
   }
@@ -184,7 +164,7 @@ class FractionalStep {
     if (subiteration_ > 0)
       for (int comp = 0; comp < dim; ++comp) ops::convection(w_[comp], face_u_, grid_, convection_[comp]);
     if (penalty && embedded_) fail("flow: a penalty (SPM) and a sharp embedded boundary (SIM) in one step");
-    if (penalty && !whole_box_) fail("flow: a penalty (SPM) needs the whole box on one rank");
+    if (penalty && !solver_view_.whole_box()) fail("flow: a penalty (SPM) needs the whole box on one rank");
     decomposition_.fill_ghosts(p_iter_, boundary_.pressure_rules());
     if (embedded_) embedded_->extend_pressure(p_iter_, subiteration_ == 0 ? u_ : w_, nu_);
     for (int d = 0; d < dim; ++d) ops::cell_gradient(p_iter_, d, grid_.spacing(d), grad_p_[d]);
@@ -193,10 +173,10 @@ class FractionalStep {
       const Real *history = history_[comp].data(), *convection = convection_[comp].data(), *gp = grad_p_[comp].data();
       const Real f = body_force_[comp];
       for (std::ptrdiff_t m = 0; m < rhs_.box().count(); ++m) r[m] = history[m] - convection[m] - gp[m] + f;
-      r = global(rhs_, global_rhs_);
+      r = solver_view_.global(decomposition_, r, 0);
       boundary_.add_dirichlet_lifting(comp, nu_, r);
       (subiteration_ == 0 ? u_ : w_)[comp].copy_interior_to(work_.data());  // guess for iterative backends
-      Real* x = global(work_, global_solution_);
+      Real* x = solver_view_.global(decomposition_, work_.data(), 1);
       {
         ScopedTimer timer(times_.helmholtz);
         helmholtz_[comp].set_coefficients(a_, nu_);
@@ -215,7 +195,7 @@ class FractionalStep {
           if (penalty) penalty->apply_split(comp, a_, x);
         }
       }
-      local(x, work_);
+      solver_view_.local(decomposition_, x, work_.data());
       w_[comp].copy_interior_from(work_.data());
       if (penalty) provisional_[comp] = w_[comp];
     }
@@ -325,36 +305,11 @@ class FractionalStep {
   int last_iterations() const { return iterations_; }
   const SolveTimes& solve_times() const { return times_; }
 
-  // max over cells of Σ_d |u_d| / h_d: the CFL number is dt times this (NaN if u is).
-  Real speed_over_spacing() const {
-    Real worst = 0;
-    bool finite = true;
-    for_each_cell(decomposition_.local_box(), [&](int i, int j, int k) {
-      Real s = 0;
-      for (int d = 0; d < dim; ++d) s += std::abs(u_[d](i, j, k)) / grid_.spacing(d);
-      finite = finite && std::isfinite(s);
-      worst = std::max(worst, s);
-    });
-    worst = decomposition_.maximum(finite ? worst : std::numeric_limits<Real>::infinity());
-    return std::isfinite(worst) ? worst : std::numeric_limits<Real>::quiet_NaN();
-  }
-  Real cfl(Real dt) const { return dt * speed_over_spacing(); }
   // The largest speed the boundary prescribes now (inflow and moving walls): a speed scale of
   // the flow's own while the fluid is still at rest.
   Real boundary_speed() const { return boundary_.speed(); }
 
  private:
-  // The global-box array a linear solver works on: the local cells themselves on one box, else
-  // the decomposition's gather of them into `buffer`; local() takes the local part back.
-  Real* global(Field& cells, std::vector<Real>& buffer) const {
-    if (whole_box_) return cells.data();
-    decomposition_.gather(cells.data(), buffer.data());
-    return buffer.data();
-  }
-  void local(const Real* global, Field& cells) const {
-    if (global != cells.data()) decomposition_.scatter(global, cells.data());
-  }
-
   void fill_velocity_ghosts(grid::VectorField<dim, Real>& u) const {
     for (int comp = 0; comp < dim; ++comp) decomposition_.fill_ghosts(u[comp], boundary_.velocity_rules(comp));
   }
@@ -386,10 +341,10 @@ class FractionalStep {
                                                   [this](const Real* in, Real* out) { poisson_.solve(in, out); });
         std::swap(work_, increment_);
       } else {
-        Real* x = global(work_, global_solution_);
+        Real* x = solver_view_.global(decomposition_, work_.data(), 1);
         poisson_.solve(x, x);
         iterations_ += poisson_.iterations();
-        local(x, work_);
+        solver_view_.local(decomposition_, x, work_.data());
       }
     }
     phi_.copy_interior_from(work_.data());
@@ -411,8 +366,7 @@ class FractionalStep {
   BoundaryConditions bcs_;
   BoundaryValues<dim, Real> boundary_;
   Decomposition decomposition_;
-  bool whole_box_ = true;  // the local box is the global one
-  std::vector<Real> global_rhs_, global_solution_;
+  parallel::GlobalView<Real> solver_view_;  // the global box the linear solvers work on
   Real nu_;
   Point body_force_ = Point::Zero();
   Real t_ = 0, dt_old_ = 0, dt_ = 0, a_ = 0;

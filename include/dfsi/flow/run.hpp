@@ -37,8 +37,8 @@ struct RunSummary {
   double last_change_rate = 0;  // max |Δu| / Δt at the last steadiness check
 };
 
-// Solver needs step(dt), time(), steps(), speed_over_spacing(), last_iterations(), and for
-// the steadiness check velocity() and grid().
+// Solver is a flow (FractionalStep): step(dt), time(), steps(), last_iterations(), velocity(),
+// grid() and decomposition().
 template <class Solver>
 RunSummary run(Solver& solver, const RunOptions& o, const std::function<void(const Solver&, int frame)>& output = {}) {
   RunSummary summary;
@@ -47,7 +47,7 @@ RunSummary run(Solver& solver, const RunOptions& o, const std::function<void(con
   const double eps = 1e-12 * std::max(1.0, std::abs(o.end_time));
   double dt = o.dt_initial;
   if (dt <= 0) {
-    const double s = solver.speed_over_spacing();
+    const double s = speed_over_spacing(solver);
     dt = s > 0 ? o.cfl / s : o.dt_max;
   }
   dt = std::min(dt, o.dt_max);
@@ -60,7 +60,7 @@ RunSummary run(Solver& solver, const RunOptions& o, const std::function<void(con
     const double remaining = o.end_time - solver.time(), step_dt = step_to_end(dt, remaining);
     last = reaches_end(step_dt, remaining);
     solver.step(step_dt);
-    const double s = solver.speed_over_spacing();
+    const double s = speed_over_spacing(solver);
     const double cfl = s * step_dt;
     if (!std::isfinite(s))
       fail(
@@ -96,7 +96,7 @@ RunSummary run(Solver& solver, const RunOptions& o, const std::function<void(con
     }
   }
   if (!o.quiet)
-    progress.update(solver.steps(), solver.time(), dt, dt * solver.speed_over_spacing(), solver.last_iterations(), true);
+    progress.update(solver.steps(), solver.time(), dt, dt * speed_over_spacing(solver), solver.last_iterations(), true);
   summary.steps = solver.steps();
   summary.time = solver.time();
   return summary;

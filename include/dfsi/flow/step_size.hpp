@@ -6,9 +6,29 @@
 // spent its time in BiCGSTAB instead). A step that must shrink goes to 0.9 of the target's, so
 // that a flow that speeds up keeps the new step until it is 11% faster.
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
+#include "dfsi/core/box.hpp"
+
 namespace dfsi::flow {
+
+// max over the flow's cells of Σ_d |u_d| / h_d: the CFL number is Δt times this (NaN if u is),
+// reduced over the ranks of its decomposition.
+template <class Flow>
+double speed_over_spacing(const Flow& flow) {
+  constexpr int dim = Flow::dimension;
+  double worst = 0;
+  bool finite = true;
+  for_each_cell(flow.decomposition().local_box(), [&](int i, int j, int k) {
+    double s = 0;
+    for (int d = 0; d < dim; ++d) s += std::abs(flow.velocity(d)(i, j, k)) / flow.grid().spacing(d);
+    finite = finite && std::isfinite(s);
+    worst = std::max(worst, s);
+  });
+  worst = flow.decomposition().maximum(finite ? worst : std::numeric_limits<double>::infinity());
+  return std::isfinite(worst) ? worst : std::numeric_limits<double>::quiet_NaN();
+}
 
 // previous: the last step (≤ 0: none yet); target: the step at the target CFL now; a new step
 // grows at most by max_growth over the previous one (the variable-step BDF2 ratio).
