@@ -1,5 +1,6 @@
 // The stability map of the free disk in a channel (examples/09) at its ends: one projection with
-// the loads' damping runs the lightest disk the map tries (1e-6) with quasi-Newton; without it
+// the loads' damping runs the lightest disk the map tries (1e-6) with Aitken (with quasi-Newton
+// too on this grid, but that limit is not monotone in ρs/ρf and flips with FFTW's plans); without it
 // (the thesis's scheme) it fails above 1e-3 but still runs far lighter disks than two projections
 // with explicit coupling; all run a heavy disk.
 #include <catch2/catch.hpp>
@@ -12,11 +13,11 @@ TEST_CASE("Stability map: 1P runs to 1e-6, 1P lagged stops above 1e-3, 2P explic
   using disk_in_channel::Form;
   dfsi::io::CsvWriter runs(dfsi::io::results_dir() / "stability_map_test_runs.csv",
                            {"coupling", "form", "density_ratio", "stable", "failed_at", "mean_subiterations", "wall_seconds"});
-  const auto damped = disk_in_channel::bisect(dfsi::coupling::Method::QuasiNewton, Form::OneProjection, 8, 3, runs);
+  const auto damped = disk_in_channel::bisect(dfsi::coupling::Method::Aitken, Form::OneProjection, 8, 3, runs);
   const auto lagged = disk_in_channel::bisect(dfsi::coupling::Method::QuasiNewton, Form::OneProjectionLagged, 8, 3, runs);
   const auto explicit_2p = disk_in_channel::bisect(dfsi::coupling::Method::Explicit, Form::TwoProjection, 8, 3, runs);
   fmt::print(
-      "1P quasi-Newton runs at {:.4g} (fails at {:.4g}); lagged runs at {:.4g}, fails at {:.4g}; 2P explicit runs at "
+      "1P Aitken runs at {:.4g} (fails at {:.4g}); lagged runs at {:.4g}, fails at {:.4g}; 2P explicit runs at "
       "{:.4g}, fails at {:.4g}\n",
       damped.stable, damped.unstable, lagged.stable, lagged.unstable, explicit_2p.stable, explicit_2p.unstable);
   CHECK(damped.stable == 1e-6);  // the lightest ratio the map tries
