@@ -15,7 +15,9 @@ dfsi_test(dfsi_unit unit
           unit/io/io_test.cpp unit/flow/flow_errors_test.cpp unit/flow/checkpoint_test.cpp
           unit/geometry/shapes_test.cpp unit/rigid/rigid_test.cpp unit/spm/spm_test.cpp
           unit/diagnostics/diagnostics_test.cpp unit/coupling/relaxation_test.cpp
-          unit/solver/solver_test.cpp unit/sim/ghost_test.cpp unit/parallel/decomposition_test.cpp)
+          unit/solver/solver_test.cpp unit/sim/ghost_test.cpp unit/parallel/decomposition_test.cpp
+          unit/collision/contact_test.cpp unit/collision/soft_sphere_test.cpp
+          unit/collision/wet_contact_test.cpp)
 if(DFSI_WITH_SCENE)
   dfsi_test(dfsi_unit_scene unit unit/scene/scene_test.cpp unit/scene/units_test.cpp unit/scene/broken_scenes_test.cpp)
   target_link_libraries(dfsi_unit_scene PRIVATE dfsi::scene)

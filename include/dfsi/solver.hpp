@@ -72,14 +72,15 @@ struct steps_particles<Interface, Flow, Particles,
                                                                             0.0, std::declval<const coupling::Options&>()))>>
     : std::true_type {};
 
-template <class Collision, class Particles, class Grid, class Boundaries, class Forces, class = void>
+template <class Collision, class Particles, class Loads, class Grid, class Boundaries, class Forces, class = void>
 struct adds_forces : std::false_type {};
-template <class Collision, class Particles, class Grid, class Boundaries, class Forces>
+template <class Collision, class Particles, class Loads, class Grid, class Boundaries, class Forces>
 struct adds_forces<
-    Collision, Particles, Grid, Boundaries, Forces,
-    std::void_t<decltype(std::declval<Collision&>().add_forces(std::declval<const Particles&>(), std::declval<const Grid&>(),
-                                                               std::declval<const Boundaries&>(), 0.0, std::declval<Forces&>()))>>
-    : std::true_type {};
+    Collision, Particles, Loads, Grid, Boundaries, Forces,
+    std::void_t<decltype(std::declval<Collision&>().add_forces(std::declval<const Particles&>(), std::declval<const Loads&>(),
+                                                               std::declval<const Grid&>(), std::declval<const Boundaries&>(),
+                                                               0.0, 0.0, std::declval<Forces&>())),
+                decltype(std::declval<Collision&>().accept())>> : std::true_type {};
 }  // namespace detail
 
 template <int dim, class Policies = DefaultPolicies>
@@ -101,10 +102,10 @@ class Solver {
                 "spm::OneProjection and spm::TwoProjection do");
   static_assert(std::is_same<std::remove_cv_t<decltype(Policies::coupling::method)>, coupling::Method>::value,
                 "dfsi::Solver: Policies::coupling must name a coupling::Method, as coupling::Aitken does");
-  static_assert(!Collision::active || detail::adds_forces<Collision, std::vector<Particle>, grid::Grid<dim>,
-                                                          grid::BoundaryConditions<dim>, BodyForces>::value,
-                "dfsi::Solver: an active Policies::collision<dim> must have add_forces(bodies, grid, boundaries, t, "
-                "forces), as collision/none.hpp describes");
+  static_assert(!Collision::active || detail::adds_forces<Collision, std::vector<Particle>, std::vector<coupling::Loads<dim>>,
+                                                          grid::Grid<dim>, grid::BoundaryConditions<dim>, BodyForces>::value,
+                "dfsi::Solver: an active Policies::collision<dim> must have add_forces(bodies, loads, grid, boundaries, t, "
+                "dt, forces) and accept(), as collision/none.hpp describes");
 
   template <class Parameters>
   Solver(const grid::Grid<dim>& g, const grid::BoundaryConditions<dim>& boundaries, double viscosity,
@@ -136,11 +137,13 @@ class Solver {
   // user's forces), 4. body solve and relaxation; until converged; 5. accept.
   int step(double dt) {
     const int k = interface_.step(flow_, particles_, dt, options_,
-                                  [this](const std::vector<Particle>& bodies, double t, BodyForces& forces) {
-                                    if constexpr (Collision::active)
-                                      collision_.add_forces(bodies, flow_.grid(), flow_.boundary_conditions(), t, forces);
+                                  [this, dt](const std::vector<Particle>& bodies, double t, BodyForces& forces) {
                                     for (const UserForce& f : user_forces_) f(bodies, t, forces);
+                                    if constexpr (Collision::active)  // last: it holds the other forces through its sub-steps
+                                      collision_.add_forces(bodies, interface_.loads(), flow_.grid(), flow_.boundary_conditions(),
+                                                            t, dt, forces);
                                   });
+    if constexpr (Collision::active) collision_.accept();
     last_step_ = dt;
     if (!std::isfinite(flow::speed_over_spacing(flow_)))
       fail("solver: the flow became NaN at step {} (t = {:.6g})", flow_.steps(), flow_.time());
@@ -184,6 +187,7 @@ class Solver {
   void checkpoint(Archive& archive) {
     flow_.checkpoint(archive);
     interface_.checkpoint(archive, particles_);
+    if constexpr (Collision::active) collision_.checkpoint(archive);
     archive.value("solver.subiterations", subiterations_);
     archive.value("solver.last_step", last_step_);
   }

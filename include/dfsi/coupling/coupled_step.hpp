@@ -42,6 +42,13 @@ template <int dim, class Real = double>
 struct BodyForce {
   Vec<dim, Real> force = Vec<dim, Real>::Zero();
   geometry::AngularVector<dim, Real> torque = geometry::AngularVector<dim, Real>::Zero();
+  // The force holds an impulse (a contact) that jumps the velocity within the step: the body's
+  // integrator starts again from its current state (BDF1), so that the step gives the whole jump
+  // and the next steps' history does not carry it on as an acceleration.
+  bool restart = false;
+  // With an impulse: where the body's path within the step ends, less where its velocity at the
+  // end would have taken it over the step (BDF1's path): the timing of the jump within the step.
+  Vec<dim, Real> displacement = Vec<dim, Real>::Zero();
 };
 
 // Phase 3's forces besides gravity: a callable
@@ -162,6 +169,7 @@ class CoupledStep {
       body.set_trial(p.prescribed_state(t_new));
       return 0;
     }
+    if (forces_[n].restart) body.restart();
     const auto previous = body.trial();
     const bool translates = p.motion() == particles::Motion::Free;
     const bool rotates = !p.rotation_held(t_new);
@@ -180,6 +188,7 @@ class CoupledStep {
     fresh << body.trial().velocity.template cast<double>(), body.trial().angular_velocity.template cast<double>();
     const Eigen::VectorXd relaxed = relaxation_[n].relax(old, fresh);
     body.move(dt, relaxed.head(nv).template cast<Real>(), relaxed.tail(nw).template cast<Real>());
+    if (forces_[n].restart && translates) body.shift(forces_[n].displacement);
     return Real((relaxed - old).cwiseAbs().maxCoeff());
   }
 

@@ -37,6 +37,13 @@ class Integrator {
     trial_ = history_.front();
   }
 
+  // Forgets the past levels: the next steps start again at first order from the current state
+  // (after an impulse, whose jump the history would carry on).
+  void restart() {
+    history_.resize(1);
+    steps_.clear();
+  }
+
   // The state at t + dt for the world-frame force and torque at t + dt, computed for the
   // current trial velocities; the damping, if given, is their dependence on those velocities.
   const StateType& solve(Real dt, const Vec<dim, Real>& force, const Angular& torque_world,
@@ -103,6 +110,9 @@ class Integrator {
     trial_.orientation = O::from_coefficients(q);
     return trial_;
   }
+
+  // Moves the trial position by dx: the path an impulse within the step adds (its timing).
+  void shift(const Vec<dim, Real>& dx) { trial_.position += dx; }
 
   // A state given from outside (prescribed motion) as the trial.
   void set_trial(const StateType& s) { trial_ = s; }

@@ -16,8 +16,8 @@ struct WallSpring {
   double stiffness = 0;  // force per unit of overlap with the range
   double range = 0;      // the gap below which the spring pushes
 
-  void add_forces(const std::vector<dfsi::particles::Particle<dim>>& bodies, const dfsi::grid::Grid<dim>& g,
-                  const dfsi::grid::BoundaryConditions<dim>& walls, double,
+  void add_forces(const std::vector<dfsi::particles::Particle<dim>>& bodies, const std::vector<dfsi::coupling::Loads<dim>>&,
+                  const dfsi::grid::Grid<dim>& g, const dfsi::grid::BoundaryConditions<dim>& walls, double, double,
                   std::vector<dfsi::coupling::BodyForce<dim>>& forces) const {
     for (std::size_t n = 0; n < bodies.size(); ++n) {
       if (bodies[n].motion() != dfsi::particles::Motion::Free) continue;
@@ -31,4 +31,7 @@ struct WallSpring {
       }
     }
   }
+  void accept() {}  // keeps nothing from step to step
+  template <class Archive>
+  void checkpoint(Archive&) {}
 };

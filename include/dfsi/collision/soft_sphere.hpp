@@ -1,0 +1,390 @@
+#pragma once
+// The soft-sphere collision law: a linear spring and dashpot along the contact normal and a
+// tangential spring and dashpot capped by Coulomb friction, between bodies and between a body
+// and each wall of the domain, as resolved-particle codes use it (Costa et al. 2015, Biegert et
+// al. 2017). Contacts last a chosen time T_c of a few fluid steps, with the spring and dashpot
+// set from the restitution coefficients so that a dry contact rebounds with exactly them:
+//   k = m* (π² + ln² e) / T_c²,  η = −2 m* ln e / T_c,
+// m* the effective mass of the pair along the direction (normal or tangential) at the contact
+// point, fixed when the contact begins. The bodies are advanced through the fluid step in
+// sub-steps of T_c / substeps with the fluid's load held, and each body receives the mean contact
+// force and torque over the step (a collision policy of dfsi::Solver: collision/none.hpp).
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "dfsi/collision/cell_list.hpp"
+#include "dfsi/collision/contact.hpp"
+#include "dfsi/coupling/coupled_step.hpp"
+#include "dfsi/grid/boundary.hpp"
+#include "dfsi/grid/grid.hpp"
+#include "dfsi/io/checkpoint.hpp"
+#include "dfsi/particles/particle.hpp"
+
+namespace dfsi::collision {
+
+struct SoftSphereParameters {
+  double restitution = 0.9;             // normal, of a dry contact: e in (0, 1]
+  double tangential_restitution = 0.9;  // of the contact point's tangential velocity while it sticks
+  double friction = 0;                  // Coulomb: |F_t| ≤ μ |F_n|
+  // T_c. If 0: contact_steps fluid steps of the step a contact begins in, or shorter, so that the
+  // spring stops the approach, and holds the bodies' loads, within max_overlap of the smaller
+  // body's size (the collision course σ of thesis (6-22)).
+  double contact_time = 0;
+  double contact_steps = 8;
+  double max_overlap = 0.01;
+  int substeps = 40;  // sub-steps per contact time
+  double range = 0;   // the gap at which contact begins: surfaces that are smoothed, or rough, touch early
+
+  void validate() const {
+    if (!(restitution > 0 && restitution <= 1))
+      fail("collision: the restitution coefficient must lie in (0, 1], got {}", restitution);
+    if (!(tangential_restitution > 0 && tangential_restitution <= 1))
+      fail("collision: the tangential restitution coefficient must lie in (0, 1], got {}", tangential_restitution);
+    if (!(friction >= 0 && std::isfinite(friction)))
+      fail("collision: the friction coefficient must be a number >= 0, got {}", friction);
+    if (!(contact_time >= 0 && std::isfinite(contact_time)))
+      fail("collision: the contact time must be a duration >= 0 (0: a number of fluid steps), got {}", contact_time);
+    if (!(contact_steps >= 1)) fail("collision: a contact must last at least 1 fluid step, got {}", contact_steps);
+    if (!(max_overlap > 0 && max_overlap < 1))
+      fail("collision: the largest overlap must be a fraction of the body's size in (0, 1), got {}", max_overlap);
+    if (substeps < 4) fail("collision: at least 4 sub-steps per contact time, got {}", substeps);
+    if (!(range >= 0 && std::isfinite(range))) fail("collision: the contact range must be a length >= 0, got {}", range);
+  }
+};
+
+template <int dim, class Real = double>
+class SoftSphere {
+ public:
+  static constexpr bool active = true;
+  using Particle = particles::Particle<dim, Real>;
+  using Angular = geometry::AngularVector<dim, Real>;
+  using AngularMatrix = geometry::AngularMatrix<dim, Real>;
+
+  // A body as the sub-steps move it: world frame throughout, the angular velocity included.
+  struct Moving {
+    Vec<dim, Real> position, velocity;
+    rigid::Orientation<dim, Real> orientation;
+    Angular angular_velocity;                               // world frame
+    Real inverse_mass = 0;                                  // 0: held in place
+    AngularMatrix inverse_inertia = AngularMatrix::Zero();  // world frame, 0: not turning
+    Vec<dim, Real> held_force = Vec<dim, Real>::Zero();     // fluid, weight and user forces at rest
+    Real drag = 0;                                          // and the fluid's, −drag V, as it moves
+    Angular held_torque = Angular::Zero();
+    Vec<dim, Real> contact_force = Vec<dim, Real>::Zero();  // of the contacts, this sub-step
+    Angular contact_torque = Angular::Zero();
+    Vec<dim, Real> impulse = Vec<dim, Real>::Zero();  // of the contacts over the step
+    Angular angular_impulse = Angular::Zero();
+    const geometry::Shape<dim, Real>* shape = nullptr;
+    int id = 0;
+    bool touched = false;  // by a contact in the step
+
+    Placed<dim, Real> placed() const { return {shape, position, orientation}; }
+    Vec<dim, Real> velocity_at(const Vec<dim, Real>& x) const {
+      return velocity + geometry::cross(angular_velocity, Vec<dim, Real>(x - position));
+    }
+  };
+
+  SoftSphere() = default;
+  explicit SoftSphere(const SoftSphereParameters& p) : parameters_(p) { parameters_.validate(); }
+  const SoftSphereParameters& parameters() const { return parameters_; }
+
+  // Phase 3 of a pass: each body's mean contact force and torque over the step from t − dt to t,
+  // added to `forces` (which hold the weight and the user's forces; `loads` the fluid's), from
+  // the bodies' accepted states at t − dt.
+  void add_forces(const std::vector<Particle>& bodies, const std::vector<coupling::Loads<dim, Real>>& loads,
+                  const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real t, Real dt,
+                  std::vector<coupling::BodyForce<dim, Real>>& forces) {
+    moving_.resize(bodies.size());
+    for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = start(bodies[n], loads[n], forces[n]);
+    advance(g, walls, t - dt, dt);
+    touched_.clear();
+    for (std::size_t n = 0; n < bodies.size(); ++n) {
+      forces[n].force += moving_[n].impulse / dt;
+      forces[n].torque += moving_[n].angular_impulse / dt;
+      if (moving_[n].touched) touched_.push_back(moving_[n].id);
+      forces[n].restart = moving_[n].touched || std::binary_search(touched_before_.begin(), touched_before_.end(), moving_[n].id);
+      if (moving_[n].touched)
+        forces[n].displacement = moving_[n].position - bodies[n].state().position - dt * moving_[n].velocity;
+    }
+    std::sort(touched_.begin(), touched_.end());
+  }
+  // The step was accepted: the contacts it ended with are the next step's.
+  void accept() {
+    std::swap(history_, trial_);
+    std::swap(touched_before_, touched_);
+  }
+  // The contacts under way between steps, visited with an archive (io/checkpoint.hpp).
+  template <class Archive>
+  void checkpoint(Archive& archive) {
+    constexpr std::size_t fields = 8 + dim;
+    std::vector<Real> flat;
+    flat.reserve(history_.size() * fields);
+    for (const Pair& p : history_) {
+      flat.insert(flat.end(), {Real(p.a), Real(p.b), p.duration, p.normal_mass, p.normal_stiffness, p.normal_damping,
+                               p.tangential_stiffness, p.tangential_damping});
+      for (int d = 0; d < dim; ++d) flat.push_back(p.stretch[d]);
+    }
+    io::checkpoint_vector(archive, "collision.contacts", flat);
+    io::checkpoint_vector(archive, "collision.touched", touched_before_);
+    history_.resize(flat.size() / fields);
+    for (std::size_t n = 0; n < history_.size(); ++n) {
+      const Real* f = &flat[n * fields];
+      Pair& p = history_[n];
+      p.a = int(f[0]), p.b = int(f[1]);
+      p.duration = f[2], p.normal_mass = f[3], p.normal_stiffness = f[4], p.normal_damping = f[5];
+      p.tangential_stiffness = f[6], p.tangential_damping = f[7];
+      for (int d = 0; d < dim; ++d) p.stretch[d] = f[8 + d];
+    }
+  }
+
+  // The bodies `moving` advanced by dt from time t under their held loads and the contacts
+  // alone: the sub-steps of a fluid step, and the whole of a dry collision.
+  void advance(std::vector<Moving>& moving, const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls,
+               Real t, Real dt) {
+    std::swap(moving, moving_);
+    advance(g, walls, t, dt);
+    std::swap(moving, moving_);
+  }
+  // A particle as the sub-steps start it, with its held loads.
+  static Moving start(const Particle& p, const coupling::Loads<dim, Real>& load = {},
+                      const coupling::BodyForce<dim, Real>& force = {}) {
+    Moving m;
+    const auto& s = p.state();
+    m.position = s.position;
+    m.velocity = s.velocity;
+    m.orientation = s.orientation;
+    m.angular_velocity = s.orientation.to_world(s.angular_velocity);
+    m.shape = &p.shape();
+    m.id = p.id();
+    const bool translates = p.motion() == particles::Motion::Free;
+    const bool rotates = translates || p.motion() == particles::Motion::Rotating;
+    if (translates) m.inverse_mass = 1 / p.body().mass().mass;
+    if (rotates) m.inverse_inertia = world_inverse_inertia(p.body().mass().inertia, s.orientation);
+    // the fluid's load as the coupling linearises it, F_k − D (V − V_k), where the method gives D:
+    // the fluid damps a body's motion within the step, a rebound included
+    m.drag = load.damping.translation;
+    m.held_force = load.force + m.drag * p.body().trial().velocity + force.force;
+    m.held_torque = load.torque + force.torque;
+    return m;
+  }
+  std::size_t contacts() const { return history_.size(); }
+
+ private:
+  // The spring and dashpot of one contact, fixed when it begins, and its tangential spring's
+  // stretch (the pair's history: thesis 6.3.3's list of colliding pairs).
+  struct Pair {
+    int a = 0, b = 0;  // ids; b < 0: the wall on face −1 − b
+    Real duration = 0, normal_mass = 0, normal_stiffness = 0, normal_damping = 0, tangential_stiffness = 0,
+         tangential_damping = 0;
+    Vec<dim, Real> stretch = Vec<dim, Real>::Zero();
+    bool touching = false;
+  };
+
+  static AngularMatrix world_inverse_inertia(const geometry::Inertia<dim, Real>& inertia,
+                                             const rigid::Orientation<dim, Real>& q) {
+    if constexpr (dim == 2) {
+      return AngularMatrix::Constant(1 / inertia[0]);
+    } else {
+      const Eigen::Matrix<Real, 3, 3> r = q.body_to_world();
+      return r * inertia.cwiseInverse().asDiagonal() * r.transpose();
+    }
+  }
+  // 1/m* along direction u at point x: 1/m + (r × u)ᵀ I⁻¹ (r × u), summed over the pair.
+  static Real inverse_effective_mass(const Moving& m, const Vec<dim, Real>& x, const Vec<dim, Real>& u) {
+    const Angular ru = geometry::moment(Vec<dim, Real>(x - m.position), u);
+    return m.inverse_mass + ru.dot(m.inverse_inertia * ru);
+  }
+
+  // The longest a contact may last: T_c given, or contact_steps fluid steps.
+  Real longest_contact(Real dt) const {
+    return parameters_.contact_time > 0 ? Real(parameters_.contact_time) : Real(parameters_.contact_steps) * dt;
+  }
+  // The contact time that stops an approach at `speed` under a relative acceleration `pressing`
+  // within `overlap`: π overlap / speed for the approach, √((π² + ln² e) overlap / pressing) for
+  // the load (the spring's sag m a / k), and no longer than longest.
+  Real contact_time(Real longest, Real overlap, Real speed, Real pressing) const {
+    if (parameters_.contact_time > 0) return longest;
+    const Real log_e = std::log(Real(parameters_.restitution));
+    Real tc = longest;
+    if (speed > 0) tc = std::min(tc, Real(M_PI) * overlap / speed);
+    if (pressing > 0) tc = std::min(tc, std::sqrt((Real(M_PI * M_PI) + log_e * log_e) * overlap / pressing));
+    return tc;
+  }
+
+  void advance(const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real t0, Real dt) {
+    trial_ = history_;
+    for (Moving& m : moving_) m.impulse.setZero(), m.angular_impulse.setZero(), m.touched = false;
+    const Real fastest = find_candidates(g, walls, dt);
+    if (candidates_.empty() && wall_candidates_.empty()) {
+      trial_.clear();
+      return;
+    }
+    // sub-steps a fraction of the shortest contact under way or that can begin in the step
+    const Real longest = longest_contact(dt);
+    Real smallest = std::numeric_limits<Real>::infinity(), pressing = 0;
+    for (const Moving& m : moving_)
+      if (m.inverse_mass > 0 || !m.inverse_inertia.isZero()) {
+        smallest = std::min(smallest, geometry::size(*m.shape));
+        pressing = std::max(pressing, m.held_force.norm() * m.inverse_mass);
+      }
+    Real tc = contact_time(longest, Real(parameters_.max_overlap) * smallest, 2 * fastest, 2 * pressing);
+    for (const Pair& p : history_) tc = std::min(tc, p.duration);
+    const int steps = std::max(1, int(std::ceil(dt / tc * parameters_.substeps)));
+    const Real h = dt / steps;
+    for (int s = 0; s < steps; ++s) {
+      for (Pair& p : trial_) p.touching = false;
+      for (Moving& m : moving_) m.contact_force.setZero(), m.contact_torque.setZero();
+      for (const auto& [i, j] : candidates_)
+        touch(moving_[std::size_t(i)], &moving_[std::size_t(j)], 0, Real(0), walls, t0, longest, h);
+      for (const auto& [i, face] : wall_candidates_)
+        touch(moving_[std::size_t(i)], nullptr, face, face % 2 ? g.upper(face / 2) : g.lower(face / 2), walls, t0 + s * h,
+              longest, h);
+      trial_.erase(std::remove_if(trial_.begin(), trial_.end(), [](const Pair& p) { return !p.touching; }), trial_.end());
+      for (Moving& m : moving_) move(m, h);
+    }
+  }
+
+  // The pairs and walls that can meet within the step: bounding spheres within the distance the
+  // bodies can travel in it, at their speeds now, doubled.
+  // Returns the fastest speed of a body's surface.
+  Real find_candidates(const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real dt) {
+    centres_.resize(moving_.size());
+    radii_.resize(moving_.size());
+    Real fastest = 0;
+    for (std::size_t n = 0; n < moving_.size(); ++n) {
+      centres_[n] = moving_[n].position;
+      radii_[n] = moving_[n].placed().bounding_radius();
+      fastest = std::max(fastest, moving_[n].velocity.norm() + moving_[n].angular_velocity.norm() * radii_[n]);
+    }
+    const Real margin = 4 * fastest * dt + Real(parameters_.range) + Real(1e-3) * g.min_spacing();
+    cells_.pairs(centres_, radii_, margin, candidates_);
+    // fixed bodies meet each other through nothing
+    candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
+                                     [&](const std::pair<int, int>& p) {
+                                       return moving_[std::size_t(p.first)].inverse_mass == 0 &&
+                                              moving_[std::size_t(p.first)].inverse_inertia.isZero() &&
+                                              moving_[std::size_t(p.second)].inverse_mass == 0 &&
+                                              moving_[std::size_t(p.second)].inverse_inertia.isZero();
+                                     }),
+                      candidates_.end());
+    wall_candidates_.clear();
+    for (std::size_t n = 0; n < moving_.size(); ++n) {
+      if (moving_[n].inverse_mass == 0 && moving_[n].inverse_inertia.isZero()) continue;
+      for (int face = 0; face < 2 * dim; ++face) {
+        const grid::BcKind kind = walls.kind(face / 2, face % 2);
+        if (kind != grid::BcKind::MovingWall && kind != grid::BcKind::Slip) continue;  // walls only
+        const Real plane = face % 2 ? g.upper(face / 2) : g.lower(face / 2);
+        if (std::abs(centres_[n][face / 2] - plane) < radii_[n] + margin) wall_candidates_.emplace_back(int(n), face);
+      }
+    }
+    return fastest;
+  }
+
+  // The pair's entry, kept sorted by ids so that finding it costs log of the contacts.
+  Pair& pair(int a, int b) {
+    const auto before = [](const Pair& p, const std::pair<int, int>& key) {
+      return p.a != key.first ? p.a < key.first : p.b < key.second;
+    };
+    const auto it = std::lower_bound(trial_.begin(), trial_.end(), std::pair<int, int>(a, b), before);
+    if (it != trial_.end() && it->a == a && it->b == b) return *it;
+    return *trial_.insert(it, Pair{a, b});
+  }
+
+  // The forces of one contact over a sub-step of length h: a with b, or (b null) with the wall
+  // on `face` (2 axis + side) at `plane`.
+  void touch(Moving& a, Moving* b, int face, Real plane, const grid::BoundaryConditions<dim, Real>& walls, Real t, Real longest,
+             Real h) {
+    Contact<dim, Real> c = b ? contact(a.placed(), b->placed()) : wall_contact(a.placed(), face / 2, face % 2, plane);
+    c.gap -= Real(parameters_.range);
+    Vec<dim, Real> wall_velocity = Vec<dim, Real>::Zero();
+    if (!b && walls.kind(face / 2, face % 2) == grid::BcKind::MovingWall)
+      wall_velocity = walls.face(face / 2, face % 2).velocity(c.point, t);
+    const Vec<dim, Real> u = a.velocity_at(c.point) - (b ? b->velocity_at(c.point) : wall_velocity);
+    const Real approach = u.dot(c.normal);
+    // The part of the sub-step in contact, and the mean overlap over it, from the gap now and
+    // the gap the approach speed leads to: a contact that begins or ends inside a sub-step
+    // then gets its share of the impulse, not all or none of it.
+    const Real gap_end = c.gap - approach * h;
+    if (c.gap >= 0 && gap_end >= 0) return;
+    const Real in_contact =
+        c.gap < 0 && gap_end < 0 ? 1 : std::min(c.gap, gap_end) / (std::min(c.gap, gap_end) - std::max(c.gap, gap_end));
+    const Real overlap = in_contact == 1 ? -c.gap : (std::max(-c.gap, Real(0)) + std::max(-gap_end, Real(0))) / 2;
+    const Vec<dim, Real> slip = u - approach * c.normal;
+    Pair& p = pair(a.id, b ? b->id : -1 - face);
+    if (p.normal_stiffness == 0) begin(p, a, b, c, slip, approach, longest);
+    p.touching = a.touched = true;
+    if (b) b->touched = true;
+    // normal: spring on the overlap, dashpot on the mean approach speed over the sub-step
+    // (Crank–Nicolson in the pair's effective mass, so that the dashpot is second order too)
+    const Real normal = in_contact * (p.normal_stiffness * overlap + p.normal_damping * approach) /
+                        (1 + p.normal_damping * h / (2 * p.normal_mass));
+    // tangential: the spring's stretch kept in the tangent plane, capped by Coulomb friction
+    p.stretch = p.stretch - p.stretch.dot(c.normal) * c.normal + in_contact * h * slip;
+    Vec<dim, Real> tangential = -in_contact * (p.tangential_stiffness * p.stretch + p.tangential_damping * slip);
+    const Real cap = parameters_.friction * std::abs(normal);
+    if (tangential.norm() > cap) {
+      tangential = tangential.norm() > 0 ? Vec<dim, Real>(tangential * (cap / tangential.norm())) : tangential;
+      p.stretch = p.tangential_stiffness > 0 && in_contact > 0
+                      ? Vec<dim, Real>(-(tangential / in_contact + p.tangential_damping * slip) / p.tangential_stiffness)
+                      : Vec<dim, Real>::Zero();
+    }
+    const Vec<dim, Real> f = -normal * c.normal + tangential;  // on a
+    a.contact_force += f;
+    a.contact_torque += geometry::moment(Vec<dim, Real>(c.point - a.position), f);
+    if (b) {
+      b->contact_force -= f;
+      b->contact_torque -= geometry::moment(Vec<dim, Real>(c.point - b->position), f);
+    }
+  }
+
+  // A contact's duration, spring and dashpot from the effective masses and the approach where it
+  // begins.
+  void begin(Pair& p, const Moving& a, const Moving* b, const Contact<dim, Real>& c, const Vec<dim, Real>& slip, Real approach,
+             Real longest) const {
+    const Vec<dim, Real> t = slip.norm() > 0 ? Vec<dim, Real>(slip.normalized()) : Vec<dim, Real>(c.normal.unitOrthogonal());
+    const Real normal_mass = p.normal_mass =
+        1 / (inverse_effective_mass(a, c.point, c.normal) + (b ? inverse_effective_mass(*b, c.point, c.normal) : 0));
+    const Real tangential_mass = 1 / (inverse_effective_mass(a, c.point, t) + (b ? inverse_effective_mass(*b, c.point, t) : 0));
+    const Vec<dim, Real> pressing =
+        a.held_force * a.inverse_mass - (b ? Vec<dim, Real>(b->held_force * b->inverse_mass) : Vec<dim, Real>::Zero());
+    const Real size = std::min(geometry::size(*a.shape), b ? geometry::size(*b->shape) : geometry::size(*a.shape));
+    const Real tc = p.duration = contact_time(longest, Real(parameters_.max_overlap) * size, approach, pressing.dot(c.normal));
+    auto spring = [tc](Real mass, Real e) { return mass * (Real(M_PI * M_PI) + std::log(e) * std::log(e)) / (tc * tc); };
+    auto dashpot = [tc](Real mass, Real e) { return -2 * mass * std::log(e) / tc; };
+    p.normal_stiffness = spring(normal_mass, Real(parameters_.restitution));
+    p.normal_damping = dashpot(normal_mass, Real(parameters_.restitution));
+    p.tangential_stiffness = spring(tangential_mass, Real(parameters_.tangential_restitution));
+    p.tangential_damping = dashpot(tangential_mass, Real(parameters_.tangential_restitution));
+  }
+
+  // Semi-implicit Euler: velocities from the forces (the fluid's drag implicit), then positions
+  // from the new velocities.
+  static void move(Moving& m, Real h) {
+    m.impulse += h * m.contact_force;
+    m.angular_impulse += h * m.contact_torque;
+    m.velocity = (m.velocity + h * m.inverse_mass * (m.held_force + m.contact_force)) / (1 + h * m.inverse_mass * m.drag);
+    m.angular_velocity += h * m.inverse_inertia * (m.held_torque + m.contact_torque);
+    m.position += h * m.velocity;
+    if constexpr (dim == 2) {
+      m.orientation = rigid::Orientation<2, Real>(m.orientation.angle() + h * m.angular_velocity[0]);
+    } else {
+      const Real turn = h * m.angular_velocity.norm();
+      if (turn > 0)
+        m.orientation = rigid::Orientation<3, Real>(
+            Eigen::Quaternion<Real>(Eigen::AngleAxis<Real>(turn, m.angular_velocity.normalized())) * m.orientation.quaternion());
+    }
+  }
+
+  SoftSphereParameters parameters_;
+  std::vector<Moving> moving_;
+  std::vector<Pair> history_, trial_;
+  std::vector<int> touched_, touched_before_;  // ids of the bodies touched in this step and the last, sorted
+  CellList<dim, Real> cells_;
+  std::vector<Vec<dim, Real>> centres_;
+  std::vector<Real> radii_;
+  std::vector<std::pair<int, int>> candidates_, wall_candidates_;
+};
+
+}  // namespace dfsi::collision

@@ -1,0 +1,100 @@
+// The soft-sphere law in dry collisions (no fluid): momentum kept, the restitution asked for,
+// and the sticking and sliding regimes of the oblique impact with Coulomb friction.
+#include <catch2/catch.hpp>
+
+#include "dfsi/collision/soft_sphere.hpp"
+
+using namespace dfsi;
+
+namespace {
+template <int dim>
+using Moving = typename collision::SoftSphere<dim>::Moving;
+
+// a uniform disk (2D) or sphere (3D) moving at v; the shape must outlive it
+template <int dim>
+Moving<dim> ball(int id, const geometry::Shape<dim>& shape, double density, const Vec<dim>& x, const Vec<dim>& v) {
+  Moving<dim> m;
+  m.id = id;
+  m.shape = &shape;
+  m.position = x;
+  m.velocity = v;
+  m.angular_velocity.setZero();
+  const auto mass = rigid::MassProperties<dim>{density * geometry::volume(shape), geometry::principal_inertia(shape, density)};
+  m.inverse_mass = 1 / mass.mass;
+  m.inverse_inertia = geometry::AngularMatrix<dim>::Identity() / mass.inertia[0];
+  return m;
+}
+double mass(const Moving<2>& m) { return 1 / m.inverse_mass; }
+double mass(const Moving<3>& m) { return 1 / m.inverse_mass; }
+
+template <int dim>
+grid::Grid<dim> box() {
+  std::array<int, dim> n;
+  n.fill(8);
+  return grid::Grid<dim>(n, Vec<dim>::Zero(), Vec<dim>::Constant(4));
+}
+
+collision::SoftSphereParameters dry(double e, double friction = 0) {
+  collision::SoftSphereParameters p;
+  p.restitution = p.tangential_restitution = e;
+  p.friction = friction;
+  p.contact_time = 0.01;
+  return p;
+}
+}  // namespace
+
+TEMPLATE_TEST_CASE_SIG("soft sphere: two bodies keep their momentum and rebound with the restitution asked for", "[collision]",
+                       ((int D), D), 2, 3) {
+  const geometry::Shape<D> small = geometry::Sphere<D>{0.2}, large = geometry::Sphere<D>{0.3};
+  const Vec<D> u = Vec<D>::Ones().normalized();
+  for (double e : {0.3, 0.7, 1.0}) {
+    collision::SoftSphere<D> law(dry(e));
+    std::vector<Moving<D>> bodies{ball<D>(1, small, 1.0, Vec<D>(Vec<D>::Constant(2) - 0.2002 * u), Vec<D>(0.7 * u)),
+                                  ball<D>(2, large, 2.0, Vec<D>(Vec<D>::Constant(2) + 0.3 * u), Vec<D>(-0.3 * u))};
+    const Vec<D> momentum = mass(bodies[0]) * bodies[0].velocity + mass(bodies[1]) * bodies[1].velocity;
+    law.advance(bodies, box<D>(), grid::BoundaryConditions<D>{}, 0, 0.05);
+    const Vec<D> after = mass(bodies[0]) * bodies[0].velocity + mass(bodies[1]) * bodies[1].velocity;
+    const double rebound = (bodies[1].velocity - bodies[0].velocity).dot(u);
+    INFO("e = " << e << ": relative speed after " << rebound);
+    CHECK((after - momentum).norm() < 1e-12 * momentum.norm());
+    CHECK(rebound == Approx(e).epsilon(0.01));
+    CHECK(bodies[0].angular_velocity.norm() < 1e-12);
+    CHECK(law.contacts() == 0);
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("soft sphere: a body rebounds from a wall with the restitution asked for", "[collision]", ((int D), D), 2,
+                       3) {
+  const geometry::Shape<D> shape = geometry::Sphere<D>{0.25};
+  for (double e : {0.2, 0.9}) {
+    collision::SoftSphere<D> law(dry(e));
+    std::vector<Moving<D>> bodies{
+        ball<D>(1, shape, 3.0, Vec<D>(Vec<D>::Constant(2) - 1.7499 * Vec<D>::UnitY()), Vec<D>(-Vec<D>::UnitY()))};
+    law.advance(bodies, box<D>(), grid::BoundaryConditions<D>{}, 0, 0.05);
+    INFO("e = " << e);
+    CHECK(bodies[0].velocity[1] == Approx(e).epsilon(0.01));
+    CHECK(bodies[0].velocity[0] == Approx(0).margin(1e-12));
+  }
+}
+
+TEMPLATE_TEST_CASE_SIG("soft sphere: an oblique impact sticks below the friction's angle and slides above it", "[collision]",
+                       ((int D), D), 2, 3) {
+  // With the same restitution normal and tangential, a contact that sticks throughout returns
+  // the contact point's slip as −e times itself; one that slides throughout loses μ (1 + e) v_n
+  // of its tangential speed (Foerster et al. 1994). Between them lies ψ = v_t / v_n =
+  // μ (1 + 1/K), K = I / (m R²) (1/2 for a disk, 2/5 for a sphere).
+  const double e = 0.8, mu = 0.2, radius = 0.25, K = D == 2 ? 0.5 : 0.4;
+  const geometry::Shape<D> shape = geometry::Sphere<D>{radius};
+  for (double psi : {0.3 * mu * (1 + 1 / K), 3 * mu * (1 + 1 / K)}) {
+    collision::SoftSphere<D> law(dry(e, mu));
+    std::vector<Moving<D>> bodies{ball<D>(1, shape, 3.0, Vec<D>(Vec<D>::Constant(2) - 1.7499 * Vec<D>::UnitY()),
+                                          Vec<D>(psi * Vec<D>::UnitX() - Vec<D>::UnitY()))};
+    law.advance(bodies, box<D>(), grid::BoundaryConditions<D>{}, 0, 0.05);
+    const double spin = D == 2 ? bodies[0].angular_velocity[0] : bodies[0].angular_velocity[D - 1];
+    const double slip = bodies[0].velocity[0] + spin * radius;  // the contact point's, along x
+    INFO("psi = " << psi << ": slip after " << slip << ", speed after " << bodies[0].velocity[0]);
+    CHECK(bodies[0].velocity[1] == Approx(e).epsilon(0.01));
+    if (psi < mu * (1 + 1 / K)) CHECK(slip == Approx(-e * psi).epsilon(0.01));
+    else CHECK(bodies[0].velocity[0] == Approx(psi - mu * (1 + e)).epsilon(0.01));
+  }
+}

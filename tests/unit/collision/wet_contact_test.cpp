@@ -1,0 +1,49 @@
+// The soft-sphere law in dfsi::Solver: a disk settling through a viscous fluid lands on the
+// floor and comes to rest on it, overlapping it by no more than the law allows.
+#include <catch2/catch.hpp>
+
+#include "dfsi/collision/soft_sphere.hpp"
+#include "dfsi/solver.hpp"
+
+using namespace dfsi;
+
+namespace {
+struct Contacts : DefaultPolicies {
+  template <int d>
+  using collision = collision::SoftSphere<d>;
+};
+}  // namespace
+
+TEST_CASE("soft sphere in the solver: a settling disk lands on the floor and rests there", "[collision]") {
+  grid::Grid<2> g({32, 64}, Vec<2>(0, 0), Vec<2>(1, 2));
+  spm::Parameters<2> p;
+  p.interface_thickness = g.spacing(0);
+  p.gravity = Vec<2>(0, -1);
+  Solver<2, Contacts> solver(g, grid::BoundaryConditions<2>{}, 0.05, p);
+  solver.options().converge_fluid = false;
+  // it lands at a Stokes number ρs/ρf Re/9 of 0.1, far below the ~10 of any rebound in a fluid
+  collision::SoftSphereParameters contact;
+  contact.restitution = contact.tangential_restitution = 0.1;
+  solver.collision() = collision::SoftSphere<2>(contact);
+  const double radius = 0.1;
+  rigid::State<2> s;
+  s.position = Vec<2>(0.5, 0.5);
+  solver.add(particles::Particle<2>(1, geometry::Sphere<2>{radius}, 2.0, s));
+  double deepest = 0, fastest_down = 0, fastest_up = 0;
+  while (solver.time() < 5) {
+    solver.step(solver.time_step(0.5));
+    const auto& now = solver.particles()[0].state();
+    deepest = std::min(deepest, double(now.position[1]) - radius);
+    fastest_down = std::min(fastest_down, double(now.velocity[1]));
+    if (deepest < 0) fastest_up = std::max(fastest_up, double(now.velocity[1]));
+  }
+  const auto& end = solver.particles()[0].state();
+  INFO("lands at " << fastest_down << ", rebounds at " << fastest_up << ", deepest overlap " << -deepest << ", rests at gap "
+                   << end.position[1] - radius << " moving at " << end.velocity.norm());
+  CHECK(fastest_down < -0.1);
+  CHECK(fastest_up < 0.2 * -fastest_down);
+  // the spring stops the approach and holds the weight each within 1% of the diameter
+  CHECK(-deepest < 0.02 * 2 * radius);
+  CHECK(std::abs(end.position[1] - radius) < 0.005 * 2 * radius);
+  CHECK(end.velocity.norm() < 1e-3 * -fastest_down);
+}
