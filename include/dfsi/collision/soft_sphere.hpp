@@ -72,6 +72,9 @@ class SoftSphere {
     Vec<dim, Real> held_force = Vec<dim, Real>::Zero();     // fluid, weight and user forces at rest
     Real drag = 0;                                          // and the fluid's, −drag V, as it moves
     Angular held_torque = Angular::Zero();
+    // the acceleration the held force gives at the step's first pass: the contact times and the
+    // sub-step are set from it, so that each pass of the coupling sees the same springs
+    Vec<dim, Real> pressing = Vec<dim, Real>::Zero();
     Vec<dim, Real> contact_force = Vec<dim, Real>::Zero();  // of the contacts, this sub-step
     Angular contact_torque = Angular::Zero();
     Vec<dim, Real> impulse = Vec<dim, Real>::Zero();  // of the contacts over the step
@@ -98,6 +101,12 @@ class SoftSphere {
                   std::vector<coupling::BodyForce<dim, Real>>& forces) {
     moving_.resize(bodies.size());
     for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = start(bodies[n], loads[n], forces[n]);
+    if (t != step_end_ || first_pressing_.size() != bodies.size()) {
+      step_end_ = t;
+      first_pressing_.resize(bodies.size());
+      for (std::size_t n = 0; n < bodies.size(); ++n) first_pressing_[n] = moving_[n].pressing;
+    }
+    for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n].pressing = first_pressing_[n];
     advance(g, walls, t - dt, dt);
     touched_.clear();
     for (std::size_t n = 0; n < bodies.size(); ++n) {
@@ -167,6 +176,7 @@ class SoftSphere {
     m.drag = load.damping.translation;
     m.held_force = load.force + m.drag * p.body().trial().velocity + force.force;
     m.held_torque = load.torque + force.torque;
+    m.pressing = m.inverse_mass * m.held_force;
     return m;
   }
   std::size_t contacts() const { return history_.size(); }
@@ -227,7 +237,7 @@ class SoftSphere {
     for (const Moving& m : moving_)
       if (m.inverse_mass > 0 || !m.inverse_inertia.isZero()) {
         smallest = std::min(smallest, geometry::size(*m.shape));
-        pressing = std::max(pressing, m.held_force.norm() * m.inverse_mass);
+        pressing = std::max(pressing, m.pressing.norm());
       }
     Real tc = contact_time(longest, Real(parameters_.max_overlap) * smallest, 2 * fastest, 2 * pressing);
     for (const Pair& p : history_) tc = std::min(tc, p.duration);
@@ -347,8 +357,7 @@ class SoftSphere {
     const Real normal_mass = p.normal_mass =
         1 / (inverse_effective_mass(a, c.point, c.normal) + (b ? inverse_effective_mass(*b, c.point, c.normal) : 0));
     const Real tangential_mass = 1 / (inverse_effective_mass(a, c.point, t) + (b ? inverse_effective_mass(*b, c.point, t) : 0));
-    const Vec<dim, Real> pressing =
-        a.held_force * a.inverse_mass - (b ? Vec<dim, Real>(b->held_force * b->inverse_mass) : Vec<dim, Real>::Zero());
+    const Vec<dim, Real> pressing = a.pressing - (b ? b->pressing : Vec<dim, Real>(Vec<dim, Real>::Zero()));
     const Real size = std::min(geometry::size(*a.shape), b ? geometry::size(*b->shape) : geometry::size(*a.shape));
     const Real tc = p.duration = contact_time(longest, Real(parameters_.max_overlap) * size, approach, pressing.dot(c.normal));
     auto spring = [tc](Real mass, Real e) { return mass * (Real(M_PI * M_PI) + std::log(e) * std::log(e)) / (tc * tc); };
@@ -380,6 +389,8 @@ class SoftSphere {
   SoftSphereParameters parameters_;
   std::vector<Moving> moving_;
   std::vector<Pair> history_, trial_;
+  std::vector<Vec<dim, Real>> first_pressing_;
+  Real step_end_ = std::numeric_limits<Real>::quiet_NaN();
   std::vector<int> touched_, touched_before_;  // ids of the bodies touched in this step and the last, sorted
   CellList<dim, Real> cells_;
   std::vector<Vec<dim, Real>> centres_;
