@@ -20,7 +20,7 @@ ax[0].set(xlabel="t [s]", ylabel="height of the centre [cm]")
 ax[1].plot(run["t"], -run["vy"], "-", label="dfsi")
 t_mid = 0.5 * (ref[1:, 0] + ref[:-1, 0])
 ax[1].plot(t_mid, -np.diff(ref[:, 1]) / np.diff(ref[:, 0]), "o", mfc="none", ms=4, label="Bergmann et al. (differences)")
-ax[1].set(xlabel="t [s]", ylabel="fall speed [cm/s]", ylim=(0, 20))
+ax[1].set(xlabel="t [s]", ylabel="fall speed [cm/s]", ylim=(-8, 20))
 for a in ax:
     a.grid(alpha=0.3)
     a.legend()

@@ -10,6 +10,7 @@ using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 int main(int argc, char** argv) try {
   settling_disk::Case c;
+  c.lands = true;
   std::string coupling = "aitken", method_name = "spm-2p";
   std::filesystem::path out = dfsi::io::results_dir() / "settling_disk";
   CLI::App app{"The settling disk of Glowinski et al. (2001) against the trajectory of Bergmann et al. (2014)"};
@@ -22,6 +23,9 @@ int main(int argc, char** argv) try {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--cfl", c.cfl, "the disk's CFL number")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--restitution", c.contact.restitution, "of the contact with the floor (collision/soft_sphere.hpp)")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   c.coupling = dfsi::coupling::parse_method(coupling);
   c.method = dfsi::methods::parse_method(method_name);
@@ -40,12 +44,12 @@ int main(int argc, char** argv) try {
   }
   const auto d = settling_disk::compare(r);
   fmt::print(
-      "settling disk, {}, d/dx = {}: reached y = {:.3f} at t = {:.4f} s; peak fall speed {:.2f} cm/s "
-      "(Re = {:.0f}); {:.1f} sub-iterations per step; largest |y - y_Bergmann| = {:.4f} cm at t = {:.3f} s "
-      "over {} reference points; {:.0f} s; output in {}\n",
-      dfsi::methods::label(c.method), c.cells_per_diameter, r.trajectory.back().y, r.trajectory.back().t, r.peak_fall_speed,
+      "settling disk, {}, d/dx = {}: peak fall speed {:.2f} cm/s (Re = {:.0f}); {:.1f} sub-iterations per step; largest "
+      "|y - y_Bergmann| = {:.4f} cm at t = {:.3f} s over the fall ({} reference points), {:.4f} cm at t = {:.3f} s over the "
+      "whole run; at t = {:.3f} s y = {:.4f} cm, Bergmann {:.4f} cm; {:.0f} s; output in {}\n",
+      dfsi::methods::label(c.method), c.cells_per_diameter, r.peak_fall_speed,
       r.peak_fall_speed * settling_disk::diameter / settling_disk::nu, r.mean_subiterations, d.max_dy, d.at, d.points,
-      r.wall_seconds, out.string());
+      d.max_dy_all, d.at_all, r.trajectory.back().t, d.end_y, d.reference_end_y, r.wall_seconds, out.string());
   return 0;
 } catch (const std::exception& e) {
   fmt::print(stderr, "error: {}\n", e.what());

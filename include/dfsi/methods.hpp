@@ -156,12 +156,20 @@ decltype(auto) with_interface(const Method& m, const grid::Grid<dim>& g, const S
   });
 }
 
-// Calls f(solver) with a dfsi::Solver of method m on grid g, and returns its result.
-template <int dim, class F>
+// A method's bundle with a collision law.
+template <class Bundle, template <int> class Law>
+struct WithCollision : Bundle {
+  template <int d>
+  using collision = Law<d>;
+};
+
+// Calls f(solver) with a dfsi::Solver of method m on grid g, and returns its result; the bodies
+// touch by the collision law Law (none by default).
+template <template <int> class Law = collision::None, int dim, class F>
 decltype(auto) with_solver(const Method& m, const grid::Grid<dim>& g, const grid::BoundaryConditions<dim>& boundaries,
                            double viscosity, const Settings<dim>& s, F&& f) {
   return with_policies(m.interface, [&](auto bundle) -> decltype(auto) {
-    using Policies = typename decltype(bundle)::type;
+    using Policies = WithCollision<typename decltype(bundle)::type, Law>;
     using Form = typename Policies::template interface<dim>;
     Solver<dim, Policies> solver(g, boundaries, viscosity, parameters<Form>(m, g, s));
     return f(solver);

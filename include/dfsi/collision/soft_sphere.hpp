@@ -72,9 +72,7 @@ class SoftSphere {
     Vec<dim, Real> held_force = Vec<dim, Real>::Zero();     // fluid, weight and user forces at rest
     Real drag = 0;                                          // and the fluid's, −drag V, as it moves
     Angular held_torque = Angular::Zero();
-    // the acceleration the held force gives at the step's first pass: the contact times and the
-    // sub-step are set from it, so that each pass of the coupling sees the same springs
-    Vec<dim, Real> pressing = Vec<dim, Real>::Zero();
+    Vec<dim, Real> pressing = Vec<dim, Real>::Zero();       // the acceleration the held force gives
     Vec<dim, Real> contact_force = Vec<dim, Real>::Zero();  // of the contacts, this sub-step
     Angular contact_torque = Angular::Zero();
     Vec<dim, Real> impulse = Vec<dim, Real>::Zero();  // of the contacts over the step
@@ -95,29 +93,38 @@ class SoftSphere {
 
   // Phase 3 of a pass: each body's mean contact force and torque over the step from t − dt to t,
   // added to `forces` (which hold the weight and the user's forces; `loads` the fluid's), from
-  // the bodies' accepted states at t − dt.
+  // the bodies' accepted states at t − dt. The contacts are advanced once a step, with the loads
+  // of its first pass held; later passes get the same forces. The coupling then converges the
+  // fluid's response to the jump as it converges any other load, instead of re-running a
+  // collision whose outcome flips with each pass's load.
   void add_forces(const std::vector<Particle>& bodies, const std::vector<coupling::Loads<dim, Real>>& loads,
                   const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real t, Real dt,
                   std::vector<coupling::BodyForce<dim, Real>>& forces) {
-    moving_.resize(bodies.size());
-    for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = start(bodies[n], loads[n], forces[n]);
-    if (t != step_end_ || first_pressing_.size() != bodies.size()) {
+    if (t != step_end_ || contact_forces_.size() != bodies.size()) {
       step_end_ = t;
-      first_pressing_.resize(bodies.size());
-      for (std::size_t n = 0; n < bodies.size(); ++n) first_pressing_[n] = moving_[n].pressing;
+      moving_.resize(bodies.size());
+      for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = start(bodies[n], loads[n], forces[n]);
+      advance(g, walls, t - dt, dt);
+      touched_.clear();
+      contact_forces_.resize(bodies.size());
+      for (std::size_t n = 0; n < bodies.size(); ++n) {
+        coupling::BodyForce<dim, Real>& f = contact_forces_[n];
+        f.force = moving_[n].impulse / dt;
+        f.torque = moving_[n].angular_impulse / dt;
+        if (moving_[n].touched) touched_.push_back(moving_[n].id);
+        f.restart = moving_[n].touched || std::binary_search(touched_before_.begin(), touched_before_.end(), moving_[n].id);
+        f.displacement = moving_[n].touched
+                             ? Vec<dim, Real>(moving_[n].position - bodies[n].state().position - dt * moving_[n].velocity)
+                             : Vec<dim, Real>(Vec<dim, Real>::Zero());
+      }
+      std::sort(touched_.begin(), touched_.end());
     }
-    for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n].pressing = first_pressing_[n];
-    advance(g, walls, t - dt, dt);
-    touched_.clear();
     for (std::size_t n = 0; n < bodies.size(); ++n) {
-      forces[n].force += moving_[n].impulse / dt;
-      forces[n].torque += moving_[n].angular_impulse / dt;
-      if (moving_[n].touched) touched_.push_back(moving_[n].id);
-      forces[n].restart = moving_[n].touched || std::binary_search(touched_before_.begin(), touched_before_.end(), moving_[n].id);
-      if (moving_[n].touched)
-        forces[n].displacement = moving_[n].position - bodies[n].state().position - dt * moving_[n].velocity;
+      forces[n].force += contact_forces_[n].force;
+      forces[n].torque += contact_forces_[n].torque;
+      forces[n].restart = contact_forces_[n].restart;
+      forces[n].displacement = contact_forces_[n].displacement;
     }
-    std::sort(touched_.begin(), touched_.end());
   }
   // The step was accepted: the contacts it ended with are the next step's.
   void accept() {
@@ -389,7 +396,7 @@ class SoftSphere {
   SoftSphereParameters parameters_;
   std::vector<Moving> moving_;
   std::vector<Pair> history_, trial_;
-  std::vector<Vec<dim, Real>> first_pressing_;
+  std::vector<coupling::BodyForce<dim, Real>> contact_forces_;  // of the step ending at step_end_
   Real step_end_ = std::numeric_limits<Real>::quiet_NaN();
   std::vector<int> touched_, touched_before_;  // ids of the bodies touched in this step and the last, sorted
   CellList<dim, Real> cells_;
