@@ -25,3 +25,6 @@ target_link_libraries(oscillating_study PRIVATE dfsi_dev CLI11::CLI11)
 
 add_executable(fft_planning fft_planning.cpp)
 target_link_libraries(fft_planning PRIVATE dfsi_dev)
+
+add_executable(collision_scaling collision_scaling.cpp)
+target_link_libraries(collision_scaling PRIVATE dfsi_dev)

@@ -156,12 +156,13 @@ class SoftSphere {
   }
 
   // The bodies `moving` advanced by dt from time t under their held loads and the contacts
-  // alone: the sub-steps of a fluid step, and the whole of a dry collision.
+  // alone, as a dry step (no fluid, no coupling): its contacts are kept for the next.
   void advance(std::vector<Moving>& moving, const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls,
                Real t, Real dt) {
     std::swap(moving, moving_);
     advance(g, walls, t, dt);
     std::swap(moving, moving_);
+    std::swap(history_, trial_);
   }
   // A particle as the sub-steps start it, with its held loads.
   static Moving start(const Particle& p, const coupling::Loads<dim, Real>& load = {},
@@ -186,6 +187,7 @@ class SoftSphere {
     m.pressing = m.inverse_mass * m.held_force;
     return m;
   }
+  // The contacts under way at the end of the last accepted (or dry) step.
   std::size_t contacts() const { return history_.size(); }
 
  private:
