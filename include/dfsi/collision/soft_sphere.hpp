@@ -82,6 +82,7 @@ class SoftSphere {
     bool touched = false;  // by a contact in the step
 
     Placed<dim, Real> placed() const { return {shape, position, orientation}; }
+    bool moves() const { return inverse_mass > 0 || !inverse_inertia.isZero(); }
     Vec<dim, Real> velocity_at(const Vec<dim, Real>& x) const {
       return velocity + geometry::cross(angular_velocity, Vec<dim, Real>(x - position));
     }
@@ -244,7 +245,7 @@ class SoftSphere {
     const Real longest = longest_contact(dt);
     Real smallest = std::numeric_limits<Real>::infinity(), pressing = 0;
     for (const Moving& m : moving_)
-      if (m.inverse_mass > 0 || !m.inverse_inertia.isZero()) {
+      if (m.moves()) {
         smallest = std::min(smallest, geometry::size(*m.shape));
         pressing = std::max(pressing, m.pressing.norm());
       }
@@ -282,15 +283,12 @@ class SoftSphere {
     // fixed bodies meet each other through nothing
     candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
                                      [&](const std::pair<int, int>& p) {
-                                       return moving_[std::size_t(p.first)].inverse_mass == 0 &&
-                                              moving_[std::size_t(p.first)].inverse_inertia.isZero() &&
-                                              moving_[std::size_t(p.second)].inverse_mass == 0 &&
-                                              moving_[std::size_t(p.second)].inverse_inertia.isZero();
+                                       return !moving_[std::size_t(p.first)].moves() && !moving_[std::size_t(p.second)].moves();
                                      }),
                       candidates_.end());
     wall_candidates_.clear();
     for (std::size_t n = 0; n < moving_.size(); ++n) {
-      if (moving_[n].inverse_mass == 0 && moving_[n].inverse_inertia.isZero()) continue;
+      if (!moving_[n].moves()) continue;
       for (int face = 0; face < 2 * dim; ++face) {
         const grid::BcKind kind = walls.kind(face / 2, face % 2);
         if (kind != grid::BcKind::MovingWall && kind != grid::BcKind::Slip) continue;  // walls only
