@@ -21,7 +21,7 @@ constexpr double volume_fraction = 0.3, diameter = 1, step = 0.01;
 
 struct Timing {
   double seconds = 0;
-  long contacts = 0;
+  long contacts = 0, candidates = 0;
   int substeps = 0;
 };
 
@@ -65,6 +65,7 @@ Timing measure(int count, int repetitions) {
     law.advance(bodies, g, grid::BoundaryConditions<dim>{}, 0, step);
     times.push_back(bench::seconds(a, bench::Clock::now()));
     t.contacts = long(law.contacts());
+    t.candidates = long(law.candidates());
   }
   t.seconds = bench::median(times);
   t.substeps = p.substeps;
@@ -77,9 +78,10 @@ void sweep(int largest, io::CsvWriter& csv) {
     const Timing t = measure<dim>(count, 3);
     const double per_body = t.seconds / count / t.substeps;
     fmt::print(stderr,
-               "{}D, {:6d} bodies: {:.4f} s a step (median of 3), {} contacts at its end, {:.3f} µs per body and sub-step\n", dim,
-               count, t.seconds, t.contacts, 1e6 * per_body);
-    csv.row({double(dim), double(count), double(t.contacts), t.seconds, 1e6 * per_body});
+               "{}D, {:6d} bodies: {:.4f} s a step (median of 3), {:.1f} candidate pairs a body, {} contacts at its end, "
+               "{:.3f} µs per body and sub-step\n",
+               dim, count, t.seconds, double(t.candidates) / count, t.contacts, 1e6 * per_body);
+    csv.row({double(dim), double(count), double(t.candidates), double(t.contacts), t.seconds, 1e6 * per_body});
   }
 }
 
@@ -88,7 +90,8 @@ void sweep(int largest, io::CsvWriter& csv) {
 int main(int argc, char** argv) {
   const int largest = argc > 1 ? std::atoi(argv[1]) : 100000;
   const std::string file = argc > 2 ? argv[2] : (dfsi::io::results_dir() / "collision_scaling.csv").string();
-  dfsi::io::CsvWriter csv(file, {"dim", "bodies", "contacts", "seconds_per_step", "microseconds_per_body_substep"});
+  dfsi::io::CsvWriter csv(file,
+                          {"dim", "bodies", "candidate_pairs", "contacts", "seconds_per_step", "microseconds_per_body_substep"});
   sweep<2>(largest, csv);
   sweep<3>(largest, csv);
   fmt::print(stderr, "wrote {}\n", file);

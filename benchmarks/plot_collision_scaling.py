@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Draws the soft-sphere law's cost per body and sub-step against the number of bodies.
+"""Draws the soft-sphere law's cost per body and sub-step, and per candidate pair and sub-step,
+against the number of bodies.
 usage: plot_collision_scaling.py <collision_scaling.csv> <png>"""
 import sys
 
@@ -10,10 +11,13 @@ import numpy as np
 
 data = np.genfromtxt(sys.argv[1], delimiter=",", names=True)
 fig, ax = plt.subplots(figsize=(6, 4.5))
-for dim, marker in ((2, "o-"), (3, "s-")):
+for dim, colour in ((2, "C0"), (3, "C1")):
     rows = data[data["dim"] == dim]
-    ax.loglog(rows["bodies"], rows["microseconds_per_body_substep"], marker, label=f"{dim}D")
-ax.set(xlabel="bodies (volume fraction 0.3)", ylabel="µs per body and sub-step (median of 3)",
+    per_body = rows["microseconds_per_body_substep"]
+    ax.loglog(rows["bodies"], per_body, "o-", color=colour, label=f"{dim}D, per body")
+    ax.loglog(rows["bodies"], per_body * rows["bodies"] / rows["candidate_pairs"], "s--", color=colour,
+              label=f"{dim}D, per candidate pair")
+ax.set(xlabel="bodies (volume fraction 0.3)", ylabel="µs per sub-step (median of 3)",
        title="Soft-sphere contacts: neighbour search, geometry, forces")
 ax.set_ylim(0.01, 100)
 ax.grid(alpha=0.3, which="both")

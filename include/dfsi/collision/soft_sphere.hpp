@@ -15,12 +15,10 @@
 #include <vector>
 
 #include "dfsi/collision/cell_list.hpp"
-#include "dfsi/collision/contact.hpp"
-#include "dfsi/coupling/coupled_step.hpp"
+#include "dfsi/collision/moving_body.hpp"
 #include "dfsi/grid/boundary.hpp"
 #include "dfsi/grid/grid.hpp"
 #include "dfsi/io/checkpoint.hpp"
-#include "dfsi/particles/particle.hpp"
 
 namespace dfsi::collision {
 
@@ -54,43 +52,45 @@ struct SoftSphereParameters {
   }
 };
 
+// A body's surface where it differs from the law's parameters. A pair of bodies takes the
+// geometric mean of each coefficient (a frictionless surface is frictionless against any); a
+// body and a wall take the body's.
+struct ContactMaterial {
+  double restitution = 0.9, tangential_restitution = 0.9, friction = 0;
+
+  void validate() const {
+    SoftSphereParameters p;
+    p.restitution = restitution, p.tangential_restitution = tangential_restitution, p.friction = friction;
+    p.validate();
+  }
+};
+
 template <int dim, class Real = double>
 class SoftSphere {
  public:
   static constexpr bool active = true;
   using Particle = particles::Particle<dim, Real>;
-  using Angular = geometry::AngularVector<dim, Real>;
-  using AngularMatrix = geometry::AngularMatrix<dim, Real>;
 
-  // A body as the sub-steps move it: world frame throughout, the angular velocity included.
-  struct Moving {
-    Vec<dim, Real> position, velocity;
-    rigid::Orientation<dim, Real> orientation;
-    Angular angular_velocity;                               // world frame
-    Real inverse_mass = 0;                                  // 0: held in place
-    AngularMatrix inverse_inertia = AngularMatrix::Zero();  // world frame, 0: not turning
-    Vec<dim, Real> held_force = Vec<dim, Real>::Zero();     // fluid, weight and user forces at rest
-    Real drag = 0;                                          // and the fluid's, −drag V, as it moves
-    Angular held_torque = Angular::Zero();
-    Vec<dim, Real> pressing = Vec<dim, Real>::Zero();       // the acceleration the held force gives
-    Vec<dim, Real> contact_force = Vec<dim, Real>::Zero();  // of the contacts, this sub-step
-    Angular contact_torque = Angular::Zero();
-    Vec<dim, Real> impulse = Vec<dim, Real>::Zero();  // of the contacts over the step
-    Angular angular_impulse = Angular::Zero();
-    const geometry::Shape<dim, Real>* shape = nullptr;
-    int id = 0;
-    bool touched = false;  // by a contact in the step
-
-    Placed<dim, Real> placed() const { return {shape, position, orientation}; }
-    bool moves() const { return inverse_mass > 0 || !inverse_inertia.isZero(); }
-    Vec<dim, Real> velocity_at(const Vec<dim, Real>& x) const {
-      return velocity + geometry::cross(angular_velocity, Vec<dim, Real>(x - position));
-    }
-  };
+  using Moving = MovingBody<dim, Real>;
 
   SoftSphere() = default;
-  explicit SoftSphere(const SoftSphereParameters& p) : parameters_(p) { parameters_.validate(); }
+  explicit SoftSphere(const SoftSphereParameters& p) : parameters_(p), lowest_restitution_(p.restitution) {
+    parameters_.validate();
+  }
   const SoftSphereParameters& parameters() const { return parameters_; }
+  // The surface of the body with this id, from now on.
+  void set_material(int id, const ContactMaterial& m) {
+    m.validate();
+    const auto it = std::lower_bound(materials_.begin(), materials_.end(), id, id_before);
+    if (it != materials_.end() && it->first == id) it->second = m;
+    else materials_.insert(it, {id, m});
+    lowest_restitution_ = std::min(lowest_restitution_, m.restitution);
+  }
+  ContactMaterial material(int id) const {
+    const auto it = std::lower_bound(materials_.begin(), materials_.end(), id, id_before);
+    if (it != materials_.end() && it->first == id) return it->second;
+    return {parameters_.restitution, parameters_.tangential_restitution, parameters_.friction};
+  }
 
   // Phase 3 of a pass: each body's mean contact force and torque over the step from t − dt to t,
   // added to `forces` (which hold the weight and the user's forces; `loads` the fluid's), from
@@ -104,7 +104,7 @@ class SoftSphere {
     if (t != step_end_ || contact_forces_.size() != bodies.size()) {
       step_end_ = t;
       moving_.resize(bodies.size());
-      for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = start(bodies[n], loads[n], forces[n]);
+      for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = Moving::start(bodies[n], loads[n], forces[n]);
       advance(g, walls, t - dt, dt);
       touched_.clear();
       contact_forces_.resize(bodies.size());
@@ -135,12 +135,12 @@ class SoftSphere {
   // The contacts under way between steps, visited with an archive (io/checkpoint.hpp).
   template <class Archive>
   void checkpoint(Archive& archive) {
-    constexpr std::size_t fields = 8 + dim;
+    constexpr std::size_t fields = 9 + dim;
     std::vector<Real> flat;
     flat.reserve(history_.size() * fields);
     for (const Pair& p : history_) {
       flat.insert(flat.end(), {Real(p.a), Real(p.b), p.duration, p.normal_mass, p.normal_stiffness, p.normal_damping,
-                               p.tangential_stiffness, p.tangential_damping});
+                               p.tangential_stiffness, p.tangential_damping, p.friction});
       for (int d = 0; d < dim; ++d) flat.push_back(p.stretch[d]);
     }
     io::checkpoint_vector(archive, "collision.contacts", flat);
@@ -151,8 +151,8 @@ class SoftSphere {
       Pair& p = history_[n];
       p.a = int(f[0]), p.b = int(f[1]);
       p.duration = f[2], p.normal_mass = f[3], p.normal_stiffness = f[4], p.normal_damping = f[5];
-      p.tangential_stiffness = f[6], p.tangential_damping = f[7];
-      for (int d = 0; d < dim; ++d) p.stretch[d] = f[8 + d];
+      p.tangential_stiffness = f[6], p.tangential_damping = f[7], p.friction = f[8];
+      for (int d = 0; d < dim; ++d) p.stretch[d] = f[9 + d];
     }
   }
 
@@ -165,57 +165,21 @@ class SoftSphere {
     std::swap(moving, moving_);
     std::swap(history_, trial_);
   }
-  // A particle as the sub-steps start it, with its held loads.
-  static Moving start(const Particle& p, const coupling::Loads<dim, Real>& load = {},
-                      const coupling::BodyForce<dim, Real>& force = {}) {
-    Moving m;
-    const auto& s = p.state();
-    m.position = s.position;
-    m.velocity = s.velocity;
-    m.orientation = s.orientation;
-    m.angular_velocity = s.orientation.to_world(s.angular_velocity);
-    m.shape = &p.shape();
-    m.id = p.id();
-    const bool translates = p.motion() == particles::Motion::Free;
-    const bool rotates = translates || p.motion() == particles::Motion::Rotating;
-    if (translates) m.inverse_mass = 1 / p.body().mass().mass;
-    if (rotates) m.inverse_inertia = world_inverse_inertia(p.body().mass().inertia, s.orientation);
-    // the fluid's load as the coupling linearises it, F_k − D (V − V_k), where the method gives D:
-    // the fluid damps a body's motion within the step, a rebound included
-    m.drag = load.damping.translation;
-    m.held_force = load.force + m.drag * p.body().trial().velocity + force.force;
-    m.held_torque = load.torque + force.torque;
-    m.pressing = m.inverse_mass * m.held_force;
-    return m;
-  }
   // The contacts under way at the end of the last accepted (or dry) step.
   std::size_t contacts() const { return history_.size(); }
+  // The pairs of bodies the last step's neighbour search found close enough to meet in it.
+  std::size_t candidates() const { return candidates_.size(); }
 
  private:
   // The spring and dashpot of one contact, fixed when it begins, and its tangential spring's
   // stretch (the pair's history: thesis 6.3.3's list of colliding pairs).
   struct Pair {
     int a = 0, b = 0;  // ids; b < 0: the wall on face −1 − b
+    int touched = -1;  // the last sub-step it touched in: −1 the step before (under way), −2 never
     Real duration = 0, normal_mass = 0, normal_stiffness = 0, normal_damping = 0, tangential_stiffness = 0,
-         tangential_damping = 0;
+         tangential_damping = 0, friction = 0;
     Vec<dim, Real> stretch = Vec<dim, Real>::Zero();
-    bool touching = false;
   };
-
-  static AngularMatrix world_inverse_inertia(const geometry::Inertia<dim, Real>& inertia,
-                                             const rigid::Orientation<dim, Real>& q) {
-    if constexpr (dim == 2) {
-      return AngularMatrix::Constant(1 / inertia[0]);
-    } else {
-      const Eigen::Matrix<Real, 3, 3> r = q.body_to_world();
-      return r * inertia.cwiseInverse().asDiagonal() * r.transpose();
-    }
-  }
-  // 1/m* along direction u at point x: 1/m + (r × u)ᵀ I⁻¹ (r × u), summed over the pair.
-  static Real inverse_effective_mass(const Moving& m, const Vec<dim, Real>& x, const Vec<dim, Real>& u) {
-    const Angular ru = geometry::moment(Vec<dim, Real>(x - m.position), u);
-    return m.inverse_mass + ru.dot(m.inverse_inertia * ru);
-  }
 
   // The longest a contact may last: T_c given, or contact_steps fluid steps.
   Real longest_contact(Real dt) const {
@@ -224,9 +188,9 @@ class SoftSphere {
   // The contact time that stops an approach at `speed` under a relative acceleration `pressing`
   // within `overlap`: π overlap / speed for the approach, √((π² + ln² e) overlap / pressing) for
   // the load (the spring's sag m a / k), and no longer than longest.
-  Real contact_time(Real longest, Real overlap, Real speed, Real pressing) const {
+  Real contact_time(Real longest, Real overlap, Real speed, Real pressing, Real restitution) const {
     if (parameters_.contact_time > 0) return longest;
-    const Real log_e = std::log(Real(parameters_.restitution));
+    const Real log_e = std::log(restitution);
     Real tc = longest;
     if (speed > 0) tc = std::min(tc, Real(M_PI) * overlap / speed);
     if (pressing > 0) tc = std::min(tc, std::sqrt((Real(M_PI * M_PI) + log_e * log_e) * overlap / pressing));
@@ -234,13 +198,19 @@ class SoftSphere {
   }
 
   void advance(const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real t0, Real dt) {
-    trial_ = history_;
     for (Moving& m : moving_) m.impulse.setZero(), m.angular_impulse.setZero(), m.touched = false;
     const Real fastest = find_candidates(g, walls, dt);
-    if (candidates_.empty() && wall_candidates_.empty()) {
-      trial_.clear();
-      return;
-    }
+    trial_.clear();
+    if (candidates_.empty() && wall_candidates_.empty()) return;
+    // each candidate's entry, taken from the contacts under way: found once a step, then used in
+    // place by every sub-step, so that the cost per contact does not grow with their number
+    slots_.clear();
+    const auto entry = [&](int a, int b) {
+      const auto it = std::lower_bound(history_.begin(), history_.end(), Pair{a, b}, before);
+      slots_.push_back(it != history_.end() && it->a == a && it->b == b ? *it : Pair{a, b, -2});
+    };
+    for (const auto& [i, j] : candidates_) entry(moving_[std::size_t(i)].id, moving_[std::size_t(j)].id);
+    for (const auto& [i, face] : wall_candidates_) entry(moving_[std::size_t(i)].id, -1 - face);
     // sub-steps a fraction of the shortest contact under way or that can begin in the step
     const Real longest = longest_contact(dt);
     Real smallest = std::numeric_limits<Real>::infinity(), pressing = 0;
@@ -249,43 +219,61 @@ class SoftSphere {
         smallest = std::min(smallest, geometry::size(*m.shape));
         pressing = std::max(pressing, m.pressing.norm());
       }
-    Real tc = contact_time(longest, Real(parameters_.max_overlap) * smallest, 2 * fastest, 2 * pressing);
+    Real tc =
+        contact_time(longest, Real(parameters_.max_overlap) * smallest, 2 * fastest, 2 * pressing, Real(lowest_restitution_));
     for (const Pair& p : history_) tc = std::min(tc, p.duration);
     const int steps = std::max(1, int(std::ceil(dt / tc * parameters_.substeps)));
     const Real h = dt / steps;
     for (int s = 0; s < steps; ++s) {
-      for (Pair& p : trial_) p.touching = false;
       for (Moving& m : moving_) m.contact_force.setZero(), m.contact_torque.setZero();
-      for (const auto& [i, j] : candidates_)
-        touch(moving_[std::size_t(i)], &moving_[std::size_t(j)], 0, Real(0), walls, t0, longest, h);
+      std::size_t k = 0;
+      for (const auto& [i, j] : candidates_) {
+        Moving &a = moving_[std::size_t(i)], &b = moving_[std::size_t(j)];
+        // the bounding spheres first: a pair they keep apart through the sub-step needs no more
+        const Real apart = (a.position - b.position).norm() - radii_[std::size_t(i)] - radii_[std::size_t(j)] -
+                           Real(parameters_.range),
+                   closing = (a.velocity - b.velocity).norm() + a.angular_velocity.norm() * radii_[std::size_t(i)] +
+                             b.angular_velocity.norm() * radii_[std::size_t(j)];
+        Pair& p = slots_[k++];
+        if (apart > closing * h) continue;
+        touch(a, &b, 0, Real(0), walls, t0 + s * h, s, longest, h, p);
+      }
       for (const auto& [i, face] : wall_candidates_)
-        touch(moving_[std::size_t(i)], nullptr, face, face % 2 ? g.upper(face / 2) : g.lower(face / 2), walls, t0 + s * h,
-              longest, h);
-      trial_.erase(std::remove_if(trial_.begin(), trial_.end(), [](const Pair& p) { return !p.touching; }), trial_.end());
-      for (Moving& m : moving_) move(m, h);
+        touch(moving_[std::size_t(i)], nullptr, face, face % 2 ? g.upper(face / 2) : g.lower(face / 2), walls, t0 + s * h, s,
+              longest, h, slots_[k++]);
+      for (Moving& m : moving_) m.move(h);
     }
+    trial_.clear();
+    for (const Pair& p : slots_)
+      if (p.touched == steps - 1) trial_.push_back(p), trial_.back().touched = -1;
+    std::sort(trial_.begin(), trial_.end(), before);
   }
 
-  // The pairs and walls that can meet within the step: bounding spheres within the distance the
-  // bodies can travel in it, at their speeds now, doubled.
-  // Returns the fastest speed of a body's surface.
+  // The pairs and walls that can meet within the step: each body's bounding sphere grown by
+  // twice the distance its surface can travel in the step at its speed now. Fills radii_ with
+  // the bounding spheres; returns the fastest speed of a body's surface.
   Real find_candidates(const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real dt) {
     centres_.resize(moving_.size());
     radii_.resize(moving_.size());
+    reach_.resize(moving_.size());
     Real fastest = 0;
     for (std::size_t n = 0; n < moving_.size(); ++n) {
       centres_[n] = moving_[n].position;
       radii_[n] = moving_[n].placed().bounding_radius();
-      fastest = std::max(fastest, moving_[n].velocity.norm() + moving_[n].angular_velocity.norm() * radii_[n]);
+      const Real speed = moving_[n].velocity.norm() + moving_[n].angular_velocity.norm() * radii_[n];
+      reach_[n] = radii_[n] + 2 * speed * dt;
+      fastest = std::max(fastest, speed);
     }
-    const Real margin = 4 * fastest * dt + Real(parameters_.range) + Real(1e-3) * g.min_spacing();
-    cells_.pairs(centres_, radii_, margin, candidates_);
+    const Real margin = Real(parameters_.range) + Real(1e-3) * g.min_spacing();
+    cells_.pairs(centres_, reach_, margin, candidates_);
     // fixed bodies meet each other through nothing
     candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
                                      [&](const std::pair<int, int>& p) {
                                        return !moving_[std::size_t(p.first)].moves() && !moving_[std::size_t(p.second)].moves();
                                      }),
                       candidates_.end());
+    for (auto& [i, j] : candidates_)  // the lower id first, as the contacts under way are keyed
+      if (moving_[std::size_t(i)].id > moving_[std::size_t(j)].id) std::swap(i, j);
     wall_candidates_.clear();
     for (std::size_t n = 0; n < moving_.size(); ++n) {
       if (!moving_[n].moves()) continue;
@@ -293,26 +281,19 @@ class SoftSphere {
         const grid::BcKind kind = walls.kind(face / 2, face % 2);
         if (kind != grid::BcKind::MovingWall && kind != grid::BcKind::Slip) continue;  // walls only
         const Real plane = face % 2 ? g.upper(face / 2) : g.lower(face / 2);
-        if (std::abs(centres_[n][face / 2] - plane) < radii_[n] + margin) wall_candidates_.emplace_back(int(n), face);
+        if (std::abs(centres_[n][face / 2] - plane) < reach_[n] + margin) wall_candidates_.emplace_back(int(n), face);
       }
     }
     return fastest;
   }
 
-  // The pair's entry, kept sorted by ids so that finding it costs log of the contacts.
-  Pair& pair(int a, int b) {
-    const auto before = [](const Pair& p, const std::pair<int, int>& key) {
-      return p.a != key.first ? p.a < key.first : p.b < key.second;
-    };
-    const auto it = std::lower_bound(trial_.begin(), trial_.end(), std::pair<int, int>(a, b), before);
-    if (it != trial_.end() && it->a == a && it->b == b) return *it;
-    return *trial_.insert(it, Pair{a, b});
-  }
+  static bool id_before(const std::pair<int, ContactMaterial>& e, int id) { return e.first < id; }
+  static bool before(const Pair& p, const Pair& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; }
 
   // The forces of one contact over a sub-step of length h: a with b, or (b null) with the wall
   // on `face` (2 axis + side) at `plane`.
-  void touch(Moving& a, Moving* b, int face, Real plane, const grid::BoundaryConditions<dim, Real>& walls, Real t, Real longest,
-             Real h) {
+  void touch(Moving& a, Moving* b, int face, Real plane, const grid::BoundaryConditions<dim, Real>& walls, Real t, int substep,
+             Real longest, Real h, Pair& p) {
     Contact<dim, Real> c = b ? contact(a.placed(), b->placed()) : wall_contact(a.placed(), face / 2, face % 2, plane);
     c.gap -= Real(parameters_.range);
     Vec<dim, Real> wall_velocity = Vec<dim, Real>::Zero();
@@ -329,9 +310,10 @@ class SoftSphere {
         c.gap < 0 && gap_end < 0 ? 1 : std::min(c.gap, gap_end) / (std::min(c.gap, gap_end) - std::max(c.gap, gap_end));
     const Real overlap = in_contact == 1 ? -c.gap : (std::max(-c.gap, Real(0)) + std::max(-gap_end, Real(0))) / 2;
     const Vec<dim, Real> slip = u - approach * c.normal;
-    Pair& p = pair(a.id, b ? b->id : -1 - face);
+    if (p.touched != substep - 1) p = Pair{p.a, p.b};  // a contact that ended: the next begins afresh
     if (p.normal_stiffness == 0) begin(p, a, b, c, slip, approach, longest);
-    p.touching = a.touched = true;
+    p.touched = substep;
+    a.touched = true;
     if (b) b->touched = true;
     // normal: spring on the overlap, dashpot on the mean approach speed over the sub-step
     // (Crank–Nicolson in the pair's effective mass, so that the dashpot is second order too)
@@ -340,7 +322,7 @@ class SoftSphere {
     // tangential: the spring's stretch kept in the tangent plane, capped by Coulomb friction
     p.stretch = p.stretch - p.stretch.dot(c.normal) * c.normal + in_contact * h * slip;
     Vec<dim, Real> tangential = -in_contact * (p.tangential_stiffness * p.stretch + p.tangential_damping * slip);
-    const Real cap = parameters_.friction * std::abs(normal);
+    const Real cap = p.friction * std::abs(normal);
     if (tangential.norm() > cap) {
       tangential = tangential.norm() > 0 ? Vec<dim, Real>(tangential * (cap / tangential.norm())) : tangential;
       p.stretch = p.tangential_stiffness > 0 && in_contact > 0
@@ -348,12 +330,8 @@ class SoftSphere {
                       : Vec<dim, Real>::Zero();
     }
     const Vec<dim, Real> f = -normal * c.normal + tangential;  // on a
-    a.contact_force += f;
-    a.contact_torque += geometry::moment(Vec<dim, Real>(c.point - a.position), f);
-    if (b) {
-      b->contact_force -= f;
-      b->contact_torque -= geometry::moment(Vec<dim, Real>(c.point - b->position), f);
-    }
+    a.apply(c.point, f);
+    if (b) b->apply(c.point, Vec<dim, Real>(-f));
   }
 
   // A contact's duration, spring and dashpot from the effective masses and the approach where it
@@ -362,46 +340,35 @@ class SoftSphere {
              Real longest) const {
     const Vec<dim, Real> t = slip.norm() > 0 ? Vec<dim, Real>(slip.normalized()) : Vec<dim, Real>(c.normal.unitOrthogonal());
     const Real normal_mass = p.normal_mass =
-        1 / (inverse_effective_mass(a, c.point, c.normal) + (b ? inverse_effective_mass(*b, c.point, c.normal) : 0));
-    const Real tangential_mass = 1 / (inverse_effective_mass(a, c.point, t) + (b ? inverse_effective_mass(*b, c.point, t) : 0));
+        1 / (a.inverse_mass_along(c.point, c.normal) + (b ? b->inverse_mass_along(c.point, c.normal) : 0));
+    const Real tangential_mass = 1 / (a.inverse_mass_along(c.point, t) + (b ? b->inverse_mass_along(c.point, t) : 0));
     const Vec<dim, Real> pressing = a.pressing - (b ? b->pressing : Vec<dim, Real>(Vec<dim, Real>::Zero()));
     const Real size = std::min(geometry::size(*a.shape), b ? geometry::size(*b->shape) : geometry::size(*a.shape));
-    const Real tc = p.duration = contact_time(longest, Real(parameters_.max_overlap) * size, approach, pressing.dot(c.normal));
+    // the pair's surfaces: the geometric mean of the bodies', or the body's on a wall
+    const ContactMaterial ma = material(a.id), mb = b ? material(b->id) : ma;
+    const Real e = Real(std::sqrt(ma.restitution * mb.restitution)),
+               e_t = Real(std::sqrt(ma.tangential_restitution * mb.tangential_restitution));
+    p.friction = Real(std::sqrt(ma.friction * mb.friction));
+    const Real tc = p.duration = contact_time(longest, Real(parameters_.max_overlap) * size, approach, pressing.dot(c.normal), e);
     auto spring = [tc](Real mass, Real e) { return mass * (Real(M_PI * M_PI) + std::log(e) * std::log(e)) / (tc * tc); };
     auto dashpot = [tc](Real mass, Real e) { return -2 * mass * std::log(e) / tc; };
-    p.normal_stiffness = spring(normal_mass, Real(parameters_.restitution));
-    p.normal_damping = dashpot(normal_mass, Real(parameters_.restitution));
-    p.tangential_stiffness = spring(tangential_mass, Real(parameters_.tangential_restitution));
-    p.tangential_damping = dashpot(tangential_mass, Real(parameters_.tangential_restitution));
-  }
-
-  // Semi-implicit Euler: velocities from the forces (the fluid's drag implicit), then positions
-  // from the new velocities.
-  static void move(Moving& m, Real h) {
-    m.impulse += h * m.contact_force;
-    m.angular_impulse += h * m.contact_torque;
-    m.velocity = (m.velocity + h * m.inverse_mass * (m.held_force + m.contact_force)) / (1 + h * m.inverse_mass * m.drag);
-    m.angular_velocity += h * m.inverse_inertia * (m.held_torque + m.contact_torque);
-    m.position += h * m.velocity;
-    if constexpr (dim == 2) {
-      m.orientation = rigid::Orientation<2, Real>(m.orientation.angle() + h * m.angular_velocity[0]);
-    } else {
-      const Real turn = h * m.angular_velocity.norm();
-      if (turn > 0)
-        m.orientation = rigid::Orientation<3, Real>(
-            Eigen::Quaternion<Real>(Eigen::AngleAxis<Real>(turn, m.angular_velocity.normalized())) * m.orientation.quaternion());
-    }
+    p.normal_stiffness = spring(normal_mass, e);
+    p.normal_damping = dashpot(normal_mass, e);
+    p.tangential_stiffness = spring(tangential_mass, e_t);
+    p.tangential_damping = dashpot(tangential_mass, e_t);
   }
 
   SoftSphereParameters parameters_;
+  std::vector<std::pair<int, ContactMaterial>> materials_;  // by id
+  double lowest_restitution_ = 0.9;                         // of the law and the materials
   std::vector<Moving> moving_;
-  std::vector<Pair> history_, trial_;
+  std::vector<Pair> history_, trial_, slots_;                   // slots_: one per candidate, in their order
   std::vector<coupling::BodyForce<dim, Real>> contact_forces_;  // of the step ending at step_end_
   Real step_end_ = std::numeric_limits<Real>::quiet_NaN();
   std::vector<int> touched_, touched_before_;  // ids of the bodies touched in this step and the last, sorted
   CellList<dim, Real> cells_;
   std::vector<Vec<dim, Real>> centres_;
-  std::vector<Real> radii_;
+  std::vector<Real> radii_, reach_;
   std::vector<std::pair<int, int>> candidates_, wall_candidates_;
 };
 

@@ -98,3 +98,23 @@ TEMPLATE_TEST_CASE_SIG("soft sphere: an oblique impact sticks below the friction
     else CHECK(bodies[0].velocity[0] == Approx(psi - mu * (1 + e)).epsilon(0.01));
   }
 }
+
+TEMPLATE_TEST_CASE_SIG("soft sphere: materials per body give the pair the geometric mean and a wall the body's", "[collision]",
+                       ((int D), D), 2, 3) {
+  const geometry::Shape<D> shape = geometry::Sphere<D>{0.2};
+  const Vec<D> u = Vec<D>::UnitX();
+  collision::SoftSphere<D> law(dry(0.9));
+  law.set_material(2, {0.4, 0.4, 0});
+  law.set_material(1, {0.9, 0.9, 0});
+  CHECK(law.material(2).restitution == 0.4);
+  CHECK(law.material(7).restitution == 0.9);  // not set: the law's
+  std::vector<Moving<D>> pair{ball<D>(1, shape, 1.0, Vec<D>(Vec<D>::Constant(2) - 0.2001 * u), Vec<D>(0.5 * u)),
+                              ball<D>(2, shape, 1.0, Vec<D>(Vec<D>::Constant(2) + 0.2 * u), Vec<D>(-0.5 * u))};
+  law.advance(pair, box<D>(), grid::BoundaryConditions<D>{}, 0, 0.05);
+  CHECK((pair[1].velocity - pair[0].velocity).dot(u) == Approx(std::sqrt(0.9 * 0.4)).epsilon(0.01));
+  std::vector<Moving<D>> on_wall{
+      ball<D>(2, shape, 1.0, Vec<D>(Vec<D>::Constant(2) - 1.7999 * Vec<D>::UnitY()), Vec<D>(-Vec<D>::UnitY()))};
+  law.advance(on_wall, box<D>(), grid::BoundaryConditions<D>{}, 0, 0.05);
+  CHECK(on_wall[0].velocity[1] == Approx(0.4).epsilon(0.01));
+  CHECK_THROWS_WITH(law.set_material(3, {1.5, 0.5, 0}), Catch::Contains("restitution"));
+}
