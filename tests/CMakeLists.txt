@@ -56,7 +56,8 @@ if(DFSI_WITH_SCENE)
   # dfsi-run killed with SIGKILL halfway and restarted ends with the uninterrupted trajectory
   add_test(NAME dfsi_run.restart_after_sigkill
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/validation/dfsi_run_restart.sh $<TARGET_FILE:dfsi-run>
-                   ${PROJECT_SOURCE_DIR}/examples/05-settling-disk/settling_disk.toml ${CMAKE_CURRENT_BINARY_DIR}/dfsi_run_restart)
+                   ${PROJECT_SOURCE_DIR}/examples/05-settling-disk/settling_disk.toml ${CMAKE_CURRENT_BINARY_DIR}/dfsi_run_restart
+                   0.3)  # to t = 0.3, the fall: the whole scene would take three times as long
   set_tests_properties(dfsi_run.restart_after_sigkill PROPERTIES LABELS validation)
   # Every shipped scene runs to a shortened end (a few steps; the whole runs are the examples'
   # READMEs'): scene file and end time.

@@ -195,7 +195,32 @@ ParticleSpec read_particle(Section& s, int dim) {
   else p.euler = s.vector("euler", 3, std::array<double, 3>{});
   p.motion = s.text("motion", std::string("free"), {"free", "fixed", "rotating"});
   p.hold_rotation_until = s.number("hold_rotation_until", -1e300);
+  if (s.has("restitution")) p.restitution = s.number("restitution", {}, 1e-300, 1);
+  if (s.has("tangential_restitution")) p.tangential_restitution = s.number("tangential_restitution", {}, 1e-300, 1);
+  if (s.has("friction")) p.friction = s.number("friction", {}, 0);
   return p;
+}
+
+// [collision]: the law and its parameters, in the ranges collision::SoftSphereParameters takes.
+CollisionSpec read_collision(Section& s) {
+  CollisionSpec c;
+  c.law = s.text("law", std::string("none"), {"none", "soft_sphere"});
+  if (c.law == "none") {
+    for (const char* key : {"restitution", "tangential_restitution", "friction", "contact_time", "contact_steps",
+                            "collision_course", "range", "substeps"})
+      if (s.has(key)) s.error(s.node(key), key, "is a parameter of a collision law: name one, law = \"soft_sphere\"");
+    return c;
+  }
+  collision::SoftSphereParameters& p = c.soft_sphere;
+  p.restitution = s.number("restitution", 0.9, 1e-300, 1);
+  p.tangential_restitution = s.number("tangential_restitution", p.restitution, 1e-300, 1);
+  p.friction = s.number("friction", 0.0, 0);
+  p.contact_time = s.number("contact_time", 0.0, 0);
+  p.contact_steps = s.number("contact_steps", 8.0, 1);
+  p.max_overlap = s.number("collision_course", 0.01, 1e-300, 0.5);
+  p.range = s.number("range", 0.0, 0);
+  p.substeps = s.integer("substeps", 40, 4, 100000);
+  return c;
 }
 
 // CSV particles: a header naming the columns, then one particle a line. Columns: shape,
@@ -233,13 +258,16 @@ std::vector<ParticleSpec> read_particle_csv(const std::filesystem::path& file, i
                                            "theta",
                                            "psi",
                                            "motion",
-                                           "hold_rotation_until"};
+                                           "hold_rotation_until",
+                                           "restitution",
+                                           "tangential_restitution",
+                                           "friction"};
   const std::vector<std::string> columns = csv_cells(line);
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (!known.count(columns[i]))
       fail(
           "{}:1: column {} '{}' is not one of shape, size1-3, density, x, y, z, vx, vy, vz, angle, phi, theta, psi, "
-          "motion, hold_rotation_until",
+          "motion, hold_rotation_until, restitution, tangential_restitution, friction",
           file.string(), i + 1, columns[i]);
   std::vector<ParticleSpec> out;
   int number = 1;
@@ -310,7 +338,7 @@ Scene read(const std::filesystem::path& file) {
   const auto dir = file.parent_path();
   for (const auto& [k, v] : root) {
     static const std::set<std::string> known{"domain", "fluid",    "boundary",  "method", "time",
-                                             "output", "particle", "particles", "probe"};
+                                             "output", "particle", "particles", "probe",  "collision"};
     if (!known.count(std::string(k.str())))
       fail("{}:{}: unknown section [{}]", file.string(), v.source().begin.line, std::string(k.str()));
   }
@@ -391,6 +419,11 @@ Scene read(const std::filesystem::path& file) {
     s.finish();
   }
   {
+    Section s(sub_table(root, "collision", file, false), "collision", file);
+    sc.collision = read_collision(s);
+    s.finish();
+  }
+  {
     Section s(sub_table(root, "time", file, true), "time", file);
     sc.end_time = s.number("end", {}, 1e-300);
     sc.cfl = s.number("cfl", 0.5, 1e-6, 2);
@@ -435,6 +468,12 @@ Scene read(const std::filesystem::path& file) {
     p.quantity = s.text("quantity", std::string("velocity"), {"velocity", "pressure"});
     sc.probes.push_back(p);
   });
+  for (std::size_t i = 0; i < sc.particles.size(); ++i) {
+    const ParticleSpec& p = sc.particles[i];
+    if (sc.collision.law == "none" && (p.restitution || p.tangential_restitution || p.friction))
+      fail("{}: particle {} gives its surface (restitution, friction), but no [collision] law makes bodies touch", file.string(),
+           i);
+  }
   for (const auto& p : sc.particles)
     for (int d = 0; d < dim && p.motion != "fixed"; ++d)
       if (!(p.position[d] > sc.lower[d] && p.position[d] < sc.upper[d]))

@@ -1,165 +1,16 @@
 // Composes the solver a scene names and runs it: the runtime choice happens here, once, by
-// dispatching to run_scene<dim, Form>() (DESIGN: "runtime choice at the edge").
-#include <fstream>
-#include <memory>
-#include <sstream>
-
-#include "dfsi/dfsi.hpp"
-#include "dfsi/methods.hpp"
-#include "dfsi/run.hpp"
-#include "dfsi/scene/scene.hpp"
-
-#include "dfsi/sim/sharp_interface.hpp"
-#include "dfsi/solver.hpp"
-#include "dfsi/spm/one_projection.hpp"
-#include "dfsi/spm/two_projection.hpp"
+// dispatching to run_scene<dim, Policies>() (DESIGN: "runtime choice at the edge").
+#include "scene_run.hpp"
 
 namespace dfsi::scene {
 
 namespace {
 
 template <int dim>
-Vec<dim> vec(const std::array<double, 3>& a) {
-  Vec<dim> v;
-  for (int d = 0; d < dim; ++d) v[d] = a[d];
-  return v;
-}
-
-// The velocity the expressions give at x and t.
-template <int dim>
-Vec<dim> evaluate(const std::array<Expression, 3>& u, const Vec<dim>& x, double t) {
-  Vec<dim> v;
-  for (int d = 0; d < dim; ++d) v[d] = u[d](x[0], x[1], dim == 3 ? x[dim - 1] : 0.0, t);
-  return v;
-}
-
-template <int dim>
-grid::BoundaryConditions<dim> boundary_conditions(const Scene& s) {
-  grid::BoundaryConditions<dim> bc;
-  using B = grid::BoundaryCondition<dim>;
-  for (int f = 0; f < 2 * dim; ++f) {
-    const Face& face = s.faces[f];
-    B c = B::no_slip();
-    if (face.kind == "moving_wall") c = B::moving_wall(evaluate<dim>(face.velocity, Vec<dim>::Zero(), 0));  // constants
-    else if (face.kind == "inflow")
-      c = B::dirichlet([u = face.velocity](const Vec<dim>& x, double t) { return evaluate<dim>(u, x, t); });
-    else if (face.kind == "slip") c = B::slip();
-    else if (face.kind == "periodic") c = B::periodic();
-    else if (face.kind == "zero_gradient") c = B::zero_gradient();
-    else if (face.kind == "convective_outflow") c = B::convective_outflow();
-    bc.set(f / 2, f % 2, c);
-  }
-  return bc;
-}
-
-template <int dim>
-particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Scheme scheme) {
-  geometry::Shape<dim> shape = geometry::Sphere<dim>{p.size[0]};
-  if (p.shape == "ellipse" || p.shape == "ellipsoid") shape = geometry::Ellipsoid<dim>{vec<dim>(p.size)};
-  if (p.shape == "rectangle" || p.shape == "block") shape = geometry::Block<dim>{vec<dim>(p.size)};
-  if (p.shape == "gaussian_bump") shape = geometry::GaussianBump<dim>{p.bump[0], p.bump[1], p.bump[2], p.bump[3]};
-  rigid::State<dim> s;
-  s.position = vec<dim>(p.position);
-  s.velocity = vec<dim>(p.velocity);
-  if constexpr (dim == 2) s.orientation = rigid::Orientation<2>(p.euler[0]);
-  else s.orientation = rigid::Orientation<3>::from_euler(p.euler[0], p.euler[1], p.euler[2]);
-  const auto motion = p.motion == "fixed"      ? particles::Motion::Fixed
-                      : p.motion == "rotating" ? particles::Motion::Rotating
-                                               : particles::Motion::Free;
-  particles::Particle<dim> particle(id, shape, p.density, s, motion, scheme);
-  particle.hold_rotation_until(p.hold_rotation_until);
-  return particle;
-}
-
-// The parameters of the scene's interface form, by the method table's one rule
-// (methods::parameters): SPM's thickness given, from (3-29) for the smallest body's size d, or
-// calibrated at the scene's Reynolds number; or SIM's.
-template <int dim, class Form>
-auto interface_parameters(const Scene& s, const grid::Grid<dim>& g, double d) {
-  methods::Method method(methods::parse_interface(s.interface), s.thickness != "3-29" && !(s.interface_thickness > 0),
-                         s.interface_thickness / g.min_spacing());
-  methods::Settings<dim> settings;
-  settings.length = d;
-  settings.reynolds = s.reynolds;
-  settings.cfl = s.cfl;
-  settings.spm.fluid_density = settings.sim.fluid_density = s.fluid_density;
-  settings.spm.gravity = settings.sim.gravity = vec<dim>(s.gravity);
-  return methods::parameters<Form>(method, g, settings);
-}
-
-// What a checkpoint must be of: the scene file's text (a restarted run may not change it).
-std::string scene_key(const Scene& s) {
-  std::ifstream in(s.file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return std::to_string(std::hash<std::string>{}(text.str()));
-}
-
-template <int dim, class Policies>
-int run_scene(const Scene& s, const RunOptions& run_options) {
-  std::array<int, dim> cells;
-  for (int d = 0; d < dim; ++d) cells[d] = s.cells[d];
-  grid::Grid<dim> g(cells, vec<dim>(s.lower), vec<dim>(s.upper));
-  using Form = typename Policies::template interface<dim>;
-  const rigid::Scheme scheme = s.integrator == "bdf1"   ? rigid::Scheme::Bdf1
-                               : s.integrator == "bdf2" ? rigid::Scheme::Bdf2
-                               : s.integrator == "bdf3" ? rigid::Scheme::Bdf3
-                                                        : rigid::Scheme::SymplecticEuler;
-  std::vector<particles::Particle<dim>> bodies;
-  double smallest = g.min_spacing();  // no bodies: a length the grid has
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    bodies.push_back(make_particle<dim>(int(i), s.particles[i], scheme));
-    const double d = geometry::size(bodies.back().shape());
-    smallest = i == 0 ? d : std::min(smallest, d);
-  }
-  RunSettings<Solver<dim, Policies>> settings;
-  settings.end_time = s.end_time;
-  settings.cfl = s.cfl;
-  settings.dt_max = s.dt_max;
-  settings.output = s.output;
-  settings.frame_interval = s.vti_interval;
-  settings.checkpoint_seconds = run_options.checkpoint_seconds;
-  settings.key = scene_key(s);
-  settings.restart = run_options.restart ? Restart::Required : Restart::Never;
-  settings.fft_wisdom = run_options.fft_wisdom.empty() ? linalg::shared_fft_wisdom() : run_options.fft_wisdom;
-  plan_as_before(settings);  // a restarted run plans as the run before and repeats its steps
-  Solver<dim, Policies> solver(g, boundary_conditions<dim>(s), s.viscosity, interface_parameters<dim, Form>(s, g, smallest));
-  solver.flow().set_initial([&s](const Vec<dim>& x) { return evaluate<dim>(s.initial_velocity, x, 0); });
-  double initial_speed = 0;  // the fastest initial flow at the cell centres, for the velocity scale
-  for_each_cell(g.box(), [&](int i, int j, int k) {
-    initial_speed = std::max(initial_speed, double(evaluate<dim>(s.initial_velocity, g.cell_centre(i, j, k), 0).norm()));
-  });
-  for (const ProbeSpec& p : s.probes)
-    settings.probes.push_back(
-        {p.name, vec<dim>(p.position),
-         p.quantity == "pressure" ? diagnostics::ProbeQuantity::Pressure : diagnostics::ProbeQuantity::Velocity});
-  for (auto& p : bodies) try {
-      solver.add(std::move(p));
-    } catch (const Error& e) {  // a body outside the domain or on another: name the scene
-      fail("{}: {}", s.file.string(), e.what());
-    }
-
-  coupling::Options& options = solver.options();
-  options.method = coupling::parse_method(s.coupling);  // the scene's choice, at run time
-  options.relaxation = s.relaxation;
-  options.epsilon = s.epsilon;
-  options.length_scale = s.length_scale > 0 ? s.length_scale : smallest;
-  const double own_speed =
-      std::max({solver.flow().boundary_speed(), initial_speed, std::sqrt(solver.gravity_acceleration() * options.length_scale)});
-  options.velocity_scale = s.velocity_scale > 0 ? s.velocity_scale : own_speed > 0 ? own_speed : 1.0;
-  options.density_scale = s.fluid_density;
-  options.max_subiterations = s.max_subiterations;
-  options.converge_fluid = s.converge_fluid;
-  const RunSummary r = run(solver, settings);
-  fmt::print("{}: t = {:.6g} after {} steps, {:.2f} sub-iterations a step; output in {}\n", s.file.string(), r.time, r.steps,
-             r.mean_subiterations, s.output.string());
-  return 0;
-}
-
-template <int dim>
 int run_dim(const Scene& s, const RunOptions& o) {
+  if (s.collision.law != "none") return detail::run_with_contacts<dim>(s, o);
   return methods::with_policies(methods::parse_interface(s.interface),
-                                [&](auto bundle) { return run_scene<dim, typename decltype(bundle)::type>(s, o); });
+                                [&](auto bundle) { return detail::run_scene<dim, typename decltype(bundle)::type>(s, o); });
 }
 
 }  // namespace

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # dfsi-run killed with SIGKILL halfway and started again with --restart ends with the trajectory
 # and loads of a run that was never stopped: every number of every row within 1e-12 relative.
-#   usage: dfsi_run_restart.sh <dfsi-run> <scene.toml> <scratch folder>
+#   usage: dfsi_run_restart.sh <dfsi-run> <scene.toml> <scratch folder> [end time]
 set -euo pipefail
 run=$1 scene=$2 scratch=$3
+end=()
+if (($# > 3)); then end=(--end "$4"); fi
 rm -rf "$scratch" && mkdir -p "$scratch"
 # both runs take the same FFTW plans: FFTW_MEASURE may plan differently in two processes
-"$run" --output "$scratch/whole" --fft-wisdom "$scratch/wisdom" "$scene" > "$scratch/whole.log" 2>&1
+"$run" "${end[@]}" --output "$scratch/whole" --fft-wisdom "$scratch/wisdom" "$scene" > "$scratch/whole.log" 2>&1
 
-"$run" --output "$scratch/killed" --fft-wisdom "$scratch/wisdom" --checkpoint-seconds 0.5 "$scene" > "$scratch/killed.log" 2>&1 &
+"$run" "${end[@]}" --output "$scratch/killed" --fft-wisdom "$scratch/wisdom" --checkpoint-seconds 0.5 "$scene" > "$scratch/killed.log" 2>&1 &
 pid=$!
 # kill it once it has written a checkpoint and gone on for a while after it
 for _ in $(seq 600); do [ -f "$scratch/killed/checkpoint" ] && break; sleep 0.1; done
@@ -17,7 +19,7 @@ kill -9 "$pid" 2>/dev/null || { echo "the run ended before it could be killed"; 
 wait "$pid" 2>/dev/null || true
 [ -f "$scratch/killed/checkpoint" ] || { echo "no checkpoint was written"; exit 1; }
 rows_at_kill=$(wc -l < "$scratch/killed/trajectory.csv")
-"$run" --output "$scratch/killed" --fft-wisdom "$scratch/wisdom" --restart "$scene" > "$scratch/restart.log" 2>&1
+"$run" "${end[@]}" --output "$scratch/killed" --fft-wisdom "$scratch/wisdom" --restart "$scene" > "$scratch/restart.log" 2>&1
 grep "restarted from" "$scratch/restart.log"
 
 for series in trajectory loads; do

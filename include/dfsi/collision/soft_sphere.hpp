@@ -16,54 +16,12 @@
 
 #include "dfsi/collision/cell_list.hpp"
 #include "dfsi/collision/moving_body.hpp"
+#include "dfsi/collision/soft_sphere_parameters.hpp"
 #include "dfsi/grid/boundary.hpp"
 #include "dfsi/grid/grid.hpp"
 #include "dfsi/io/checkpoint.hpp"
 
 namespace dfsi::collision {
-
-struct SoftSphereParameters {
-  double restitution = 0.9;             // normal, of a dry contact: e in (0, 1]
-  double tangential_restitution = 0.9;  // of the contact point's tangential velocity while it sticks
-  double friction = 0;                  // Coulomb: |F_t| ≤ μ |F_n|
-  // T_c. If 0: contact_steps fluid steps of the step a contact begins in, or shorter, so that the
-  // spring stops the approach, and holds the bodies' loads, within max_overlap of the smaller
-  // body's size (the collision course σ of thesis (6-22)).
-  double contact_time = 0;
-  double contact_steps = 8;
-  double max_overlap = 0.01;
-  int substeps = 40;  // sub-steps per contact time
-  double range = 0;   // the gap at which contact begins: surfaces that are smoothed, or rough, touch early
-
-  void validate() const {
-    if (!(restitution > 0 && restitution <= 1))
-      fail("collision: the restitution coefficient must lie in (0, 1], got {}", restitution);
-    if (!(tangential_restitution > 0 && tangential_restitution <= 1))
-      fail("collision: the tangential restitution coefficient must lie in (0, 1], got {}", tangential_restitution);
-    if (!(friction >= 0 && std::isfinite(friction)))
-      fail("collision: the friction coefficient must be a number >= 0, got {}", friction);
-    if (!(contact_time >= 0 && std::isfinite(contact_time)))
-      fail("collision: the contact time must be a duration >= 0 (0: a number of fluid steps), got {}", contact_time);
-    if (!(contact_steps >= 1)) fail("collision: a contact must last at least 1 fluid step, got {}", contact_steps);
-    if (!(max_overlap > 0 && max_overlap < 1))
-      fail("collision: the largest overlap must be a fraction of the body's size in (0, 1), got {}", max_overlap);
-    if (substeps < 4) fail("collision: at least 4 sub-steps per contact time, got {}", substeps);
-    if (!(range >= 0 && std::isfinite(range))) fail("collision: the contact range must be a length >= 0, got {}", range);
-  }
-};
-
-// A body's surface where it differs from the law's parameters. A pair of bodies takes the
-// geometric mean of each coefficient (a frictionless surface is frictionless against any); a
-// body and a wall take the body's.
-struct ContactMaterial {
-  double restitution = 0.9, tangential_restitution = 0.9, friction = 0;
-
-  void validate() const {
-    SoftSphereParameters p;
-    p.restitution = restitution, p.tangential_restitution = tangential_restitution, p.friction = friction;
-    p.validate();
-  }
-};
 
 template <int dim, class Real = double>
 class SoftSphere {
@@ -135,12 +93,12 @@ class SoftSphere {
   // The contacts under way between steps, visited with an archive (io/checkpoint.hpp).
   template <class Archive>
   void checkpoint(Archive& archive) {
-    constexpr std::size_t fields = 9 + dim;
+    constexpr std::size_t fields = 12 + dim;
     std::vector<Real> flat;
     flat.reserve(history_.size() * fields);
     for (const Pair& p : history_) {
       flat.insert(flat.end(), {Real(p.a), Real(p.b), p.duration, p.normal_mass, p.normal_stiffness, p.normal_damping,
-                               p.tangential_stiffness, p.tangential_damping, p.friction});
+                               p.tangential_stiffness, p.tangential_damping, p.friction, p.course, p.base_force, p.base_overlap});
       for (int d = 0; d < dim; ++d) flat.push_back(p.stretch[d]);
     }
     io::checkpoint_vector(archive, "collision.contacts", flat);
@@ -151,8 +109,9 @@ class SoftSphere {
       Pair& p = history_[n];
       p.a = int(f[0]), p.b = int(f[1]);
       p.duration = f[2], p.normal_mass = f[3], p.normal_stiffness = f[4], p.normal_damping = f[5];
-      p.tangential_stiffness = f[6], p.tangential_damping = f[7], p.friction = f[8];
-      for (int d = 0; d < dim; ++d) p.stretch[d] = f[9 + d];
+      p.tangential_stiffness = f[6], p.tangential_damping = f[7], p.friction = f[8], p.course = f[9];
+      p.base_force = f[10], p.base_overlap = f[11];
+      for (int d = 0; d < dim; ++d) p.stretch[d] = f[12 + d];
     }
   }
 
@@ -177,7 +136,7 @@ class SoftSphere {
     int a = 0, b = 0;  // ids; b < 0: the wall on face −1 − b
     int touched = -1;  // the last sub-step it touched in: −1 the step before (under way), −2 never
     Real duration = 0, normal_mass = 0, normal_stiffness = 0, normal_damping = 0, tangential_stiffness = 0,
-         tangential_damping = 0, friction = 0;
+         tangential_damping = 0, friction = 0, course = 0, base_force = 0, base_overlap = 0;
     Vec<dim, Real> stretch = Vec<dim, Real>::Zero();
   };
 
@@ -186,15 +145,15 @@ class SoftSphere {
     return parameters_.contact_time > 0 ? Real(parameters_.contact_time) : Real(parameters_.contact_steps) * dt;
   }
   // The contact time that stops an approach at `speed` under a relative acceleration `pressing`
-  // within `overlap`: π overlap / speed for the approach, √((π² + ln² e) overlap / pressing) for
-  // the load (the spring's sag m a / k), and no longer than longest.
+  // within `overlap` x, and no longer than longest: the spring of natural frequency ω stops them
+  // at a/ω² + √((a/ω²)² + (v/ω)²) (the load's sag doubled when it comes at once), which is x
+  // for ω = √(v² + 2 a x) / x, and T_c = √(π² + ln² e) / ω.
   Real contact_time(Real longest, Real overlap, Real speed, Real pressing, Real restitution) const {
     if (parameters_.contact_time > 0) return longest;
     const Real log_e = std::log(restitution);
-    Real tc = longest;
-    if (speed > 0) tc = std::min(tc, Real(M_PI) * overlap / speed);
-    if (pressing > 0) tc = std::min(tc, std::sqrt((Real(M_PI * M_PI) + log_e * log_e) * overlap / pressing));
-    return tc;
+    const Real v = std::max(speed, Real(0)), a = std::max(pressing, Real(0));
+    if (v == 0 && a == 0) return longest;
+    return std::min(longest, std::sqrt(Real(M_PI * M_PI) + log_e * log_e) * overlap / std::sqrt(v * v + 2 * a * overlap));
   }
 
   void advance(const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real t0, Real dt) {
@@ -311,14 +270,21 @@ class SoftSphere {
     const Real overlap = in_contact == 1 ? -c.gap : (std::max(-c.gap, Real(0)) + std::max(-gap_end, Real(0))) / 2;
     const Vec<dim, Real> slip = u - approach * c.normal;
     if (p.touched != substep - 1) p = Pair{p.a, p.b};  // a contact that ended: the next begins afresh
-    if (p.normal_stiffness == 0) begin(p, a, b, c, slip, approach, longest);
     p.touched = substep;
     a.touched = true;
     if (b) b->touched = true;
-    // normal: spring on the overlap, dashpot on the mean approach speed over the sub-step
-    // (Crank–Nicolson in the pair's effective mass, so that the dashpot is second order too)
-    const Real normal = in_contact * (p.normal_stiffness * overlap + p.normal_damping * approach) /
-                        (1 + p.normal_damping * h / (2 * p.normal_mass));
+    if (p.normal_stiffness == 0) begin(p, a, b, c, slip, approach, longest);
+    else if (approach > Real(1.5 * M_PI) * p.course / p.duration) faster(p, overlap, approach);
+    // normal: the spring from where its segment began (the contact, or the approach it was
+    // stiffened for), 16 times as stiff past three courses (its period a quarter): an impact
+    // stops within the course, and a load the contact was not made for, a stack's weight, is
+    // held within little more than three. Piecewise linear in the overlap, so conservative, and
+    // never pulling. The dashpot on the mean approach speed over the sub-step, Crank–Nicolson
+    // in the pair's effective mass (second order too).
+    const Real knee = 3 * p.course, past_course = std::max(overlap - knee, Real(0)) - std::max(p.base_overlap - knee, Real(0));
+    const Real spring =
+        std::max(p.base_force + p.normal_stiffness * (overlap - p.base_overlap + hardening * past_course), Real(0));
+    const Real normal = in_contact * (spring + p.normal_damping * approach) / (1 + p.normal_damping * h / (2 * p.normal_mass));
     // tangential: the spring's stretch kept in the tangent plane, capped by Coulomb friction
     p.stretch = p.stretch - p.stretch.dot(c.normal) * c.normal + in_contact * h * slip;
     Vec<dim, Real> tangential = -in_contact * (p.tangential_stiffness * p.stretch + p.tangential_damping * slip);
@@ -349,13 +315,27 @@ class SoftSphere {
     const Real e = Real(std::sqrt(ma.restitution * mb.restitution)),
                e_t = Real(std::sqrt(ma.tangential_restitution * mb.tangential_restitution));
     p.friction = Real(std::sqrt(ma.friction * mb.friction));
-    const Real tc = p.duration = contact_time(longest, Real(parameters_.max_overlap) * size, approach, pressing.dot(c.normal), e);
+    p.course = Real(parameters_.max_overlap) * size;
+    const Real tc = p.duration = contact_time(longest, p.course, approach, pressing.dot(c.normal), e);
     auto spring = [tc](Real mass, Real e) { return mass * (Real(M_PI * M_PI) + std::log(e) * std::log(e)) / (tc * tc); };
     auto dashpot = [tc](Real mass, Real e) { return -2 * mass * std::log(e) / tc; };
     p.normal_stiffness = spring(normal_mass, e);
     p.normal_damping = dashpot(normal_mass, e);
     p.tangential_stiffness = spring(tangential_mass, e_t);
     p.tangential_damping = dashpot(tangential_mass, e_t);
+  }
+
+  static constexpr Real hardening = 15;
+  // A contact under way that a body approaches faster than it was made for (a third body's
+  // impact on a pile, a stack's shove): a new segment of the spring, from the force it has,
+  // stiff enough to stop this approach within the course, with the dashpot for the same e.
+  static void faster(Pair& p, Real overlap, Real approach) {
+    const Real shorter = Real(M_PI) * p.course / approach / p.duration;  // T_c'/T_c
+    p.base_force = std::max(p.base_force + p.normal_stiffness * (overlap - p.base_overlap), Real(0));
+    p.base_overlap = overlap;
+    p.duration *= shorter;
+    p.normal_stiffness /= shorter * shorter, p.normal_damping /= shorter;
+    p.tangential_stiffness /= shorter * shorter, p.tangential_damping /= shorter;
   }
 
   SoftSphereParameters parameters_;

@@ -2,7 +2,7 @@
 // A scene file (TOML): domain, fluid (its initial velocity as expressions of x, y, z), boundaries
 // (inflow velocities as expressions of x, y, z, t), particles (inline or from a CSV file), method
 // (SPM with one or two projections, SIM hybridised or with fresh nodes alone), coupling,
-// integrator, time, output and probes. Every key is checked: an unknown key, a missing one or a
+// integrator, collision law, time, output and probes. Every key is checked: an unknown key, a missing one or a
 // value out of range stops with the file, line, key and reason (DESIGN decision 6). The
 // component dfsi::scene (built when toml++ and muParser are found): a program may read a
 // scene, change it, and run it.
@@ -12,9 +12,11 @@
 //   dfsi::scene::run(scene);
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "dfsi/collision/soft_sphere_parameters.hpp"
 #include "dfsi/scene/expression.hpp"
 
 namespace dfsi::scene {
@@ -40,6 +42,15 @@ struct ParticleSpec {
   std::array<double, 3> euler{};  // angle in 2D (first entry), Euler angles (φ, θ, ψ) in 3D
   std::string motion = "free";
   double hold_rotation_until = -1e300;  // rotation held (no torque) up to this time
+  // its surface where it differs from the collision law's (collision::ContactMaterial)
+  std::optional<double> restitution, tangential_restitution, friction;
+};
+
+// How bodies touch ([collision]): law "none" (they may not), or "soft_sphere" with its
+// parameters (the key `collision_course` is max_overlap).
+struct CollisionSpec {
+  std::string law = "none";
+  collision::SoftSphereParameters soft_sphere;
 };
 
 struct Scene {
@@ -65,6 +76,7 @@ struct Scene {
   double end_time = 1, cfl = 0.5, dt_max = 1e30;
   std::filesystem::path output = "results";
   double vti_interval = 0;
+  CollisionSpec collision;
   std::vector<ParticleSpec> particles;
   std::vector<ProbeSpec> probes;
 };

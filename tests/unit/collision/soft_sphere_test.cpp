@@ -1,6 +1,8 @@
 // The soft-sphere law in dry collisions (no fluid): momentum kept, the restitution asked for,
-// and the sticking and sliding regimes of the oblique impact with Coulomb friction.
+// the sticking and sliding regimes of the oblique impact with Coulomb friction, and a pile at rest.
 #include <catch2/catch.hpp>
+
+#include <random>
 
 #include "dfsi/collision/soft_sphere.hpp"
 
@@ -117,4 +119,44 @@ TEMPLATE_TEST_CASE_SIG("soft sphere: materials per body give the pair the geomet
   law.advance(on_wall, box<D>(), grid::BoundaryConditions<D>{}, 0, 0.05);
   CHECK(on_wall[0].velocity[1] == Approx(0.4).epsilon(0.01));
   CHECK_THROWS_WITH(law.set_material(3, {1.5, 0.5, 0}), Catch::Contains("restitution"));
+}
+
+TEST_CASE("soft sphere: 100 disks dropped into a box come to rest in a pile, no overlap past 1% of a diameter", "[collision]") {
+  const geometry::Shape<2> disk = geometry::Sphere<2>{0.5};
+  const grid::Grid<2> g({12, 24}, Vec<2>(0, 0), Vec<2>(12, 24));
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  std::vector<Moving<2>> bodies;
+  for (int n = 0; n < 100; ++n) {
+    bodies.push_back(ball<2>(n, disk, 2.0, Vec<2>((n % 10 + 0.5) * 1.2 + jitter(random), 22.8 - (n / 10) * 1.2 + jitter(random)),
+                             Vec<2>::Zero()));
+    bodies.back().held_force = Vec<2>(0, -0.5 * mass(bodies.back()));  // weight less buoyancy
+    bodies.back().pressing = bodies.back().inverse_mass * bodies.back().held_force;
+  }
+  collision::SoftSphereParameters p;
+  p.restitution = p.tangential_restitution = 0.5;
+  p.friction = 0.3;
+  p.max_overlap = 0.002;  // the course; a stack's weight is held within about four
+  collision::SoftSphere<2> law(p);
+  double deepest = 0, peak = 0, energy = 0;
+  for (int step = 0; step < 1250; ++step) {  // to t = 25: a fall of 12 s, then the pile settles
+    law.advance(bodies, g, grid::BoundaryConditions<2>{}, 0.02 * step, 0.02);
+    energy = 0;
+    for (const auto& b : bodies) {
+      energy += 0.5 * mass(b) * b.velocity.squaredNorm() + 0.5 * b.angular_velocity.squaredNorm() / b.inverse_inertia(0, 0);
+      deepest = std::max({deepest, 0.5 - b.position[1], 0.5 - b.position[0], b.position[0] - 11.5});
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+      for (std::size_t j = i + 1; j < bodies.size(); ++j)
+        deepest = std::max(deepest, 1 - (bodies[i].position - bodies[j].position).norm());
+    peak = std::max(peak, energy);
+  }
+  double top = 0;
+  for (const auto& b : bodies) top = std::max(top, double(b.position[1]));
+  INFO("deepest overlap " << deepest << ", kinetic energy " << energy << " of a peak " << peak << ", " << law.contacts()
+                          << " contacts, top at " << top);
+  CHECK(deepest < 0.01);
+  CHECK(energy < 1e-5 * peak);
+  CHECK(law.contacts() > 150);  // a pile: each disk on others
+  CHECK(top < 10);
 }

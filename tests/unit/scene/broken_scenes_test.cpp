@@ -105,9 +105,39 @@ TEST_CASE("dfsi-run runs the base scene of the broken ones", "[scene]") {
   CHECK(o.code == 0);
 }
 
+TEST_CASE("dfsi-run runs bodies that touch by the collision law the scene names", "[scene]") {
+  // two disks a hundredth of a radius into each other (within the collision course) and one on
+  // the floor, one with its own surface
+  const std::string touching = base + R"(
+[collision]
+law = "soft_sphere"
+restitution = 0.5
+friction = 0.2
+collision_course = 0.02
+
+[[particle]]
+shape = "disk"
+radius = 0.1
+density = 1.5
+position = [0.6999, 0.75]
+restitution = 0.8
+friction = 0.0
+
+[[particle]]
+shape = "disk"
+radius = 0.1
+density = 1.5
+position = [0.5, 0.1]
+)";
+  const Outcome o = run(write("touching.toml", touching));
+  INFO(o.message);
+  CHECK(o.code == 0);
+}
+
 TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]") {
   const std::string second_disk = "\n[[particle]]\nshape = \"disk\"\nradius = 0.1\ndensity = 1.5\nposition = [0.55, 0.75]\n";
   const std::string particles_from = "\n[particles]\nfile = ";
+  const std::string law = "\n[collision]\nlaw = ";
   write("solid.csv", "shape,size1,density,x,y\ndisk,0.05,1.5abc,0.3,0.4\n");
   write("long_row.csv", "shape,size1,density,x,y\ndisk,0.05,1.5,0.3,0.4,7\n");
   write("empty.csv", "");
@@ -195,8 +225,21 @@ TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]")
       {base + particles_from + "\"nan.csv\"\n", "nan.csv:2: column 4 'x'"},
       {base + particles_from + "\"negative.csv\"\n", "negative.csv:2: [particles] radius"},
       {base + particles_from + "\"missing.csv\"\n", "missing.csv"},
+      {base + law + "\"bounce\"\n", "law"},
+      {base + "\n[collision]\nrestitution = 0.5\n", "collision law"},
+      {base + law + "\"soft_sphere\"\nrestitution = 1.5\n", "restitution"},
+      {base + law + "\"soft_sphere\"\nrestitution = nan\n", "restitution"},
+      {base + law + "\"soft_sphere\"\nfriction = -0.1\n", "friction"},
+      {base + law + "\"soft_sphere\"\ncontact_time = -1\n", "contact_time"},
+      {base + law + "\"soft_sphere\"\ncontact_steps = 0.5\n", "contact_steps"},
+      {base + law + "\"soft_sphere\"\ncollision_course = 0.7\n", "collision_course"},
+      {base + law + "\"soft_sphere\"\nsubsteps = 2\n", "substeps"},
+      {base + law + "\"soft_sphere\"\nstiffness = 2\n", "stiffness"},
+      {with("motion = \"free\"", "motion = \"free\"\nfriction = 0.2"), "no [collision] law"},
+      {base + law + "\"soft_sphere\"\n" + second_disk + "restitution = 0\n", "restitution"},
+      {base + law + "\"soft_sphere\"\n" + second_disk, "particles 0 and 1 overlap by 0.15"},
   };
-  REQUIRE(cases.size() >= 60);
+  REQUIRE(cases.size() >= 92);
   for (std::size_t n = 0; n < cases.size(); ++n) {
     const auto file = write("broken_" + std::to_string(n) + ".toml", cases[n].scene);
     const Outcome o = run(file);
@@ -273,7 +316,7 @@ position = [0.5, 0.7]
 
 TEST_CASE("Two runs of the settling-disk scene write the same bytes", "[scene]") {
   std::string text = read_text(fs::path(DFSI_SOURCE_DIR) / "examples/05-settling-disk/settling_disk.toml");
-  const auto end = text.find("end = 0.3");
+  const auto end = text.find("end = 0.5");
   REQUIRE(end != std::string::npos);
   text.replace(end, 9, "end = 0.01");
   for (const char* name : {"first", "second"}) {

@@ -1,0 +1,16 @@
+// The scenes whose bodies touch: the solver composed with the collision law [collision] names.
+#include "scene_run.hpp"
+
+namespace dfsi::scene::detail {
+
+template <int dim>
+int run_with_contacts(const Scene& s, const RunOptions& o) {
+  return methods::with_policies(methods::parse_interface(s.interface), [&](auto bundle) {
+    return run_scene<dim, methods::WithCollision<typename decltype(bundle)::type, collision::SoftSphere>>(s, o);
+  });
+}
+
+template int run_with_contacts<2>(const Scene&, const RunOptions&);
+template int run_with_contacts<3>(const Scene&, const RunOptions&);
+
+}  // namespace dfsi::scene::detail
