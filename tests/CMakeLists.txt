@@ -17,7 +17,7 @@ dfsi_test(dfsi_unit unit
           unit/diagnostics/diagnostics_test.cpp unit/coupling/relaxation_test.cpp
           unit/solver/solver_test.cpp unit/sim/ghost_test.cpp unit/parallel/decomposition_test.cpp
           unit/collision/contact_test.cpp unit/collision/soft_sphere_test.cpp
-          unit/collision/wet_contact_test.cpp)
+          unit/collision/wet_contact_test.cpp unit/collision/potential_test.cpp)
 if(DFSI_WITH_SCENE)
   dfsi_test(dfsi_unit_scene unit unit/scene/scene_test.cpp unit/scene/units_test.cpp unit/scene/broken_scenes_test.cpp)
   target_link_libraries(dfsi_unit_scene PRIVATE dfsi::scene)
@@ -29,6 +29,8 @@ dfsi_test(dfsi_convergence convergence
 dfsi_test(dfsi_validation validation
           validation/cavity_test.cpp validation/channel_test.cpp validation/cylinder_test.cpp
           validation/settling_disk_test.cpp validation/stability_map_test.cpp validation/hydrodynamic_radius_test.cpp)
+# Runs of minutes, by hand: ctest -L study
+dfsi_test(dfsi_study study study/disk_pile_test.cpp)
 if(DFSI_WITH_CHOLMOD)
   dfsi_test(dfsi_unit_cholmod unit-cholmod unit/linalg/cholmod_test.cpp)
   target_link_libraries(dfsi_unit_cholmod PRIVATE dfsi::cholmod)

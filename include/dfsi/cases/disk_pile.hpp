@@ -18,7 +18,7 @@ struct Case {
   int columns = 10, rows = 10;
   double width = 12, height = 24;  // of the box
   double density_ratio = 2, viscosity = 0.05, gravity = 1;
-  double end_time = 60, cfl = 0.5;
+  double end_time = 120, cfl = 0.5;
   collision::SoftSphereParameters contact = [] {
     collision::SoftSphereParameters p;
     p.restitution = p.tangential_restitution = 0.5;
@@ -127,6 +127,22 @@ inline Result run(const Case& c) {
                                                        result.mean_subiterations = summary.mean_subiterations;
                                                        return result;
                                                      });
+}
+
+// The pile's record: the deepest overlap over the run, the peak kinetic energy and the energy
+// at the end.
+struct Summary {
+  double deepest = 0, peak_energy = 0, end_energy = 0;
+};
+
+inline Summary summarise(const Result& r) {
+  Summary s;
+  for (const Sample& x : r.samples) {
+    s.deepest = std::max(s.deepest, x.deepest);
+    s.peak_energy = std::max(s.peak_energy, x.kinetic_energy);
+  }
+  if (!r.samples.empty()) s.end_energy = r.samples.back().kinetic_energy;
+  return s;
 }
 
 }  // namespace dfsi::cases::disk_pile

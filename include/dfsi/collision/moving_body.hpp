@@ -23,7 +23,7 @@ struct MovingBody {
   Vec<dim, Real> held_force = Vec<dim, Real>::Zero();     // fluid, weight and user forces at rest
   Real drag = 0;                                          // and the fluid's, −drag V, as it moves
   Angular held_torque = Angular::Zero();
-  Vec<dim, Real> pressing = Vec<dim, Real>::Zero();       // the acceleration the held force gives
+  Vec<dim, Real> pressing = Vec<dim, Real>::Zero();       // the acceleration of the load it puts on a contact
   Vec<dim, Real> contact_force = Vec<dim, Real>::Zero();  // of the contacts, this sub-step
   Angular contact_torque = Angular::Zero();
   Vec<dim, Real> impulse = Vec<dim, Real>::Zero();  // of the contacts over the step
@@ -66,7 +66,9 @@ struct MovingBody {
     m.drag = load.damping.translation;
     m.held_force = load.force + m.drag * p.body().trial().velocity + force.force;
     m.held_torque = load.torque + force.torque;
-    m.pressing = m.inverse_mass * m.held_force;
+    // the load a contact must hold: the held force, or the weight and user forces alone if they
+    // are larger (the fluid's drag balances them while a body settles, not once it rests)
+    m.pressing = m.inverse_mass * (force.force.squaredNorm() > m.held_force.squaredNorm() ? force.force : m.held_force);
     return m;
   }
 

@@ -308,7 +308,10 @@ class SoftSphere {
     const Real normal_mass = p.normal_mass =
         1 / (a.inverse_mass_along(c.point, c.normal) + (b ? b->inverse_mass_along(c.point, c.normal) : 0));
     const Real tangential_mass = 1 / (a.inverse_mass_along(c.point, t) + (b ? b->inverse_mass_along(c.point, t) : 0));
-    const Vec<dim, Real> pressing = a.pressing - (b ? b->pressing : Vec<dim, Real>(Vec<dim, Real>::Zero()));
+    // the load: the larger of the bodies' own, in whatever direction, not their difference along
+    // the normal, which vanishes for bodies that gravity presses alike onto one another: in a
+    // pile a contact carries the weight of the bodies on it, sideways too
+    const Real pressing = std::max(a.pressing.norm(), b ? b->pressing.norm() : Real(0));
     const Real size = std::min(geometry::size(*a.shape), b ? geometry::size(*b->shape) : geometry::size(*a.shape));
     // the pair's surfaces: the geometric mean of the bodies', or the body's on a wall
     const ContactMaterial ma = material(a.id), mb = b ? material(b->id) : ma;
@@ -316,7 +319,7 @@ class SoftSphere {
                e_t = Real(std::sqrt(ma.tangential_restitution * mb.tangential_restitution));
     p.friction = Real(std::sqrt(ma.friction * mb.friction));
     p.course = Real(parameters_.max_overlap) * size;
-    const Real tc = p.duration = contact_time(longest, p.course, approach, pressing.dot(c.normal), e);
+    const Real tc = p.duration = contact_time(longest, p.course, approach, pressing, e);
     auto spring = [tc](Real mass, Real e) { return mass * (Real(M_PI * M_PI) + std::log(e) * std::log(e)) / (tc * tc); };
     auto dashpot = [tc](Real mass, Real e) { return -2 * mass * std::log(e) / tc; };
     p.normal_stiffness = spring(normal_mass, e);
