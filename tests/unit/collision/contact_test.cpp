@@ -75,6 +75,25 @@ TEMPLATE_TEST_CASE_SIG("contact: a sphere and a block, closed form", "[collision
   check_contact(collision::contact(at(slab, Vec<D>::Zero()), at(ball, centre)), -0.05, up, point, 1e-6);
 }
 
+TEMPLATE_TEST_CASE_SIG("contact: an ellipsoid's tip in a block's face, and a tilted one on a face", "[collision]", ((int D), D),
+                       2, 3) {
+  // the tip is more curved than the overlap is deep: the depth is the tip's below the face
+  const geometry::Shape<D> e = geometry::Ellipsoid<D>{along<D>(0.4, 1, 0.3)}, slab = geometry::Block<D>{along<D>(2, 0.5, 2)};
+  const Vec<D> up = Vec<D>::UnitY();
+  check_contact(collision::contact(at(e, Vec<D>(1.45 * up)), at(slab, Vec<D>::Zero())), -0.05, Vec<D>(-up), Vec<D>(0.475 * up),
+                1e-7);
+  // tilted by θ above the face: the gap is its height less its half-width along the normal
+  const double a = 1, b = 0.4, theta = 0.3, y = 0.95;
+  const geometry::Shape<D> flat = geometry::Ellipsoid<D>{along<D>(a, b, 0.5)};
+  rigid::Orientation<D> q;
+  if constexpr (D == 2) q = rigid::Orientation<2>(theta);
+  else q = rigid::Orientation<3>(Eigen::Quaterniond(Eigen::AngleAxisd(theta, Vec<3>::UnitZ())));
+  const double half_width = std::sqrt(a * a * std::sin(theta) * std::sin(theta) + b * b * std::cos(theta) * std::cos(theta));
+  const auto c = collision::contact(at(flat, Vec<D>(y * up), q), at(slab, Vec<D>::Zero()));
+  CHECK(c.gap == Approx(y - 0.5 - half_width).margin(1e-7));
+  CHECK((c.normal + up).norm() < 1e-6);
+}
+
 TEMPLATE_TEST_CASE_SIG("contact: bodies on a wall, by their support points", "[collision]", ((int D), D), 2, 3) {
   SECTION("a tilted ellipsoid: the gap is its height above the wall less its half-width along the normal") {
     const double a = 1, b = 0.4, theta = 0.3, y = 0.35;
@@ -123,6 +142,10 @@ TEMPLATE_TEST_CASE_SIG("contact: distance grids, by the surface search, to the s
   // two of them tip to tip
   const auto c = collision::contact(at(grid, Vec<D>::Zero()), at(grid, Vec<D>(1.95 * Vec<D>::UnitX())));
   check_contact(c, -0.05, Vec<D>(Vec<D>::UnitX()), Vec<D>(0.975 * Vec<D>::UnitX()), tolerance);
+  // and a tip in a block's face
+  const geometry::Shape<D> slab = geometry::Block<D>{along<D>(0.5, 2, 2)};
+  check_contact(collision::contact(at(grid, Vec<D>::Zero()), at(slab, Vec<D>(1.45 * Vec<D>::UnitX()))), -0.05,
+                Vec<D>(Vec<D>::UnitX()), Vec<D>(0.975 * Vec<D>::UnitX()), tolerance);
 }
 
 TEMPLATE_TEST_CASE_SIG("cell list: the same pairs as all pairs, each once", "[collision]", ((int D), D), 2, 3) {
