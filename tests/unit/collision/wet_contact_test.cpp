@@ -1,9 +1,14 @@
 // The soft-sphere law in dfsi::Solver: a disk settling through a viscous fluid lands on the
-// floor and comes to rest on it, overlapping it by no more than the law allows.
+// floor and comes to rest on it, overlapping it by no more than the law allows; a checkpoint
+// taken in mid-contact restores the contact.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "dfsi/collision/soft_sphere.hpp"
+#include "dfsi/io/checkpoint.hpp"
 #include "dfsi/solver.hpp"
+#include "support/scratch.hpp"
 
 using namespace dfsi;
 
@@ -12,23 +17,29 @@ struct Contacts : DefaultPolicies {
   template <int d>
   using collision = collision::SoftSphere<d>;
 };
-}  // namespace
+constexpr double radius = 0.1;
 
-TEST_CASE("soft sphere in the solver: a settling disk lands on the floor and rests there", "[collision]") {
+// A disk (radius 0.1, ρs/ρf = 2) settling in a viscous fluid onto the floor of a 1 × 2 box: it
+// lands at a Stokes number ρs/ρf Re/9 of 0.1, far below the ~10 of any rebound in a fluid.
+Solver<2, Contacts> landing_disk() {
   grid::Grid<2> g({32, 64}, Vec<2>(0, 0), Vec<2>(1, 2));
   spm::Parameters<2> p;
   p.interface_thickness = g.spacing(0);
   p.gravity = Vec<2>(0, -1);
   Solver<2, Contacts> solver(g, grid::BoundaryConditions<2>{}, 0.05, p);
   solver.options().converge_fluid = false;
-  // it lands at a Stokes number ρs/ρf Re/9 of 0.1, far below the ~10 of any rebound in a fluid
   collision::SoftSphereParameters contact;
   contact.restitution = contact.tangential_restitution = 0.1;
   solver.collision() = collision::SoftSphere<2>(contact);
-  const double radius = 0.1;
   rigid::State<2> s;
   s.position = Vec<2>(0.5, 0.5);
   solver.add(particles::Particle<2>(1, geometry::Sphere<2>{radius}, 2.0, s));
+  return solver;
+}
+}  // namespace
+
+TEST_CASE("soft sphere in the solver: a settling disk lands on the floor and rests there", "[collision]") {
+  Solver<2, Contacts> solver = landing_disk();
   double deepest = 0, fastest_down = 0, fastest_up = 0;
   while (solver.time() < 5) {
     solver.step(solver.time_step(0.5));
@@ -46,4 +57,25 @@ TEST_CASE("soft sphere in the solver: a settling disk lands on the floor and res
   CHECK(-deepest < 0.02 * 2 * radius);
   CHECK(std::abs(end.position[1] - radius) < 0.005 * 2 * radius);
   CHECK(end.velocity.norm() < 1e-3 * -fastest_down);
+}
+
+TEST_CASE("soft sphere in the solver: a run restored from a checkpoint in mid-contact takes the same steps", "[collision]") {
+  Solver<2, Contacts> straight = landing_disk();
+  while (straight.time() < 3.5) straight.step(straight.time_step(0.5));
+  REQUIRE(straight.collision().contacts() == 1);  // at rest on the floor: its spring set and pressed
+  const auto path = test_support::scratch("dfsi_wet_contact_test", "contact.checkpoint");
+  io::write_checkpoint(path, [&](io::CheckpointWriter& w) { straight.checkpoint(w); });
+  for (int n = 0; n < 10; ++n) straight.step(straight.time_step(0.5));
+
+  Solver<2, Contacts> resumed = landing_disk();
+  io::CheckpointReader in(path);
+  resumed.checkpoint(in);
+  REQUIRE(resumed.collision().contacts() == 1);
+  for (int n = 0; n < 10; ++n) resumed.step(resumed.time_step(0.5));
+  const auto &a = resumed.particles()[0].state(), &b = straight.particles()[0].state();
+  INFO("at t = " << straight.time() << ": heights " << a.position[1] << " and " << b.position[1]);
+  CHECK(resumed.time() == Approx(straight.time()).epsilon(1e-14));
+  CHECK((a.position - b.position).norm() < 1e-13);
+  CHECK((a.velocity - b.velocity).norm() < 1e-13);
+  std::filesystem::remove(path);
 }
