@@ -1,7 +1,7 @@
 // 100 disks poured into a closed box of fluid (cases/disk_pile.hpp, SPM 2P, 8 cells per
 // diameter) settle into a pile that comes to rest, its contacts holding: no overlap past 1% of
-// a diameter at any time, and the kinetic energy decayed to a thousandth of its peak. About 7
-// minutes on one core: `ctest -L study -R pile`.
+// a diameter at any time, and the kinetic energy decayed to a thousandth of its peak. About 6
+// minutes on a free core (15 with the machine shared): `ctest -L study -R pile`.
 #include <catch2/catch.hpp>
 
 #include "dfsi/cases/disk_pile.hpp"
