@@ -47,10 +47,11 @@ struct MovingBody {
     contact_torque += geometry::moment(Vec<dim, Real>(x - position), f);
   }
 
-  // A particle as the sub-steps start it, with its held loads: the fluid's as the coupling
-  // linearises it, F_k − D (V − V_k), and the weight and user forces in `force`.
-  static MovingBody start(const particles::Particle<dim, Real>& p, const coupling::Loads<dim, Real>& load = {},
-                          const coupling::BodyForce<dim, Real>& force = {}) {
+  // A particle as the sub-steps of the step to t start it, with its held loads: the fluid's as
+  // the coupling linearises it, F_k − D (V − V_k), and the weight and user forces in `force`. A
+  // body whose rotation is held at t does not turn (coupling/coupled_step.hpp does the same).
+  static MovingBody start(const particles::Particle<dim, Real>& p, const coupling::Loads<dim, Real>& load,
+                          const coupling::BodyForce<dim, Real>& force, Real t) {
     MovingBody m;
     const auto& s = p.state();
     m.position = s.position;
@@ -60,7 +61,7 @@ struct MovingBody {
     m.shape = &p.shape();
     m.id = p.id();
     const bool translates = p.motion() == particles::Motion::Free;
-    const bool rotates = translates || p.motion() == particles::Motion::Rotating;
+    const bool rotates = (translates || p.motion() == particles::Motion::Rotating) && !p.rotation_held(t);
     if (translates) m.inverse_mass = 1 / p.body().mass().mass;
     if (rotates) m.inverse_inertia = world_inverse_inertia(p.body().mass().inertia, s.orientation);
     m.drag = load.damping.translation;

@@ -62,7 +62,7 @@ class SoftSphere {
     if (t != step_end_ || contact_forces_.size() != bodies.size()) {
       step_end_ = t;
       moving_.resize(bodies.size());
-      for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = Moving::start(bodies[n], loads[n], forces[n]);
+      for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = Moving::start(bodies[n], loads[n], forces[n], t);
       advance(g, walls, t - dt, dt);
       touched_.clear();
       contact_forces_.resize(bodies.size());
