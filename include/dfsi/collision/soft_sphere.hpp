@@ -6,7 +6,8 @@
 // set from the restitution coefficients so that a dry contact rebounds with exactly them:
 //   k = m* (π² + ln² e) / T_c²,  η = −2 m* ln e / T_c,
 // m* the effective mass of the pair along the direction (normal or tangential) at the contact
-// point, fixed when the contact begins. The bodies are advanced through the fluid step in
+// point, set when the contact begins (and stiffened where it meets more than it was set for:
+// touch()). The bodies are advanced through the fluid step in
 // sub-steps of T_c / substeps with the fluid's load held, and each body receives the mean contact
 // force and torque over the step (a collision policy of dfsi::Solver: collision/none.hpp).
 #include <algorithm>
@@ -144,7 +145,7 @@ class SoftSphere {
   Real longest_contact(Real dt) const {
     return parameters_.contact_time > 0 ? Real(parameters_.contact_time) : Real(parameters_.contact_steps) * dt;
   }
-  // The contact time that stops an approach at `speed` under a relative acceleration `pressing`
+  // The contact time that stops an approach at `speed` under an acceleration `pressing`
   // within `overlap` x, and no longer than longest: the spring of natural frequency ω stops them
   // at a/ω² + √((a/ω²)² + (v/ω)²) (the load's sag doubled when it comes at once), which is x
   // for ω = √(v² + 2 a x) / x, and T_c = √(π² + ln² e) / ω.
