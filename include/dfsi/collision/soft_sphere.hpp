@@ -7,33 +7,48 @@
 //   k = m* (π² + ln² e) / T_c²,  η = −2 m* ln e / T_c,
 // m* the effective mass of the pair along the direction (normal or tangential) at the contact
 // point, set when the contact begins (and stiffened where it meets more than it was set for:
-// touch()). The bodies are advanced through the fluid step in
-// sub-steps of T_c / substeps with the fluid's load held, and each body receives the mean contact
-// force and torque over the step (a collision policy of dfsi::Solver: collision/none.hpp).
+// touch()). The bodies are advanced through the fluid step in sub-steps of T_c / substeps with
+// the fluid's load held (collision/sub_stepped.hpp).
 #include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
-#include "dfsi/collision/cell_list.hpp"
-#include "dfsi/collision/moving_body.hpp"
 #include "dfsi/collision/soft_sphere_parameters.hpp"
-#include "dfsi/grid/boundary.hpp"
-#include "dfsi/grid/grid.hpp"
-#include "dfsi/io/checkpoint.hpp"
+#include "dfsi/collision/sub_stepped.hpp"
 
 namespace dfsi::collision {
 
+// The law of one contact, for SubSteppedContacts.
 template <int dim, class Real = double>
-class SoftSphere {
+class SpringDashpot {
  public:
-  static constexpr bool active = true;
-  using Particle = particles::Particle<dim, Real>;
-
   using Moving = MovingBody<dim, Real>;
+  // The spring and dashpot of one contact, fixed when it begins, and its tangential spring's
+  // stretch.
+  struct Pair {
+    int a = 0, b = 0;  // ids; b < 0: the wall on face −1 − b
+    int touched = -1;  // the last sub-step it touched in: −1 the step before (under way), −2 never
+    Real duration = 0, normal_mass = 0, normal_stiffness = 0, normal_damping = 0, tangential_stiffness = 0,
+         tangential_damping = 0, friction = 0, course = 0, base_force = 0, base_overlap = 0;
+    Vec<dim, Real> stretch = Vec<dim, Real>::Zero();
 
-  SoftSphere() = default;
-  explicit SoftSphere(const SoftSphereParameters& p) : parameters_(p), lowest_restitution_(p.restitution) {
+    static constexpr std::size_t fields = 10 + dim;
+    void pack(std::vector<Real>& out) const {
+      out.insert(out.end(), {duration, normal_mass, normal_stiffness, normal_damping, tangential_stiffness, tangential_damping,
+                             friction, course, base_force, base_overlap});
+      for (int d = 0; d < dim; ++d) out.push_back(stretch[d]);
+    }
+    void unpack(const Real* f) {
+      duration = f[0], normal_mass = f[1], normal_stiffness = f[2], normal_damping = f[3];
+      tangential_stiffness = f[4], tangential_damping = f[5], friction = f[6], course = f[7];
+      base_force = f[8], base_overlap = f[9];
+      for (int d = 0; d < dim; ++d) stretch[d] = f[10 + d];
+    }
+  };
+
+  SpringDashpot() = default;
+  explicit SpringDashpot(const SoftSphereParameters& p) : parameters_(p), lowest_restitution_(p.restitution) {
     parameters_.validate();
   }
   const SoftSphereParameters& parameters() const { return parameters_; }
@@ -51,209 +66,27 @@ class SoftSphere {
     return {parameters_.restitution, parameters_.tangential_restitution, parameters_.friction};
   }
 
-  // Phase 3 of a pass: each body's mean contact force and torque over the step from t − dt to t,
-  // added to `forces` (which hold the weight and the user's forces; `loads` the fluid's), from
-  // the bodies' accepted states at t − dt. The contacts are advanced once a step, with the loads
-  // of its first pass held; later passes get the same forces. The coupling then converges the
-  // fluid's response to the jump as it converges any other load, instead of re-running a
-  // collision whose outcome flips with each pass's load.
-  void add_forces(const std::vector<Particle>& bodies, const std::vector<coupling::Loads<dim, Real>>& loads,
-                  const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real t, Real dt,
-                  std::vector<coupling::BodyForce<dim, Real>>& forces) {
-    if (t != step_end_ || contact_forces_.size() != bodies.size()) {
-      step_end_ = t;
-      moving_.resize(bodies.size());
-      for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = Moving::start(bodies[n], loads[n], forces[n], t);
-      advance(g, walls, t - dt, dt);
-      touched_.clear();
-      contact_forces_.resize(bodies.size());
-      for (std::size_t n = 0; n < bodies.size(); ++n) {
-        coupling::BodyForce<dim, Real>& f = contact_forces_[n];
-        f.force = moving_[n].impulse / dt;
-        f.torque = moving_[n].angular_impulse / dt;
-        if (moving_[n].touched) touched_.push_back(moving_[n].id);
-        f.restart = moving_[n].touched || std::binary_search(touched_before_.begin(), touched_before_.end(), moving_[n].id);
-        f.displacement = moving_[n].touched
-                             ? Vec<dim, Real>(moving_[n].position - bodies[n].state().position - dt * moving_[n].velocity)
-                             : Vec<dim, Real>(Vec<dim, Real>::Zero());
-      }
-      std::sort(touched_.begin(), touched_.end());
-    }
-    for (std::size_t n = 0; n < bodies.size(); ++n) {
-      forces[n].force += contact_forces_[n].force;
-      forces[n].torque += contact_forces_[n].torque;
-      forces[n].restart = contact_forces_[n].restart;
-      forces[n].displacement = contact_forces_[n].displacement;
-    }
-  }
-  // The step was accepted: the contacts it ended with are the next step's.
-  void accept() {
-    std::swap(history_, trial_);
-    std::swap(touched_before_, touched_);
-  }
-  // The contacts under way between steps, visited with an archive (io/checkpoint.hpp).
-  template <class Archive>
-  void checkpoint(Archive& archive) {
-    constexpr std::size_t fields = 12 + dim;
-    std::vector<Real> flat;
-    flat.reserve(history_.size() * fields);
-    for (const Pair& p : history_) {
-      flat.insert(flat.end(), {Real(p.a), Real(p.b), p.duration, p.normal_mass, p.normal_stiffness, p.normal_damping,
-                               p.tangential_stiffness, p.tangential_damping, p.friction, p.course, p.base_force, p.base_overlap});
-      for (int d = 0; d < dim; ++d) flat.push_back(p.stretch[d]);
-    }
-    io::checkpoint_vector(archive, "collision.contacts", flat);
-    io::checkpoint_vector(archive, "collision.touched", touched_before_);
-    history_.resize(flat.size() / fields);
-    for (std::size_t n = 0; n < history_.size(); ++n) {
-      const Real* f = &flat[n * fields];
-      Pair& p = history_[n];
-      p.a = int(f[0]), p.b = int(f[1]);
-      p.duration = f[2], p.normal_mass = f[3], p.normal_stiffness = f[4], p.normal_damping = f[5];
-      p.tangential_stiffness = f[6], p.tangential_damping = f[7], p.friction = f[8], p.course = f[9];
-      p.base_force = f[10], p.base_overlap = f[11];
-      for (int d = 0; d < dim; ++d) p.stretch[d] = f[12 + d];
-    }
-  }
-
-  // The bodies `moving` advanced by dt from time t under their held loads and the contacts
-  // alone, as a dry step (no fluid, no coupling): its contacts are kept for the next.
-  void advance(std::vector<Moving>& moving, const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls,
-               Real t, Real dt) {
-    std::swap(moving, moving_);
-    advance(g, walls, t, dt);
-    std::swap(moving, moving_);
-    std::swap(history_, trial_);
-  }
-  // The contacts under way at the end of the last accepted (or dry) step.
-  std::size_t contacts() const { return history_.size(); }
-  // The pairs of bodies the last step's neighbour search found close enough to meet in it.
-  std::size_t candidates() const { return candidates_.size(); }
-
- private:
-  // The spring and dashpot of one contact, fixed when it begins, and its tangential spring's
-  // stretch (the pair's history: thesis 6.3.3's list of colliding pairs).
-  struct Pair {
-    int a = 0, b = 0;  // ids; b < 0: the wall on face −1 − b
-    int touched = -1;  // the last sub-step it touched in: −1 the step before (under way), −2 never
-    Real duration = 0, normal_mass = 0, normal_stiffness = 0, normal_damping = 0, tangential_stiffness = 0,
-         tangential_damping = 0, friction = 0, course = 0, base_force = 0, base_overlap = 0;
-    Vec<dim, Real> stretch = Vec<dim, Real>::Zero();
-  };
-
-  // The longest a contact may last: T_c given, or contact_steps fluid steps.
-  Real longest_contact(Real dt) const {
-    return parameters_.contact_time > 0 ? Real(parameters_.contact_time) : Real(parameters_.contact_steps) * dt;
-  }
-  // The contact time that stops an approach at `speed` under an acceleration `pressing`
-  // within `overlap` x, and no longer than longest: the spring of natural frequency ω stops them
-  // at a/ω² + √((a/ω²)² + (v/ω)²) (the load's sag doubled when it comes at once), which is x
-  // for ω = √(v² + 2 a x) / x, and T_c = √(π² + ln² e) / ω.
-  Real contact_time(Real longest, Real overlap, Real speed, Real pressing, Real restitution) const {
-    if (parameters_.contact_time > 0) return longest;
-    const Real log_e = std::log(restitution);
-    const Real v = std::max(speed, Real(0)), a = std::max(pressing, Real(0));
-    if (v == 0 && a == 0) return longest;
-    return std::min(longest, std::sqrt(Real(M_PI * M_PI) + log_e * log_e) * overlap / std::sqrt(v * v + 2 * a * overlap));
-  }
-
-  void advance(const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real t0, Real dt) {
-    for (Moving& m : moving_) m.impulse.setZero(), m.angular_impulse.setZero(), m.touched = false;
-    const Real fastest = find_candidates(g, walls, dt);
-    trial_.clear();
-    if (candidates_.empty() && wall_candidates_.empty()) return;
-    // each candidate's entry, taken from the contacts under way: found once a step, then used in
-    // place by every sub-step, so that the cost per contact does not grow with their number
-    slots_.clear();
-    const auto entry = [&](int a, int b) {
-      const auto it = std::lower_bound(history_.begin(), history_.end(), Pair{a, b}, before);
-      slots_.push_back(it != history_.end() && it->a == a && it->b == b ? *it : Pair{a, b, -2});
-    };
-    for (const auto& [i, j] : candidates_) entry(moving_[std::size_t(i)].id, moving_[std::size_t(j)].id);
-    for (const auto& [i, face] : wall_candidates_) entry(moving_[std::size_t(i)].id, -1 - face);
-    // sub-steps a fraction of the shortest contact under way or that can begin in the step
+  Real margin(Real /*largest*/) const { return Real(parameters_.range); }
+  // Sub-steps a fraction of the shortest contact under way or that can begin in the step.
+  int substeps(Real dt, const std::vector<Moving>& moving, Real fastest, const std::vector<Pair>& history) {
+    h_fluid_ = dt;
     const Real longest = longest_contact(dt);
     Real smallest = std::numeric_limits<Real>::infinity(), pressing = 0;
-    for (const Moving& m : moving_)
+    for (const Moving& m : moving)
       if (m.moves()) {
         smallest = std::min(smallest, geometry::size(*m.shape));
         pressing = std::max(pressing, m.pressing.norm());
       }
     Real tc =
         contact_time(longest, Real(parameters_.max_overlap) * smallest, 2 * fastest, 2 * pressing, Real(lowest_restitution_));
-    for (const Pair& p : history_) tc = std::min(tc, p.duration);
-    const int steps = std::max(1, int(std::ceil(dt / tc * parameters_.substeps)));
-    const Real h = dt / steps;
-    for (int s = 0; s < steps; ++s) {
-      for (Moving& m : moving_) m.contact_force.setZero(), m.contact_torque.setZero();
-      std::size_t k = 0;
-      for (const auto& [i, j] : candidates_) {
-        Moving &a = moving_[std::size_t(i)], &b = moving_[std::size_t(j)];
-        // the bounding spheres first: a pair they keep apart through the sub-step needs no more
-        const Real apart = (a.position - b.position).norm() - radii_[std::size_t(i)] - radii_[std::size_t(j)] -
-                           Real(parameters_.range),
-                   closing = (a.velocity - b.velocity).norm() + a.angular_velocity.norm() * radii_[std::size_t(i)] +
-                             b.angular_velocity.norm() * radii_[std::size_t(j)];
-        Pair& p = slots_[k++];
-        if (apart > closing * h) continue;
-        touch(a, &b, 0, Real(0), walls, t0 + s * h, s, longest, h, p);
-      }
-      for (const auto& [i, face] : wall_candidates_)
-        touch(moving_[std::size_t(i)], nullptr, face, face % 2 ? g.upper(face / 2) : g.lower(face / 2), walls, t0 + s * h, s,
-              longest, h, slots_[k++]);
-      for (Moving& m : moving_) m.move(h);
-    }
-    trial_.clear();
-    for (const Pair& p : slots_)
-      if (p.touched == steps - 1) trial_.push_back(p), trial_.back().touched = -1;
-    std::sort(trial_.begin(), trial_.end(), before);
+    for (const Pair& p : history) tc = std::min(tc, p.duration);
+    return std::max(1, int(std::ceil(dt / tc * parameters_.substeps)));
   }
-
-  // The pairs and walls that can meet within the step: each body's bounding sphere grown by
-  // twice the distance its surface can travel in the step at its speed now. Fills radii_ with
-  // the bounding spheres; returns the fastest speed of a body's surface.
-  Real find_candidates(const grid::Grid<dim, Real>& g, const grid::BoundaryConditions<dim, Real>& walls, Real dt) {
-    centres_.resize(moving_.size());
-    radii_.resize(moving_.size());
-    reach_.resize(moving_.size());
-    Real fastest = 0;
-    for (std::size_t n = 0; n < moving_.size(); ++n) {
-      centres_[n] = moving_[n].position;
-      radii_[n] = moving_[n].placed().bounding_radius();
-      const Real speed = moving_[n].velocity.norm() + moving_[n].angular_velocity.norm() * radii_[n];
-      reach_[n] = radii_[n] + 2 * speed * dt;
-      fastest = std::max(fastest, speed);
-    }
-    const Real margin = Real(parameters_.range) + Real(1e-3) * g.min_spacing();
-    cells_.pairs(centres_, reach_, margin, candidates_);
-    // fixed bodies meet each other through nothing
-    candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
-                                     [&](const std::pair<int, int>& p) {
-                                       return !moving_[std::size_t(p.first)].moves() && !moving_[std::size_t(p.second)].moves();
-                                     }),
-                      candidates_.end());
-    for (auto& [i, j] : candidates_)  // the lower id first, as the contacts under way are keyed
-      if (moving_[std::size_t(i)].id > moving_[std::size_t(j)].id) std::swap(i, j);
-    wall_candidates_.clear();
-    for (std::size_t n = 0; n < moving_.size(); ++n) {
-      if (!moving_[n].moves()) continue;
-      for (int face = 0; face < 2 * dim; ++face) {
-        const grid::BcKind kind = walls.kind(face / 2, face % 2);
-        if (kind != grid::BcKind::MovingWall && kind != grid::BcKind::Slip) continue;  // walls only
-        const Real plane = face % 2 ? g.upper(face / 2) : g.lower(face / 2);
-        if (std::abs(centres_[n][face / 2] - plane) < reach_[n] + margin) wall_candidates_.emplace_back(int(n), face);
-      }
-    }
-    return fastest;
-  }
-
-  static bool id_before(const std::pair<int, ContactMaterial>& e, int id) { return e.first < id; }
-  static bool before(const Pair& p, const Pair& q) { return p.a != q.a ? p.a < q.a : p.b < q.b; }
 
   // The forces of one contact over a sub-step of length h: a with b, or (b null) with the wall
   // on `face` (2 axis + side) at `plane`.
-  void touch(Moving& a, Moving* b, int face, Real plane, const grid::BoundaryConditions<dim, Real>& walls, Real t, int substep,
-             Real longest, Real h, Pair& p) {
+  void touch(Moving& a, Moving* b, int face, Real plane, const grid::Grid<dim, Real>& /*g*/,
+             const grid::BoundaryConditions<dim, Real>& walls, Real t, int substep, Real h, Pair& p) const {
     Contact<dim, Real> c = b ? contact(a.placed(), b->placed()) : wall_contact(a.placed(), face / 2, face % 2, plane);
     c.gap -= Real(parameters_.range);
     Vec<dim, Real> wall_velocity = Vec<dim, Real>::Zero();
@@ -270,11 +103,10 @@ class SoftSphere {
         c.gap < 0 && gap_end < 0 ? 1 : std::min(c.gap, gap_end) / (std::min(c.gap, gap_end) - std::max(c.gap, gap_end));
     const Real overlap = in_contact == 1 ? -c.gap : (std::max(-c.gap, Real(0)) + std::max(-gap_end, Real(0))) / 2;
     const Vec<dim, Real> slip = u - approach * c.normal;
-    if (p.touched != substep - 1) p = Pair{p.a, p.b};  // a contact that ended: the next begins afresh
-    p.touched = substep;
+    renew(p, substep);
     a.touched = true;
     if (b) b->touched = true;
-    if (p.normal_stiffness == 0) begin(p, a, b, c, slip, approach, longest);
+    if (p.normal_stiffness == 0) begin(p, a, b, c, slip, approach, longest_contact(h_fluid_));
     else if (approach > Real(1.5 * M_PI) * p.course / p.duration) faster(p, overlap, approach);
     // normal: the spring from where its segment began (the contact, or the approach it was
     // stiffened for), 16 times as stiff past three courses (its period a quarter): an impact
@@ -299,6 +131,23 @@ class SoftSphere {
     const Vec<dim, Real> f = -normal * c.normal + tangential;  // on a
     a.apply(c.point, f);
     if (b) b->apply(c.point, Vec<dim, Real>(-f));
+  }
+
+ private:
+  // The longest a contact may last: T_c given, or contact_steps fluid steps.
+  Real longest_contact(Real dt) const {
+    return parameters_.contact_time > 0 ? Real(parameters_.contact_time) : Real(parameters_.contact_steps) * dt;
+  }
+  // The contact time that stops an approach at `speed` under an acceleration `pressing`
+  // within `overlap` x, and no longer than longest: the spring of natural frequency ω stops them
+  // at a/ω² + √((a/ω²)² + (v/ω)²) (the load's sag doubled when it comes at once), which is x
+  // for ω = √(v² + 2 a x) / x, and T_c = √(π² + ln² e) / ω.
+  Real contact_time(Real longest, Real overlap, Real speed, Real pressing, Real restitution) const {
+    if (parameters_.contact_time > 0) return longest;
+    const Real log_e = std::log(restitution);
+    const Real v = std::max(speed, Real(0)), a = std::max(pressing, Real(0));
+    if (v == 0 && a == 0) return longest;
+    return std::min(longest, std::sqrt(Real(M_PI * M_PI) + log_e * log_e) * overlap / std::sqrt(v * v + 2 * a * overlap));
   }
 
   // A contact's duration, spring and dashpot from the effective masses and the approach where it
@@ -342,18 +191,24 @@ class SoftSphere {
     p.tangential_stiffness /= shorter * shorter, p.tangential_damping /= shorter;
   }
 
+  static bool id_before(const std::pair<int, ContactMaterial>& e, int id) { return e.first < id; }
+
   SoftSphereParameters parameters_;
   std::vector<std::pair<int, ContactMaterial>> materials_;  // by id
   double lowest_restitution_ = 0.9;                         // of the law and the materials
-  std::vector<Moving> moving_;
-  std::vector<Pair> history_, trial_, slots_;                   // slots_: one per candidate, in their order
-  std::vector<coupling::BodyForce<dim, Real>> contact_forces_;  // of the step ending at step_end_
-  Real step_end_ = std::numeric_limits<Real>::quiet_NaN();
-  std::vector<int> touched_, touched_before_;  // ids of the bodies touched in this step and the last, sorted
-  CellList<dim, Real> cells_;
-  std::vector<Vec<dim, Real>> centres_;
-  std::vector<Real> radii_, reach_;
-  std::vector<std::pair<int, int>> candidates_, wall_candidates_;
+  Real h_fluid_ = 0;                                        // the fluid step being advanced
+};
+
+// The soft-sphere collision policy of dfsi::Solver.
+template <int dim, class Real = double>
+class SoftSphere : public SubSteppedContacts<dim, SpringDashpot<dim, Real>, Real> {
+ public:
+  SoftSphere() = default;
+  explicit SoftSphere(const SoftSphereParameters& p)
+      : SubSteppedContacts<dim, SpringDashpot<dim, Real>, Real>(SpringDashpot<dim, Real>(p)) {}
+  const SoftSphereParameters& parameters() const { return this->law().parameters(); }
+  void set_material(int id, const ContactMaterial& m) { this->law().set_material(id, m); }
+  ContactMaterial material(int id) const { return this->law().material(id); }
 };
 
 }  // namespace dfsi::collision

@@ -5,30 +5,15 @@
 #include <random>
 
 #include "dfsi/collision/soft_sphere.hpp"
+#include "support/moving_ball.hpp"
 
 using namespace dfsi;
 
+using dfsi::test::ball;
+using dfsi::test::mass;
+using dfsi::test::Moving;
+
 namespace {
-template <int dim>
-using Moving = typename collision::SoftSphere<dim>::Moving;
-
-// a uniform disk (2D) or sphere (3D) moving at v; the shape must outlive it
-template <int dim>
-Moving<dim> ball(int id, const geometry::Shape<dim>& shape, double density, const Vec<dim>& x, const Vec<dim>& v) {
-  Moving<dim> m;
-  m.id = id;
-  m.shape = &shape;
-  m.position = x;
-  m.velocity = v;
-  m.angular_velocity.setZero();
-  const auto mass = rigid::MassProperties<dim>{density * geometry::volume(shape), geometry::principal_inertia(shape, density)};
-  m.inverse_mass = 1 / mass.mass;
-  m.inverse_inertia = geometry::AngularMatrix<dim>::Identity() / mass.inertia[0];
-  return m;
-}
-double mass(const Moving<2>& m) { return 1 / m.inverse_mass; }
-double mass(const Moving<3>& m) { return 1 / m.inverse_mass; }
-
 template <int dim>
 grid::Grid<dim> box() {
   std::array<int, dim> n;
