@@ -17,7 +17,8 @@ dfsi_test(dfsi_unit unit
           unit/diagnostics/diagnostics_test.cpp unit/coupling/relaxation_test.cpp
           unit/solver/solver_test.cpp unit/sim/ghost_test.cpp unit/parallel/decomposition_test.cpp
           unit/collision/contact_test.cpp unit/collision/soft_sphere_test.cpp
-          unit/collision/wet_contact_test.cpp unit/collision/potential_test.cpp)
+          unit/collision/wet_contact_test.cpp unit/collision/potential_test.cpp
+          unit/collision/simplified_spring_test.cpp unit/collision/pseudo_pressure_test.cpp)
 if(DFSI_WITH_SCENE)
   dfsi_test(dfsi_unit_scene unit unit/scene/scene_test.cpp unit/scene/units_test.cpp unit/scene/broken_scenes_test.cpp)
   target_link_libraries(dfsi_unit_scene PRIVATE dfsi::scene)
