@@ -65,6 +65,12 @@ class Section {
       error(n, key, fmt::format("must be a whole number in [{}, {}], not {}", lo, hi, n ? format_node(*n) : "nothing"));
     return int(*v);
   }
+  bool boolean(const std::string& key, bool fallback) {
+    const toml::node* n = node(key);
+    if (!n) return fallback;
+    if (!n->is_boolean()) error(n, key, "must be true or false");
+    return *n->value<bool>();
+  }
   std::string text(const std::string& key, std::optional<std::string> fallback, const std::set<std::string>& allowed) {
     const toml::node* n = node(key);
     if (!n) {
@@ -201,25 +207,53 @@ ParticleSpec read_particle(Section& s, int dim) {
   return p;
 }
 
-// [collision]: the law and its parameters, in the ranges collision::SoftSphereParameters takes.
-CollisionSpec read_collision(Section& s) {
+// [collision]: the law and its parameters, in the ranges its parameters' validate() takes. A
+// key of another law than the one named is refused, naming the laws it belongs to.
+CollisionSpec read_collision(Section& s, double dynamic_viscosity) {
+  static const std::map<std::string, std::set<std::string>>
+      keys{{"soft_sphere",
+            {"restitution", "tangential_restitution", "friction", "contact_time", "contact_steps", "collision_course", "range",
+             "substeps"}},
+           {"simplified_spring", {"restitution", "collision_course", "wet", "static_friction", "kinetic_friction", "substeps"}},
+           {"pseudo_pressure", {"stiffness", "thickness", "cutoff", "threshold", "substeps"}}};
   CollisionSpec c;
-  c.law = s.text("law", std::string("none"), {"none", "soft_sphere"});
-  if (c.law == "none") {
-    for (const char* key : {"restitution", "tangential_restitution", "friction", "contact_time", "contact_steps",
-                            "collision_course", "range", "substeps"})
-      if (s.has(key)) s.error(s.node(key), key, "is a parameter of a collision law: name one, law = \"soft_sphere\"");
-    return c;
+  c.law = s.text("law", std::string("none"), {"none", "soft_sphere", "simplified_spring", "pseudo_pressure"});
+  for (const auto& [law, names] : keys)
+    for (const std::string& key : names) {
+      if (!s.has(key) || (c.law != "none" && keys.at(c.law).count(key))) continue;
+      std::string owners;
+      for (const auto& [other, other_names] : keys)
+        if (other_names.count(key)) owners += (owners.empty() ? "law = \"" : "\" or \"") + other;
+      s.error(s.node(key), key,
+              c.law == "none" ? "is a parameter of a collision law: name one, " + owners + "\""
+                              : "is not a parameter of law \"" + c.law + "\" but of " + owners + "\"");
+    }
+  if (c.law == "soft_sphere") {
+    collision::SoftSphereParameters& p = c.soft_sphere;
+    p.restitution = s.number("restitution", 0.9, 1e-300, 1);
+    p.tangential_restitution = s.number("tangential_restitution", p.restitution, 1e-300, 1);
+    p.friction = s.number("friction", 0.0, 0);
+    p.contact_time = s.number("contact_time", 0.0, 0);
+    p.contact_steps = s.number("contact_steps", 8.0, 1);
+    p.max_overlap = s.number("collision_course", 0.01, 1e-300, 0.5);
+    p.range = s.number("range", 0.0, 0);
+    p.substeps = s.integer("substeps", 40, 4, 100000);
+  } else if (c.law == "simplified_spring") {
+    collision::SimplifiedSpringParameters& p = c.simplified_spring;
+    p.restitution = s.number("restitution", 1.0, 0, 1);
+    p.course = s.number("collision_course", 0.1, 1e-300, 0.5);
+    p.viscosity = s.boolean("wet", true) ? dynamic_viscosity : 0;
+    p.static_friction = s.number("static_friction", 0.0, 0);
+    p.kinetic_friction = s.number("kinetic_friction", p.static_friction, 0, p.static_friction);
+    p.substeps = s.integer("substeps", 40, 4, 100000);
+  } else if (c.law == "pseudo_pressure") {
+    collision::PseudoPressureParameters& p = c.pseudo_pressure;
+    p.stiffness = s.number("stiffness", {}, 1e-300);
+    p.thickness = s.number("thickness", {}, 1e-300);
+    p.cutoff = s.number("cutoff", 1e-3, 1e-300, 0.49);
+    p.threshold = s.number("threshold", 0.0, 0);
+    p.substeps = s.integer("substeps", 10, 1, 100000);
   }
-  collision::SoftSphereParameters& p = c.soft_sphere;
-  p.restitution = s.number("restitution", 0.9, 1e-300, 1);
-  p.tangential_restitution = s.number("tangential_restitution", p.restitution, 1e-300, 1);
-  p.friction = s.number("friction", 0.0, 0);
-  p.contact_time = s.number("contact_time", 0.0, 0);
-  p.contact_steps = s.number("contact_steps", 8.0, 1);
-  p.max_overlap = s.number("collision_course", 0.01, 1e-300, 0.5);
-  p.range = s.number("range", 0.0, 0);
-  p.substeps = s.integer("substeps", 40, 4, 100000);
   return c;
 }
 
@@ -412,15 +446,12 @@ Scene read(const std::filesystem::path& file) {
     sc.velocity_scale = s.number("velocity_scale", 0.0, 1e-300);  // 0: the run's own (scene_run.cpp)
     sc.length_scale = s.number("length_scale", 0.0, 1e-300);
     sc.max_subiterations = s.integer("max_subiterations", 100, 1, 100000);
-    if (const toml::node* n = s.node("converge_fluid")) {
-      if (!n->is_boolean()) s.error(n, "converge_fluid", "must be true or false");
-      sc.converge_fluid = *n->value<bool>();
-    }
+    sc.converge_fluid = s.boolean("converge_fluid", sc.converge_fluid);
     s.finish();
   }
   {
     Section s(sub_table(root, "collision", file, false), "collision", file);
-    sc.collision = read_collision(s);
+    sc.collision = read_collision(s, sc.fluid_density * sc.viscosity);  // μ = ρf ν
     s.finish();
   }
   {
@@ -473,6 +504,10 @@ Scene read(const std::filesystem::path& file) {
     if (sc.collision.law == "none" && (p.restitution || p.tangential_restitution || p.friction))
       fail("{}: particle {} gives its surface (restitution, friction), but no [collision] law makes bodies touch", file.string(),
            i);
+    if (sc.collision.law != "none" && sc.collision.law != "soft_sphere" &&
+        (p.restitution || p.tangential_restitution || p.friction))
+      fail("{}: particle {} gives its surface (restitution, friction), which only law = \"soft_sphere\" takes per particle",
+           file.string(), i);
   }
   for (const auto& p : sc.particles)
     for (int d = 0; d < dim && p.motion != "fixed"; ++d)

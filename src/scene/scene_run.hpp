@@ -6,6 +6,8 @@
 #include <memory>
 #include <sstream>
 
+#include "dfsi/collision/pseudo_pressure.hpp"
+#include "dfsi/collision/simplified_spring.hpp"
 #include "dfsi/collision/soft_sphere.hpp"
 #include "dfsi/collision/start_overlap.hpp"
 #include "dfsi/dfsi.hpp"
@@ -88,6 +90,16 @@ auto interface_parameters(const Scene& s, const grid::Grid<dim>& g, double d) {
   return methods::parameters<Form>(method, g, settings);
 }
 
+// Bodies placed overlapping deeper than `depth` of their size are refused, with both ids.
+template <int dim>
+void refuse_start_overlaps(const Scene& s, const std::vector<particles::Particle<dim>>& bodies, double depth) {
+  try {
+    collision::check_start_overlaps(bodies, depth);
+  } catch (const Error& e) {
+    fail("{}: {}", s.file.string(), e.what());
+  }
+}
+
 // The collision law from [collision] and the bodies' surfaces where they differ from it; bodies
 // placed overlapping deeper than its collision course are refused, with both ids.
 template <int dim>
@@ -101,11 +113,20 @@ void configure_contacts(collision::SoftSphere<dim>& law, const Scene& s, const s
                                         b.tangential_restitution.value_or(b.restitution.value_or(c.tangential_restitution)),
                                         b.friction.value_or(c.friction)});
   }
-  try {
-    collision::check_start_overlaps(bodies, c.max_overlap);
-  } catch (const Error& e) {
-    fail("{}: {}", s.file.string(), e.what());
-  }
+  refuse_start_overlaps(s, bodies, c.max_overlap);
+}
+// The thesis's laws (6.3, 6.4): bodies may start a hundredth of their size into each other.
+template <int dim>
+void configure_contacts(collision::SimplifiedSpring<dim>& law, const Scene& s,
+                        const std::vector<particles::Particle<dim>>& bodies) {
+  law = collision::SimplifiedSpring<dim>(s.collision.simplified_spring);
+  refuse_start_overlaps(s, bodies, 0.01);
+}
+template <int dim>
+void configure_contacts(collision::PseudoPressure<dim>& law, const Scene& s,
+                        const std::vector<particles::Particle<dim>>& bodies) {
+  law = collision::PseudoPressure<dim>(s.collision.pseudo_pressure);
+  refuse_start_overlaps(s, bodies, 0.01);
 }
 
 // What a checkpoint must be of: the scene file's text (a restarted run may not change it).
@@ -178,8 +199,11 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
   return 0;
 }
 
-// A scene with a collision law (scene_run_contact.cpp).
+// A scene with a collision law: the soft sphere (scene_run_contact.cpp), the thesis's
+// (scene_run_thesis_contact.cpp).
 template <int dim>
 int run_with_contacts(const Scene& s, const RunOptions& o);
+template <int dim>
+int run_with_thesis_contacts(const Scene& s, const RunOptions& o);
 
 }  // namespace dfsi::scene::detail

@@ -74,10 +74,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   upper[0] = c.downstream;
   grid::Grid<dim> g(cells, lower, upper);
   const Vec<dim> U = Vec<dim>::UnitX();
-  grid::BoundaryConditions<dim> bc;
-  const auto stream = grid::BoundaryCondition<dim>::dirichlet([U](const Vec<dim>&, double) { return U; });
-  bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<dim>::convective_outflow());
-  for (int d = 1; d < dim; ++d) bc.set_axis(d, stream);
+  const grid::BoundaryConditions<dim> bc = stream_through(U);
 
   methods::Settings<dim> settings;
   settings.reynolds = c.reynolds;

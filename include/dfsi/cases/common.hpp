@@ -1,11 +1,12 @@
 #pragma once
 // What the case definitions share: where the published reference data they compare with is
-// read from, and the observer that looks at nothing.
+// read from, a stream through the box, and the observer that looks at nothing.
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "dfsi/core/error.hpp"
+#include "dfsi/grid/boundary.hpp"
 
 namespace dfsi::cases {
 
@@ -23,6 +24,17 @@ inline std::filesystem::path data_file(const std::string& relative) {
   const auto path = dir / relative;
   if (!std::filesystem::exists(path)) fail("reference data {} is not in {} (DFSI_DATA_DIR)", relative, dir.string());
   return path;
+}
+
+// A uniform stream U along x through a box: it enters through every face but the outlet
+// (x high, convective).
+template <int dim>
+grid::BoundaryConditions<dim> stream_through(const Vec<dim>& U) {
+  grid::BoundaryConditions<dim> bc;
+  const auto stream = grid::BoundaryCondition<dim>::dirichlet([U](const Vec<dim>&, double) { return U; });
+  bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<dim>::convective_outflow());
+  for (int d = 1; d < dim; ++d) bc.set_axis(d, stream);
+  return bc;
 }
 
 // An observer of a run's steps that looks at nothing: the default of the cases' on_step.

@@ -13,29 +13,10 @@
 #include <vector>
 
 #include "dfsi/collision/overlap.hpp"
+#include "dfsi/collision/parameters.hpp"
 #include "dfsi/collision/sub_stepped.hpp"
 
 namespace dfsi::collision {
-
-struct PseudoPressureParameters {
-  double stiffness = 0.3;  // ε_P of (6-32), a pressure per length²: case dependent (the thesis's 0.3 at Re 20)
-  double thickness = 0;    // ξ of (6-4), a length (the same for every body), at least a cell
-  double cutoff = 1e-3;    // ε: a field below it is not evaluated
-  double threshold = 0;    // ρ of (6-32): no pressure where η is below it
-  int substeps = 10;       // per fluid step
-
-  void validate() const {
-    if (!(stiffness > 0 && std::isfinite(stiffness)))
-      fail("collision: the pseudo pressure's stiffness ε_P must be > 0, got {}", stiffness);
-    if (!(thickness > 0 && std::isfinite(thickness)))
-      fail("collision: the overlapping function's thickness ξ must be a length > 0, got {}", thickness);
-    if (!(cutoff > 0 && cutoff < 0.5))
-      fail("collision: the overlapping function's cut-off ε must lie in (0, 0.5), got {}", cutoff);
-    if (!(threshold >= 0 && std::isfinite(threshold)))
-      fail("collision: the pseudo pressure's threshold ρ must be >= 0, got {}", threshold);
-    if (substeps < 1) fail("collision: at least 1 sub-step per fluid step, got {}", substeps);
-  }
-};
 
 template <int dim, class Real = double>
 class PseudoPressureLaw {

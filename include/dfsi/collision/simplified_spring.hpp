@@ -12,32 +12,10 @@
 #include <vector>
 
 #include "dfsi/collision/overlap.hpp"
+#include "dfsi/collision/parameters.hpp"
 #include "dfsi/collision/sub_stepped.hpp"
 
 namespace dfsi::collision {
-
-struct SimplifiedSpringParameters {
-  double course = 0.1;                               // σ as a fraction of the body's size (the thesis's σ = 0.1 d_p, 6.5.1.1)
-  double viscosity = 0;                              // μ of the fluid for the Stokes number (6-18); 0: a dry contact
-  double restitution = 1;                            // e of a dry contact; in a fluid, e of (6-19) times this
-  double static_friction = 0, kinetic_friction = 0;  // μ_s, μ_k
-  int substeps = 40;                                 // per contact time
-
-  void validate() const {
-    if (!(course > 0 && course < 1))
-      fail("collision: the collision course must be a fraction of the body's size in (0, 1), got {}", course);
-    if (!(viscosity >= 0 && std::isfinite(viscosity))) fail("collision: the viscosity must be a number >= 0, got {}", viscosity);
-    if (!(restitution >= 0 && restitution <= 1))
-      fail("collision: the restitution coefficient must lie in [0, 1], got {}", restitution);
-    if (!(static_friction >= 0 && std::isfinite(static_friction) && kinetic_friction >= 0 && kinetic_friction <= static_friction))
-      fail("collision: the friction coefficients must satisfy 0 <= μ_k <= μ_s, got μ_s = {} and μ_k = {}", static_friction,
-           kinetic_friction);
-    if (substeps < 4) fail("collision: at least 4 sub-steps per contact time, got {}", substeps);
-  }
-};
-
-// (6-19): the restitution coefficient of a wet contact at Stokes number St (Legendre et al.).
-inline double wet_restitution(double stokes) { return stokes > 18 ? 1 - 8.65 * std::pow(stokes, -0.75) : 0; }
 
 template <int dim, class Real = double>
 class SimplifiedSpringLaw {

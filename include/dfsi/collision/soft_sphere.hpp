@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "dfsi/collision/soft_sphere_parameters.hpp"
+#include "dfsi/collision/parameters.hpp"
 #include "dfsi/collision/sub_stepped.hpp"
 
 namespace dfsi::collision {

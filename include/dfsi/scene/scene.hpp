@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "dfsi/collision/soft_sphere_parameters.hpp"
+#include "dfsi/collision/parameters.hpp"
 #include "dfsi/scene/expression.hpp"
 
 namespace dfsi::scene {
@@ -46,11 +46,14 @@ struct ParticleSpec {
   std::optional<double> restitution, tangential_restitution, friction;
 };
 
-// How bodies touch ([collision]): law "none" (they may not), or "soft_sphere" with its
-// parameters (the key `collision_course` is max_overlap).
+// How bodies touch ([collision]): law "none" (they may not), "soft_sphere" (the key
+// `collision_course` is max_overlap), "simplified_spring" (thesis 6.3) or "pseudo_pressure"
+// (6.4), each with its parameters.
 struct CollisionSpec {
   std::string law = "none";
   collision::SoftSphereParameters soft_sphere;
+  collision::SimplifiedSpringParameters simplified_spring;  // viscosity: the scene's fluid's, if wet
+  collision::PseudoPressureParameters pseudo_pressure;
 };
 
 struct Scene {

@@ -132,6 +132,19 @@ position = [0.5, 0.1]
   const Outcome o = run(write("touching.toml", touching));
   INFO(o.message);
   CHECK(o.code == 0);
+  // the thesis's laws (6.3, 6.4): the same bodies, the surfaces the law's
+  for (const std::string law_section : {"law = \"simplified_spring\"\ncollision_course = 0.1\nstatic_friction = 0.3\n",
+                                        "law = \"pseudo_pressure\"\nstiffness = 100\nthickness = 0.02\n"}) {
+    std::string scene = touching;
+    scene.replace(scene.find("law = \"soft_sphere\""),
+                  std::string("law = \"soft_sphere\"\nrestitution = 0.5\nfriction = 0.2\ncollision_course = 0.02\n").size(),
+                  law_section);
+    scene.replace(scene.find("restitution = 0.8\nfriction = 0.0\n"), std::string("restitution = 0.8\nfriction = 0.0\n").size(),
+                  "");
+    const Outcome thesis = run(write("touching_thesis.toml", scene));
+    INFO(law_section << thesis.message);
+    CHECK(thesis.code == 0);
+  }
 }
 
 TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]") {
@@ -238,8 +251,16 @@ TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]")
       {with("motion = \"free\"", "motion = \"free\"\nfriction = 0.2"), "no [collision] law"},
       {base + law + "\"soft_sphere\"\n" + second_disk + "restitution = 0\n", "restitution"},
       {base + law + "\"soft_sphere\"\n" + second_disk, "particles 0 and 1 overlap by 0.15"},
+      {base + law + "\"simplified_spring\"\ncollision_course = 0.7\n", "collision_course"},
+      {base + law + "\"simplified_spring\"\nstatic_friction = 0.2\nkinetic_friction = 0.3\n", "kinetic_friction"},
+      {base + law + "\"simplified_spring\"\nwet = 2\n", "wet"},
+      {base + law + "\"simplified_spring\"\ncontact_time = 0.1\n", "not a parameter of law \"simplified_spring\""},
+      {base + law + "\"simplified_spring\"\n" + second_disk + "restitution = 0.5\n", "only law = \"soft_sphere\""},
+      {base + law + "\"pseudo_pressure\"\nthickness = 0.01\n", "stiffness"},
+      {base + law + "\"pseudo_pressure\"\nstiffness = 10\nthickness = 0\n", "thickness"},
+      {base + law + "\"pseudo_pressure\"\nstiffness = 10\nthickness = 0.01\nfriction = 0.1\n", "friction"},
   };
-  REQUIRE(cases.size() >= 92);
+  REQUIRE(cases.size() >= 100);
   for (std::size_t n = 0; n < cases.size(); ++n) {
     const auto file = write("broken_" + std::to_string(n) + ".toml", cases[n].scene);
     const Outcome o = run(file);

@@ -1,0 +1,97 @@
+#pragma once
+// The parameters of the collision laws: the soft sphere (collision/soft_sphere.hpp) and a body's
+// surface, the simplified spring (simplified_spring.hpp) and the pseudo pressure
+// (pseudo_pressure.hpp).
+#include <cmath>
+
+#include "dfsi/core/error.hpp"
+
+namespace dfsi::collision {
+
+struct SoftSphereParameters {
+  double restitution = 0.9;             // normal, of a dry contact: e in (0, 1]
+  double tangential_restitution = 0.9;  // of the contact point's tangential velocity while it sticks
+  double friction = 0;                  // Coulomb: |F_t| ≤ μ |F_n|
+  // T_c. If 0: contact_steps fluid steps of the step a contact begins in, or shorter, so that the
+  // spring stops the approach, and holds the bodies' loads, within max_overlap of the smaller
+  // body's size (the collision course σ of thesis (6-22)).
+  double contact_time = 0;
+  double contact_steps = 8;
+  double max_overlap = 0.01;
+  int substeps = 40;  // sub-steps per contact time
+  double range = 0;   // the gap at which contact begins: surfaces that are smoothed, or rough, touch early
+
+  void validate() const {
+    if (!(restitution > 0 && restitution <= 1))
+      fail("collision: the restitution coefficient must lie in (0, 1], got {}", restitution);
+    if (!(tangential_restitution > 0 && tangential_restitution <= 1))
+      fail("collision: the tangential restitution coefficient must lie in (0, 1], got {}", tangential_restitution);
+    if (!(friction >= 0 && std::isfinite(friction)))
+      fail("collision: the friction coefficient must be a number >= 0, got {}", friction);
+    if (!(contact_time >= 0 && std::isfinite(contact_time)))
+      fail("collision: the contact time must be a duration >= 0 (0: a number of fluid steps), got {}", contact_time);
+    if (!(contact_steps >= 1)) fail("collision: a contact must last at least 1 fluid step, got {}", contact_steps);
+    if (!(max_overlap > 0 && max_overlap < 1))
+      fail("collision: the largest overlap must be a fraction of the body's size in (0, 1), got {}", max_overlap);
+    if (substeps < 4) fail("collision: at least 4 sub-steps per contact time, got {}", substeps);
+    if (!(range >= 0 && std::isfinite(range))) fail("collision: the contact range must be a length >= 0, got {}", range);
+  }
+};
+
+// A body's surface where it differs from the law's parameters. A pair of bodies takes the
+// geometric mean of each coefficient (a frictionless surface is frictionless against any); a
+// body and a wall take the body's.
+struct ContactMaterial {
+  double restitution = 0.9, tangential_restitution = 0.9, friction = 0;
+
+  void validate() const {
+    SoftSphereParameters p;
+    p.restitution = restitution, p.tangential_restitution = tangential_restitution, p.friction = friction;
+    p.validate();
+  }
+};
+
+struct SimplifiedSpringParameters {
+  double course = 0.1;                               // σ as a fraction of the body's size (the thesis's σ = 0.1 d_p, 6.5.1.1)
+  double viscosity = 0;                              // μ of the fluid for the Stokes number (6-18); 0: a dry contact
+  double restitution = 1;                            // e of a dry contact; in a fluid, e of (6-19) times this
+  double static_friction = 0, kinetic_friction = 0;  // μ_s, μ_k
+  int substeps = 40;                                 // per contact time
+
+  void validate() const {
+    if (!(course > 0 && course < 1))
+      fail("collision: the collision course must be a fraction of the body's size in (0, 1), got {}", course);
+    if (!(viscosity >= 0 && std::isfinite(viscosity))) fail("collision: the viscosity must be a number >= 0, got {}", viscosity);
+    if (!(restitution >= 0 && restitution <= 1))
+      fail("collision: the restitution coefficient must lie in [0, 1], got {}", restitution);
+    if (!(static_friction >= 0 && std::isfinite(static_friction) && kinetic_friction >= 0 && kinetic_friction <= static_friction))
+      fail("collision: the friction coefficients must satisfy 0 <= μ_k <= μ_s, got μ_s = {} and μ_k = {}", static_friction,
+           kinetic_friction);
+    if (substeps < 4) fail("collision: at least 4 sub-steps per contact time, got {}", substeps);
+  }
+};
+
+// (6-19): the restitution coefficient of a wet contact at Stokes number St (Legendre et al.).
+inline double wet_restitution(double stokes) { return stokes > 18 ? 1 - 8.65 * std::pow(stokes, -0.75) : 0; }
+
+struct PseudoPressureParameters {
+  double stiffness = 0.3;  // ε_P of (6-32), a pressure per length²: case dependent (the thesis's 0.3 at Re 20)
+  double thickness = 0;    // ξ of (6-4), a length (the same for every body), at least a cell
+  double cutoff = 1e-3;    // ε: a field below it is not evaluated
+  double threshold = 0;    // ρ of (6-32): no pressure where η is below it
+  int substeps = 10;       // per fluid step
+
+  void validate() const {
+    if (!(stiffness > 0 && std::isfinite(stiffness)))
+      fail("collision: the pseudo pressure's stiffness ε_P must be > 0, got {}", stiffness);
+    if (!(thickness > 0 && std::isfinite(thickness)))
+      fail("collision: the overlapping function's thickness ξ must be a length > 0, got {}", thickness);
+    if (!(cutoff > 0 && cutoff < 0.5))
+      fail("collision: the overlapping function's cut-off ε must lie in (0, 0.5), got {}", cutoff);
+    if (!(threshold >= 0 && std::isfinite(threshold)))
+      fail("collision: the pseudo pressure's threshold ρ must be >= 0, got {}", threshold);
+    if (substeps < 1) fail("collision: at least 1 sub-step per fluid step, got {}", substeps);
+  }
+};
+
+}  // namespace dfsi::collision
