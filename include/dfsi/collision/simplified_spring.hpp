@@ -82,18 +82,23 @@ class SimplifiedSpringLaw {
     const Vec<dim, Real> u = a.velocity_at(x) - (b ? b->velocity_at(x) : wall_velocity);
     const Real approach = u.dot(n);
     const Real mass = 1 / (a.inverse_mass_along(x, n) + (b ? b->inverse_mass_along(x, n) : 0));
-    // the load that presses the pair together along the normal, per unit of its mass
-    const Real pressing = std::max((a.pressing - (b ? b->pressing : Vec<dim, Real>(Vec<dim, Real>::Zero()))).dot(n), Real(0));
+    // the load that presses the pair together along the normal, per unit of its mass: the one
+    // the spring is made for (MovingBody::pressing), and the one it bears now (the held loads)
+    const Vec<dim, Real> zero = Vec<dim, Real>::Zero();
+    const auto along = [&](const Vec<dim, Real>& va, const Vec<dim, Real>& vb) { return std::max((va - vb).dot(n), Real(0)); };
+    const Real pressing = along(a.pressing, b ? b->pressing : zero),
+               bearing = along(Vec<dim, Real>(a.inverse_mass * a.held_force),
+                               b ? Vec<dim, Real>(b->inverse_mass * b->held_force) : zero);
     if (p.stiffness == 0) begin(p, a, b, pa, pb, x, u, approach, mass, pressing, course_a + course_b);
     // (6-24), (6-25): the spring k δ while the bodies close, e_N² k δ once they part, the load
-    // they are pressed with at least (the thesis's force against the weight of a body at rest,
-    // 6.5.1.1); back on k if they close deeper than they had
+    // they bear at least (the thesis's force against the weight of a body at rest, 6.5.1.1);
+    // back on k if they close deeper than they had
     const Real delta = o.depth;
     if (p.unloading != 0 && delta > p.deepest) p.unloading = 0;
     if (p.unloading == 0 && approach < 0) p.unloading = 1;
     p.deepest = std::max(p.deepest, delta);
     const Real normal =
-        p.unloading != 0 ? std::max(p.restitution * p.restitution * p.stiffness * delta, mass * pressing) : p.stiffness * delta;
+        p.unloading != 0 ? std::max(p.restitution * p.restitution * p.stiffness * delta, mass * bearing) : p.stiffness * delta;
     Vec<dim, Real> f = -normal * n;  // on a
     f += friction(a, b, x, Vec<dim, Real>(u - approach * n), n, normal, h);
     a.apply(x, f);

@@ -1,10 +1,12 @@
-// The soft-sphere law in dfsi::Solver: a disk settling through a viscous fluid lands on the
-// floor and comes to rest on it, overlapping it by no more than the law allows; a checkpoint
-// taken in mid-contact restores the contact.
+// The collision laws in dfsi::Solver: a disk settling through a viscous fluid lands on the
+// floor and comes to rest on it, overlapping it by no more than the law allows (the soft
+// sphere, SSCM) or held off it (PPCM); a checkpoint taken in mid-contact restores the contact.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 
+#include "dfsi/collision/pseudo_pressure.hpp"
+#include "dfsi/collision/simplified_spring.hpp"
 #include "dfsi/collision/soft_sphere.hpp"
 #include "dfsi/io/checkpoint.hpp"
 #include "dfsi/solver.hpp"
@@ -13,24 +15,29 @@
 using namespace dfsi;
 
 namespace {
-struct Contacts : DefaultPolicies {
+template <template <int> class Law>
+struct Touching : DefaultPolicies {
   template <int d>
-  using collision = collision::SoftSphere<d>;
+  using collision = Law<d>;
 };
+using Contacts = Touching<collision::SoftSphere>;
 constexpr double radius = 0.1;
 
 // A disk (radius 0.1, ρs/ρf = 2) settling in a viscous fluid onto the floor of a 1 × 2 box: it
 // lands at a Stokes number ρs/ρf Re/9 of 0.1, far below the ~10 of any rebound in a fluid.
-Solver<2, Contacts> landing_disk() {
+template <template <int> class Law = collision::SoftSphere>
+Solver<2, Touching<Law>> landing_disk(const Law<2>& law = collision::SoftSphere<2>([] {
+                                        collision::SoftSphereParameters contact;
+                                        contact.restitution = contact.tangential_restitution = 0.1;
+                                        return contact;
+                                      }())) {
   grid::Grid<2> g({32, 64}, Vec<2>(0, 0), Vec<2>(1, 2));
   spm::Parameters<2> p;
   p.interface_thickness = g.spacing(0);
   p.gravity = Vec<2>(0, -1);
-  Solver<2, Contacts> solver(g, grid::BoundaryConditions<2>{}, 0.05, p);
+  Solver<2, Touching<Law>> solver(g, grid::BoundaryConditions<2>{}, 0.05, p);
   solver.options().converge_fluid = false;
-  collision::SoftSphereParameters contact;
-  contact.restitution = contact.tangential_restitution = 0.1;
-  solver.collision() = collision::SoftSphere<2>(contact);
+  solver.collision() = law;
   rigid::State<2> s;
   s.position = Vec<2>(0.5, 0.5);
   solver.add(particles::Particle<2>(1, geometry::Sphere<2>{radius}, 2.0, s));
@@ -57,6 +64,49 @@ TEST_CASE("soft sphere in the solver: a settling disk lands on the floor and res
   CHECK(-deepest < 0.02 * 2 * radius);
   CHECK(std::abs(end.position[1] - radius) < 0.005 * 2 * radius);
   CHECK(end.velocity.norm() < 1e-3 * -fastest_down);
+}
+
+// Lands the disk by a law: the lowest gap, the fastest fall, the fastest rise after it, and the
+// state at t = 5.
+template <class Solver>
+void land(Solver& solver, double& lowest, double& fastest_down, double& fastest_up) {
+  lowest = 1, fastest_down = 0, fastest_up = 0;
+  while (solver.time() < 5) {
+    solver.step(solver.time_step(0.5));
+    const auto& now = solver.particles()[0].state();
+    lowest = std::min(lowest, double(now.position[1]) - radius);
+    fastest_down = std::min(fastest_down, double(now.velocity[1]));
+    if (now.velocity[1] > 0 && fastest_down < -0.1) fastest_up = std::max(fastest_up, double(now.velocity[1]));
+  }
+}
+
+TEST_CASE("the thesis's laws in the solver: a settling disk lands and rests, within the SSCM's course or held off by PPCM",
+          "[collision]") {
+  // SSCM, wet: St = m u / (6π μ r²) ≈ 0.2 here, so e = 0 (6-19); the course 0.1 d = 0.02
+  collision::SimplifiedSpringParameters spring;
+  spring.viscosity = 0.05;
+  auto sscm = landing_disk<collision::SimplifiedSpring>(collision::SimplifiedSpring<2>(spring));
+  double lowest, down, up;
+  land(sscm, lowest, down, up);
+  const auto& rest = sscm.particles()[0].state();
+  INFO("SSCM: lands at " << down << ", rises at " << up << ", lowest gap " << lowest << ", rests at " << rest.position[1] - radius
+                         << " moving at " << rest.velocity.norm());
+  CHECK(down < -0.1);
+  CHECK(up < 0.05 * -down);
+  CHECK(lowest > -0.002);
+  CHECK(rest.position[1] - radius < 0.02);
+  CHECK(rest.velocity.norm() < 0.01 * -down);  // the parting spring holds the load, neutrally
+  // PPCM: ξ a cell; ε_P holds the buoyant weight π R² g (ρs/ρf − 1) off the floor
+  collision::PseudoPressureParameters pressure;
+  pressure.stiffness = 2000, pressure.thickness = 1.0 / 32;
+  auto ppcm = landing_disk<collision::PseudoPressure>(collision::PseudoPressure<2>(pressure));
+  land(ppcm, lowest, down, up);
+  const auto& held = ppcm.particles()[0].state();
+  INFO("PPCM: lands at " << down << ", rises at " << up << ", lowest gap " << lowest << ", rests at " << held.position[1] - radius
+                         << " moving at " << held.velocity.norm());
+  CHECK(lowest > 0);
+  CHECK(held.position[1] - radius < 2 * pressure.thickness);
+  CHECK(held.velocity.norm() < 0.03 * -down);  // no dissipation of its own: the fluid's only
 }
 
 TEST_CASE("soft sphere in the solver: a run restored from a checkpoint in mid-contact takes the same steps", "[collision]") {
