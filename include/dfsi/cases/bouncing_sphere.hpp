@@ -2,8 +2,9 @@
 // A steel sphere bouncing on a wall in RV10 oil (thesis 6.5.1.1; Gondret, Lance & Petit 2002,
 // St = 152): d = 3 mm, ρs = 7800 kg/m³ in oil of ρf = 935 kg/m³ and μ = 0.01 Pa s, falling at
 // about 0.586 m/s when it meets the floor (Re = 164). In units of d and √(d/g): ρs/ρf = 8.342,
-// ν = 0.02085 (Re 164 at the speed U = 3.42 of Fr = U²/(g d) = 11.7). The sphere falls from
-// rest 15 d above the floor (it nears its terminal speed in about that), and the run's clock
+// ν = 0.02085 (Re 164 at the speed U = 3.42 of Fr = U²/(g d) = 11.7). The sphere starts 15 d
+// above the floor at the measured approach speed, in fluid at rest, and settles to the
+// method's own fall speed before it lands; the run's clock
 // is set so that it crosses the experiment's first gap (3.04 d, 15.6 ms before contact) at the
 // experiment's time; gap and times are then compared with the measured trajectory
 // (examples/15-bouncing-sphere/gondret2002_St152_gap_exp.csv).
