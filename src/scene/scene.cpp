@@ -213,7 +213,7 @@ CollisionSpec read_collision(Section& s, double dynamic_viscosity) {
   static const std::map<std::string, std::set<std::string>>
       keys{{"soft_sphere",
             {"restitution", "tangential_restitution", "friction", "contact_time", "contact_steps", "collision_course", "range",
-             "substeps"}},
+             "substeps", "lubrication", "lubrication_cells", "lubrication_roughness"}},
            {"simplified_spring", {"restitution", "collision_course", "wet", "static_friction", "kinetic_friction", "substeps"}},
            {"pseudo_pressure", {"stiffness", "thickness", "cutoff", "threshold", "substeps"}}};
   CollisionSpec c;
@@ -238,6 +238,15 @@ CollisionSpec read_collision(Section& s, double dynamic_viscosity) {
     p.max_overlap = s.number("collision_course", 0.01, 1e-300, 0.5);
     p.range = s.number("range", 0.0, 0);
     p.substeps = s.integer("substeps", 40, 4, 100000);
+    // the film below the grid's resolution, in the scene's fluid (restitution is then the dry one)
+    if (s.boolean("lubrication", false)) {
+      p.lubrication.viscosity = dynamic_viscosity;
+      p.lubrication.cells = s.number("lubrication_cells", 1.0, 1e-300);
+      p.lubrication.roughness = s.number("lubrication_roughness", 1e-3, 1e-300, 0.5);
+    } else {
+      for (const char* key : {"lubrication_cells", "lubrication_roughness"})
+        if (s.has(key)) s.error(s.node(key), key, "has no effect without lubrication = true");
+    }
   } else if (c.law == "simplified_spring") {
     collision::SimplifiedSpringParameters& p = c.simplified_spring;
     p.restitution = s.number("restitution", 1.0, 0, 1);

@@ -8,6 +8,7 @@
 // so that a wall's field is the half-space behind it; no field is stored.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dfsi/collision/contact.hpp"
 #include "dfsi/grid/grid.hpp"
@@ -125,6 +126,14 @@ Real curvature(const Placed<dim, Real>& p, const Vec<dim, Real>& near) {
     laplacian += p.signed_distance(x + e) + p.signed_distance(x - e) - 2 * centre;
   }
   return -laplacian / (h * h);
+}
+
+// The reduced radius r* = 1 / (1/r_a + 1/r_b) of two surfaces where they meet near x, each radius
+// (dim − 1) over the sum of its curvatures; b null: a wall, flat. Infinite where both are flat.
+template <int dim, class Real>
+Real reduced_radius(const Placed<dim, Real>& a, const Placed<dim, Real>* b, const Vec<dim, Real>& x) {
+  const Real kappa = curvature(a, x) + (b ? curvature(*b, x) : Real(0));
+  return kappa > 0 ? (dim - 1) / kappa : std::numeric_limits<Real>::infinity();
 }
 
 }  // namespace dfsi::collision

@@ -8,6 +8,29 @@
 
 namespace dfsi::collision {
 
+// The lubrication correction of a contact law: the film's normal force between surfaces closer
+// than the grid resolves, added while they approach or part and do not touch (the leading term
+// of Reynolds's lubrication theory, less its value where the grid takes over, as Brändle de Motta
+// et al. 2013 and Costa et al. 2015 add it to the resolved fluid's load):
+//   3D  F = −6π μ r*² u_n (1/h − 1/h_Δ),   2D (per unit length)  F = −3√2 π μ r*^{3/2} u_n (h^{−3/2} − h_Δ^{−3/2}),
+// r* the pair's reduced radius from the surfaces' curvatures, u_n the approach speed, h the gap
+// (at least roughness r*), h_Δ = cells Δx. The contact itself then takes the dry restitution.
+struct LubricationParameters {
+  double viscosity = 0;     // μ, the fluid's dynamic viscosity; 0: no correction
+  double cells = 1;         // h_Δ in cells: below it the grid does not resolve the film
+  double roughness = 1e-3;  // of r*: the force stops growing below this gap
+
+  bool on() const { return viscosity > 0; }
+  void validate() const {
+    if (!(viscosity >= 0 && std::isfinite(viscosity)))
+      fail("collision: the lubrication's viscosity must be a number >= 0 (0: none), got {}", viscosity);
+    if (!(cells > 0 && std::isfinite(cells)))
+      fail("collision: the lubrication's range must be a positive number of cells, got {}", cells);
+    if (!(roughness > 0 && roughness < 1))
+      fail("collision: the lubrication's roughness must be a fraction of the reduced radius in (0, 1), got {}", roughness);
+  }
+};
+
 struct SoftSphereParameters {
   double restitution = 0.9;             // normal, of a dry contact: e in (0, 1]
   double tangential_restitution = 0.9;  // of the contact point's tangential velocity while it sticks
@@ -18,8 +41,9 @@ struct SoftSphereParameters {
   double contact_time = 0;
   double contact_steps = 8;
   double max_overlap = 0.01;
-  int substeps = 40;  // sub-steps per contact time
-  double range = 0;   // the gap at which contact begins: surfaces that are smoothed, or rough, touch early
+  int substeps = 40;                  // sub-steps per contact time
+  double range = 0;                   // the gap at which contact begins: surfaces that are smoothed, or rough, touch early
+  LubricationParameters lubrication;  // off unless given a viscosity
 
   void validate() const {
     if (!(restitution > 0 && restitution <= 1))
@@ -35,6 +59,7 @@ struct SoftSphereParameters {
       fail("collision: the largest overlap must be a fraction of the body's size in (0, 1), got {}", max_overlap);
     if (substeps < 4) fail("collision: at least 4 sub-steps per contact time, got {}", substeps);
     if (!(range >= 0 && std::isfinite(range))) fail("collision: the contact range must be a length >= 0, got {}", range);
+    lubrication.validate();
   }
 };
 

@@ -34,7 +34,7 @@ class PseudoPressureLaw {
   explicit PseudoPressureLaw(const PseudoPressureParameters& p) : parameters_(p) { parameters_.validate(); }
   const PseudoPressureParameters& parameters() const { return parameters_; }
 
-  Real margin(Real /*largest*/) const { return 2 * reach(); }
+  Real margin(Real /*largest*/, const grid::Grid<dim, Real>& /*g*/) const { return 2 * reach(); }
   int substeps(Real, const std::vector<Moving>&, Real, const std::vector<Pair>&) const { return parameters_.substeps; }
 
   void touch(Moving& a, Moving* b, int face, Real plane, const grid::Grid<dim, Real>& g,

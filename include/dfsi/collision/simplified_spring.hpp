@@ -40,7 +40,7 @@ class SimplifiedSpringLaw {
   const SimplifiedSpringParameters& parameters() const { return parameters_; }
 
   // two bodies' fields meet when their surfaces are their two courses apart
-  Real margin(Real largest) const { return 2 * Real(parameters_.course) * largest; }
+  Real margin(Real largest, const grid::Grid<dim, Real>& /*g*/) const { return 2 * Real(parameters_.course) * largest; }
   // Sub-steps a fraction of the shortest contact under way, or of the shortest that can begin.
   // The contacts' own durations rule while there are any: a sub-step that changed with the
   // bodies' speeds within a contact would cost the explicit steps their symmetry, and the
@@ -128,8 +128,7 @@ class SimplifiedSpringLaw {
       // (6-18): St = m_ij |u_ij| / (6π μ r_ij²), m_ij the reduced mass, r_ij the reduced radius
       // from the surfaces' curvatures where they meet (a wall's is 0)
       const Real reduced = 1 / (a.inverse_mass + (b ? b->inverse_mass : 0));
-      const Real kappa = curvature(pa, x) + (b ? curvature(pb, x) : Real(0));
-      const Real radius = kappa > 0 ? (dim == 2 ? 1 : 2) / kappa : std::numeric_limits<Real>::infinity();
+      const Real radius = reduced_radius(pa, b ? &pb : nullptr, x);
       const Real stokes = reduced * speed / (6 * Real(M_PI) * Real(parameters_.viscosity) * radius * radius);
       // (6-20): the normal restitution, the share of the approach in the relative velocity
       e *= Real(wet_restitution(double(stokes))) * (speed > 0 ? std::abs(approach) / speed : 1);

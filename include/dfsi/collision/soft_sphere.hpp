@@ -8,12 +8,15 @@
 // m* the effective mass of the pair along the direction (normal or tangential) at the contact
 // point, set when the contact begins (and stiffened where it meets more than it was set for:
 // touch()). The bodies are advanced through the fluid step in sub-steps of T_c / substeps with
-// the fluid's load held (collision/sub_stepped.hpp).
+// the fluid's load held (collision/sub_stepped.hpp). With a lubrication correction
+// (LubricationParameters) the film between surfaces closer than the grid resolves adds its force
+// before they touch and after they part, and the contact itself keeps the dry restitution.
 #include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
+#include "dfsi/collision/overlap.hpp"
 #include "dfsi/collision/parameters.hpp"
 #include "dfsi/collision/sub_stepped.hpp"
 
@@ -66,7 +69,7 @@ class SpringDashpot {
     return {parameters_.restitution, parameters_.tangential_restitution, parameters_.friction};
   }
 
-  Real margin(Real /*largest*/) const { return Real(parameters_.range); }
+  Real margin(Real /*largest*/, const grid::Grid<dim, Real>& g) const { return std::max(Real(parameters_.range), film_range(g)); }
   // Sub-steps a fraction of the shortest contact under way or that can begin in the step.
   int substeps(Real dt, const std::vector<Moving>& moving, Real fastest, const std::vector<Pair>& history) {
     h_fluid_ = dt;
@@ -85,9 +88,10 @@ class SpringDashpot {
 
   // The forces of one contact over a sub-step of length h: a with b, or (b null) with the wall
   // on `face` (2 axis + side) at `plane`.
-  void touch(Moving& a, Moving* b, int face, Real plane, const grid::Grid<dim, Real>& /*g*/,
+  void touch(Moving& a, Moving* b, int face, Real plane, const grid::Grid<dim, Real>& g,
              const grid::BoundaryConditions<dim, Real>& walls, Real t, int substep, Real h, Pair& p) const {
     Contact<dim, Real> c = b ? contact(a.placed(), b->placed()) : wall_contact(a.placed(), face / 2, face % 2, plane);
+    const Real gap = c.gap;  // the surfaces', for the film
     c.gap -= Real(parameters_.range);
     Vec<dim, Real> wall_velocity = Vec<dim, Real>::Zero();
     if (!b && walls.kind(face / 2, face % 2) == grid::BcKind::MovingWall)
@@ -98,7 +102,7 @@ class SpringDashpot {
     // the gap the approach speed leads to: a contact that begins or ends inside a sub-step
     // then gets its share of the impulse, not all or none of it.
     const Real gap_end = c.gap - approach * h;
-    if (c.gap >= 0 && gap_end >= 0) return;
+    if (c.gap >= 0 && gap_end >= 0) return lubricate(a, b, c, gap, approach, g, h);
     const Real in_contact =
         c.gap < 0 && gap_end < 0 ? 1 : std::min(c.gap, gap_end) / (std::min(c.gap, gap_end) - std::max(c.gap, gap_end));
     const Real overlap = in_contact == 1 ? -c.gap : (std::max(-c.gap, Real(0)) + std::max(-gap_end, Real(0))) / 2;
@@ -176,6 +180,34 @@ class SpringDashpot {
     p.normal_damping = dashpot(normal_mass, e);
     p.tangential_stiffness = spring(tangential_mass, e_t);
     p.tangential_damping = dashpot(tangential_mass, e_t);
+  }
+
+  Real film_range(const grid::Grid<dim, Real>& g) const {
+    return parameters_.lubrication.on() ? Real(parameters_.lubrication.cells) * g.min_spacing() : Real(0);
+  }
+  // The film's force over a sub-step between surfaces `gap` apart that do not touch
+  // (LubricationParameters), Crank–Nicolson in the pair's effective mass along the normal as the
+  // dashpot is: stable however stiff the film. A flat face counts as the sphere of the body's
+  // size (the film of a flat face is not modelled). The bodies count as touched: their
+  // sub-stepped motion is the step's.
+  void lubricate(Moving& a, Moving* b, const Contact<dim, Real>& c, Real gap, Real approach, const grid::Grid<dim, Real>& g,
+                 Real h) const {
+    const LubricationParameters& l = parameters_.lubrication;
+    const Real resolved = film_range(g);
+    if (!l.on() || gap >= resolved) return;
+    const Placed<dim, Real> pa = a.placed(), pb = b ? b->placed() : pa;
+    const Real size = std::min(geometry::size(*a.shape), b ? geometry::size(*b->shape) : geometry::size(*a.shape));
+    const Real r = std::min(reduced_radius(pa, b ? &pb : nullptr, c.point), size / 2);
+    const Real film = std::max(gap, Real(l.roughness) * r), mu = Real(l.viscosity), pi = Real(M_PI);
+    const Real coefficient = dim == 3 ? 6 * pi * mu * r * r * (1 / film - 1 / resolved)
+                                      : 3 * std::sqrt(Real(2)) * pi * mu * r * std::sqrt(r) *
+                                            (1 / (film * std::sqrt(film)) - 1 / (resolved * std::sqrt(resolved)));
+    if (!(coefficient > 0)) return;
+    const Real mass = 1 / (a.inverse_mass_along(c.point, c.normal) + (b ? b->inverse_mass_along(c.point, c.normal) : 0));
+    const Vec<dim, Real> f = -(coefficient * approach / (1 + coefficient * h / (2 * mass))) * c.normal;  // on a
+    a.apply(c.point, f);
+    a.touched = true;
+    if (b) b->apply(c.point, Vec<dim, Real>(-f)), b->touched = true;
   }
 
   static constexpr Real hardening = 15;

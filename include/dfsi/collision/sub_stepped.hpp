@@ -8,7 +8,7 @@
 // keeps each contact's history from step to step (thesis 6.3.3's list of colliding pairs) and
 // checkpoints it. A Law provides
 //   struct Pair { int a, b, touched; … };  with Pair::fields reals, pack(out) and unpack(in);
-//   Real margin(sizes) const;               the gap at which contact can begin;
+//   Real margin(largest size, grid) const;  the gap at which contact (or its film) begins;
 //   int substeps(dt, moving, fastest, history) const;
 //   void touch(a, b or null, face, plane, grid, walls, t, substep, h, pair);
 // touch() applies the contact's force to the bodies (MovingBody::apply) and calls
@@ -178,7 +178,7 @@ class SubSteppedContacts {
       fastest = std::max(fastest, speed);
       largest = std::max(largest, Real(geometry::size(*moving_[n].shape)));
     }
-    margin_ = law_.margin(largest);
+    margin_ = law_.margin(largest, g);
     const Real margin = margin_ + Real(1e-3) * g.min_spacing();
     cells_.pairs(centres_, reach_, margin, candidates_);
     // fixed bodies meet each other through nothing

@@ -1,5 +1,6 @@
 // The soft-sphere law in dry collisions (no fluid): momentum kept, the restitution asked for,
-// the sticking and sliding regimes of the oblique impact with Coulomb friction, and a pile at rest.
+// the sticking and sliding regimes of the oblique impact with Coulomb friction, the lubrication
+// film's loss, and a pile at rest.
 #include <catch2/catch.hpp>
 
 #include <random>
@@ -62,6 +63,43 @@ TEMPLATE_TEST_CASE_SIG("soft sphere: a body rebounds from a wall with the restit
     CHECK(bodies[0].velocity[1] == Approx(e).epsilon(0.01));
     CHECK(bodies[0].velocity[0] == Approx(0).margin(1e-12));
   }
+}
+
+TEMPLATE_TEST_CASE_SIG("soft sphere: the lubrication film slows the approach and the parting by its closed form", "[collision]",
+                       ((int D), D), 2, 3) {
+  // A body thrown at the floor through the film from beyond its range h_Δ loses K L of its
+  // speed on the way in and again on the way out, the contact in between returning e times
+  // what reaches it: u_out = e (u_0 − K L) − K L, with K = 6π μ r² / m, L = ln(h_Δ / h_σ) in 3D
+  // and K = 3√2 π μ r^{3/2} / m, L = 3 (h_σ^{−1/2} − h_Δ^{−1/2}) in 2D (the film's force
+  // integrated over the gap, held at its value at h_σ below it).
+  const double radius = 0.25, density = 3, e = 0.9;
+  const geometry::Shape<D> shape = geometry::Sphere<D>{radius};
+  collision::SoftSphereParameters p = dry(e);
+  p.substeps = 400;
+  p.lubrication.viscosity = D == 3 ? 0.0066 : 5.7e-4;  // K L ≈ 0.3 of the speed
+  const grid::Grid<D> g = box<D>();
+  const double resolved = p.lubrication.cells * g.min_spacing(), rough = p.lubrication.roughness * radius;
+  const double m = density * geometry::volume(shape);
+  const double K = D == 3 ? 6 * M_PI * p.lubrication.viscosity * radius * radius / m
+                          : 3 * std::sqrt(2.0) * M_PI * p.lubrication.viscosity * std::pow(radius, 1.5) / m;
+  const double L = D == 3 ? std::log(resolved / rough) : 3 * (1 / std::sqrt(rough) - 1 / std::sqrt(resolved));
+  collision::SoftSphere<D> law(p);
+  Vec<D> start = Vec<D>::Constant(2);
+  start[1] = radius + 1.2 * resolved;
+  std::vector<Moving<D>> bodies{ball<D>(1, shape, density, start, Vec<D>(-Vec<D>::UnitY()))};
+  double lowest = 1, t = 0;
+  const double dt = 0.01;
+  while (!(bodies[0].velocity[1] > 0 && bodies[0].position[1] - radius > 1.1 * resolved) && t < 5) {
+    law.advance(bodies, g, grid::BoundaryConditions<D>{}, t, dt);
+    t += dt;
+    lowest = std::min(lowest, bodies[0].position[1] - radius);
+  }
+  const double expected = e * (1 - K * L) - K * L;
+  INFO("K L = " << K * L << ", lowest gap " << lowest);
+  CHECK(K * L == Approx(0.3).epsilon(0.05));
+  CHECK(lowest < 0);  // it touched
+  CHECK(bodies[0].velocity[1] == Approx(expected).margin(0.01));
+  CHECK(bodies[0].velocity[0] == Approx(0).margin(1e-12));
 }
 
 TEMPLATE_TEST_CASE_SIG("soft sphere: an oblique impact sticks below the friction's angle and slides above it", "[collision]",

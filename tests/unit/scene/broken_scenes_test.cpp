@@ -132,9 +132,11 @@ position = [0.5, 0.1]
   const Outcome o = run(write("touching.toml", touching));
   INFO(o.message);
   CHECK(o.code == 0);
-  // the thesis's laws (6.3, 6.4): the same bodies, the surfaces the law's
+  // the thesis's laws (6.3, 6.4) and the lubricated soft sphere: the same bodies, the surfaces
+  // the law's
   for (const std::string law_section : {"law = \"simplified_spring\"\ncollision_course = 0.1\nstatic_friction = 0.3\n",
-                                        "law = \"pseudo_pressure\"\nstiffness = 100\nthickness = 0.02\n"}) {
+                                        "law = \"pseudo_pressure\"\nstiffness = 100\nthickness = 0.02\n",
+                                        "law = \"soft_sphere\"\nrestitution = 0.9\nlubrication = true\n"}) {
     std::string scene = touching;
     scene.replace(scene.find("law = \"soft_sphere\""),
                   std::string("law = \"soft_sphere\"\nrestitution = 0.5\nfriction = 0.2\ncollision_course = 0.02\n").size(),
@@ -248,6 +250,10 @@ TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]")
       {base + law + "\"soft_sphere\"\ncollision_course = 0.7\n", "collision_course"},
       {base + law + "\"soft_sphere\"\nsubsteps = 2\n", "substeps"},
       {base + law + "\"soft_sphere\"\nstiffness = 2\n", "stiffness"},
+      {base + law + "\"soft_sphere\"\nlubrication_cells = 2\n", "without lubrication = true"},
+      {base + law + "\"soft_sphere\"\nlubrication = true\nlubrication_cells = 0\n", "lubrication_cells"},
+      {base + law + "\"soft_sphere\"\nlubrication = true\nlubrication_roughness = 1\n", "lubrication_roughness"},
+      {base + law + "\"simplified_spring\"\nlubrication = true\n", "not a parameter of law \"simplified_spring\""},
       {with("motion = \"free\"", "motion = \"free\"\nfriction = 0.2"), "no [collision] law"},
       {base + law + "\"soft_sphere\"\n" + second_disk + "restitution = 0\n", "restitution"},
       {base + law + "\"soft_sphere\"\n" + second_disk, "particles 0 and 1 overlap by 0.15"},
