@@ -1,16 +1,20 @@
 #!/bin/sh
 # Thesis 6.5.1.1-6.5.1.2: the steel sphere bouncing in oil (Gondret et al. 2002, St = 152) with
-# the simplified spring at collision courses σ = 0.05, 0.1 and 0.3 d, then
-# docs/bouncing_sphere.png.  benchmarks/run_bouncing_sphere.sh [build] [cells per d]
+# the wet simplified spring at collision courses σ = 0.05, 0.1 and 0.3 d, and with the soft
+# sphere dry (e = 0.97) with the lubrication film below a cell; then docs/bouncing_sphere.png.
+#   benchmarks/run_bouncing_sphere.sh [build] [cells per d]
 set -e
 build=${1:-build}
 cells=${2:-8}
 export DFSI_DATA_DIR=${DFSI_DATA_DIR:-$(pwd)/examples}
 out="$build/results/bouncing_sphere"
-"$build/examples/bouncing_sphere" --cells "$cells" --course 0.1 | tail -n 1 &
-"$build/examples/bouncing_sphere" --cells "$cells" --course 0.05 | tail -n 1 &
+run="$build/examples/bouncing_sphere --cells $cells"
+$run --course 0.1 | tail -n 1 &
+$run --course 0.05 | tail -n 1 &
 wait
-"$build/examples/bouncing_sphere" --cells "$cells" --course 0.3 | tail -n 1
+$run --course 0.3 | tail -n 1 &
+$run --law lubricated-soft-sphere | tail -n 1 &
+wait
 /usr/bin/python3 benchmarks/plot_bouncing_sphere.py docs/bouncing_sphere.png examples/15-bouncing-sphere/gondret2002_St152_gap_exp.csv \
   "$out/gap_${cells}cells_course0.05_spm-2p-cal.csv" "$out/gap_${cells}cells_course0.1_spm-2p-cal.csv" \
-  "$out/gap_${cells}cells_course0.3_spm-2p-cal.csv"
+  "$out/gap_${cells}cells_course0.3_spm-2p-cal.csv" "$out/gap_${cells}cells_lubricated1e0.97_spm-2p-cal.csv"

@@ -7,13 +7,16 @@
 // method's own fall speed before it lands; the run's clock
 // is set so that it crosses the experiment's first gap (3.04 d, 15.6 ms before contact) at the
 // experiment's time; gap and times are then compared with the measured trajectory
-// (examples/15-bouncing-sphere/gondret2002_St152_gap_exp.csv).
+// (examples/15-bouncing-sphere/gondret2002_St152_gap_exp.csv). The contact: the thesis's wet
+// simplified spring (e from the Stokes number, (6-19)), or the soft sphere with the dry
+// restitution of steel on glass and the lubrication film below the grid's resolution.
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "dfsi/cases/common.hpp"
 #include "dfsi/collision/simplified_spring.hpp"
+#include "dfsi/collision/soft_sphere.hpp"
 #include "dfsi/dfsi.hpp"
 #include "dfsi/io/csv.hpp"
 #include "dfsi/methods.hpp"
@@ -24,13 +27,20 @@ namespace dfsi::cases::bouncing_sphere {
 constexpr double density_ratio = 7800.0 / 935.0, reynolds = 164;
 constexpr double time_unit = 0.017487, diameter_m = 0.003;           // √(d/g) in s, d in m
 constexpr double approach_speed = 0.586 / (diameter_m / time_unit);  // the measured one, in √(g d)
+constexpr double viscosity = approach_speed / reynolds;              // ν in d √(g d)
+
+enum class Law { WetSimplifiedSpring, LubricatedSoftSphere };
+inline const char* name(Law law) { return law == Law::WetSimplifiedSpring ? "wet-sscm" : "lubricated-soft-sphere"; }
 
 struct Case {
   int cells_per_diameter = 8;
   double width = 6, height = 18;  // the box, closed
   double start_gap = 15;
   double end_time = 14, cfl = 0.4;
-  double course = 0.1;  // σ of the simplified spring, of d
+  Law law = Law::WetSimplifiedSpring;
+  double course = 0.1;            // σ of the simplified spring, of d
+  double dry_restitution = 0.97;  // of the soft sphere: steel on glass
+  double film_cells = 1;          // of the soft sphere: the lubrication below this gap
   methods::Method method{methods::Interface::Spm2P, true};
 };
 
@@ -43,8 +53,9 @@ struct Result {
   double wall_seconds = 0, mean_subiterations = 0;
 };
 
-inline Result run(const Case& c) {
-  const double nu = approach_speed / reynolds;
+namespace detail {
+template <template <int, class> class Collision>
+Result run(const Case& c, const Collision<3, double>& collision) {
   std::array<int, 3> cells;
   cells.fill(int(c.width * c.cells_per_diameter + 0.5));
   cells[1] = int(c.height * c.cells_per_diameter + 0.5);
@@ -53,17 +64,13 @@ inline Result run(const Case& c) {
   settings.reynolds = reynolds;
   settings.cfl = c.cfl;
   settings.spm.gravity = settings.sim.gravity = Vec<3>(0, -1, 0);
-  return methods::with_solver<
-      collision::SimplifiedSpring>(c.method, g, grid::BoundaryConditions<3>{}, nu, settings, [&](auto& solver) {
+  return methods::with_solver<Collision>(c.method, g, grid::BoundaryConditions<3>{}, viscosity, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     rigid::State<3> s;
     s.position = Vec<3>(c.width / 2, 0.5 + c.start_gap, c.width / 2);
     s.velocity = Vec<3>(0, -approach_speed, 0);
     solver.add(particles::Particle<3>(0, geometry::Sphere<3>{0.5}, density_ratio, s));
-    collision::SimplifiedSpringParameters p;
-    p.course = c.course;
-    p.viscosity = nu;  // ρf = 1: e from the Stokes number (6-19)
-    solver.collision() = collision::SimplifiedSpring<3>(p);
+    solver.collision() = collision;
     solver.options().velocity_scale = approach_speed;
     solver.options().length_scale = 1;
     Result result;
@@ -89,6 +96,21 @@ inline Result run(const Case& c) {
     for (Sample& x : result.samples) x.t = first_t + (x.t - crossing) * time_unit;
     return result;
   });
+}
+}  // namespace detail
+
+inline Result run(const Case& c) {
+  if (c.law == Law::LubricatedSoftSphere) {
+    collision::SoftSphereParameters p;
+    p.restitution = p.tangential_restitution = c.dry_restitution;
+    p.lubrication.viscosity = viscosity;  // ρf = 1
+    p.lubrication.cells = c.film_cells;
+    return detail::run(c, collision::SoftSphere<3>(p));
+  }
+  collision::SimplifiedSpringParameters p;
+  p.course = c.course;
+  p.viscosity = viscosity;  // ρf = 1: e from the Stokes number (6-19)
+  return detail::run(c, collision::SimplifiedSpring<3>(p));
 }
 
 // The first impact (the gap's first minimum) and the first rebound's apex (the maximum after
