@@ -1,16 +1,25 @@
 #!/bin/sh
-# Thesis 6.5.2 in 2D: two cylinders at Re 20 and 150 with the pseudo pressure (PPCM) and the
-# simplified spring (SSCM), then docs/two_cylinders.png. About 6 minutes on two cores.
-#   benchmarks/run_two_bodies.sh [build]
+# Thesis 6.5.2: two cylinders (2D) or two spheres (3D) at Re 20 and 150 with the pseudo pressure
+# (PPCM) and the simplified spring (SSCM), then docs/two_cylinders.png or docs/two_spheres.png.
+# 2D: 12 cells per d, about 6 minutes on two cores; 3D: 6 cells per d in a 6 × 6 cross-section,
+# about 35 minutes on two cores.
+#   benchmarks/run_two_bodies.sh [build] [2|3]
 set -e
 build=${1:-build}
+dim=${2:-2}
 out="$build/results/two_bodies"
+if [ "$dim" = 3 ]; then
+  shape=spheres cells=6 size="--dim 3 --cells 6 --width 6" png=docs/two_spheres.png
+else
+  shape=cylinders cells=12 size="" png=docs/two_cylinders.png
+fi
 for re in 20 150; do
   stiffness=100
   [ "$re" = 150 ] && stiffness=400  # ε_P is case dependent (thesis 6.4): the faster impact needs it stiffer
-  "$build/examples/two_bodies" --re $re --law ppcm --stiffness $stiffness | tail -n 1 &
-  "$build/examples/two_bodies" --re $re --law sscm | tail -n 1 &
+  "$build/examples/two_bodies" $size --re $re --law ppcm --stiffness $stiffness | tail -n 1 &
+  "$build/examples/two_bodies" $size --re $re --law sscm | tail -n 1 &
   wait
 done
-/usr/bin/python3 benchmarks/plot_two_bodies.py docs/two_cylinders.png "$out"/cylinders_ppcm_re20_12cells.csv \
-  "$out"/cylinders_sscm_re20_12cells.csv "$out"/cylinders_ppcm_re150_12cells.csv "$out"/cylinders_sscm_re150_12cells.csv
+/usr/bin/python3 benchmarks/plot_two_bodies.py $png "$out"/${shape}_ppcm_re20_${cells}cells.csv \
+  "$out"/${shape}_sscm_re20_${cells}cells.csv "$out"/${shape}_ppcm_re150_${cells}cells.csv \
+  "$out"/${shape}_sscm_re150_${cells}cells.csv
