@@ -1,6 +1,7 @@
 // The collision laws in dfsi::Solver: a disk settling through a viscous fluid lands on the
 // floor and comes to rest on it, overlapping it by no more than the law allows (the soft
-// sphere, SSCM) or held off it (PPCM); a checkpoint taken in mid-contact restores the contact.
+// sphere, SSCM) or held off it (PPCM, the soft sphere's lubrication film); a checkpoint taken in
+// mid-contact restores the contact.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -128,4 +129,29 @@ TEST_CASE("soft sphere in the solver: a run restored from a checkpoint in mid-co
   CHECK((a.position - b.position).norm() < 1e-13);
   CHECK((a.velocity - b.velocity).norm() < 1e-13);
   std::filesystem::remove(path);
+}
+
+TEST_CASE("soft sphere in the solver: the lubrication film lands a disk at St 0.1 without a rebound, short of the floor",
+          "[collision]") {
+  // e = 0.9 dry; the film of the box's fluid (ν = 0.05, ρf = 1) under a cell slows the approach
+  // so much at this Stokes number that the disk does not reach the floor by t = 5
+  double lowest[2], down[2], up[2];
+  for (int lubricated : {0, 1}) {
+    collision::SoftSphereParameters contact;
+    contact.restitution = contact.tangential_restitution = 0.9;
+    if (lubricated) contact.lubrication.viscosity = 0.05;
+    auto solver = landing_disk(collision::SoftSphere<2>(contact));
+    land(solver, lowest[lubricated], down[lubricated], up[lubricated]);
+    if (!lubricated) continue;
+    const auto& rest = solver.particles()[0].state();
+    INFO("lands at " << down[1] << ", rises at " << up[1] << ", lowest gap " << lowest[1] << ", at t = 5 at gap "
+                     << rest.position[1] - radius << " moving at " << rest.velocity.norm());
+    CHECK(lowest[1] > 0);
+    CHECK(up[1] < 0.01 * -down[1]);
+    CHECK(rest.position[1] - radius < 1.0 / 32);  // within a cell
+    CHECK(rest.velocity.norm() < 0.02 * -down[1]);
+  }
+  INFO("without the film it lands at " << down[0] << " and rises at " << up[0]);
+  CHECK(down[1] == Approx(down[0]).epsilon(0.01));  // the same fall: the film acts under a cell only
+  CHECK(lowest[0] < 0);                             // and without it the disk touches
 }
