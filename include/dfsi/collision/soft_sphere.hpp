@@ -166,7 +166,7 @@ class SpringDashpot {
     // the normal, which vanishes for bodies that gravity presses alike onto one another: in a
     // pile a contact carries the weight of the bodies on it, sideways too
     const Real pressing = std::max(a.pressing.norm(), b ? b->pressing.norm() : Real(0));
-    const Real size = std::min(geometry::size(*a.shape), b ? geometry::size(*b->shape) : geometry::size(*a.shape));
+    const Real size = smaller_size(a, b);
     // the pair's surfaces: the geometric mean of the bodies', or the body's on a wall
     const ContactMaterial ma = material(a.id), mb = b ? material(b->id) : ma;
     const Real e = Real(std::sqrt(ma.restitution * mb.restitution)),
@@ -182,6 +182,10 @@ class SpringDashpot {
     p.tangential_damping = dashpot(tangential_mass, e_t);
   }
 
+  // The size of the smaller body of a pair, or of the body on a wall (b null).
+  static Real smaller_size(const Moving& a, const Moving* b) {
+    return std::min(geometry::size(*a.shape), b ? geometry::size(*b->shape) : geometry::size(*a.shape));
+  }
   Real film_range(const grid::Grid<dim, Real>& g) const {
     return parameters_.lubrication.on() ? Real(parameters_.lubrication.cells) * g.min_spacing() : Real(0);
   }
@@ -196,7 +200,7 @@ class SpringDashpot {
     const Real resolved = film_range(g);
     if (!l.on() || gap >= resolved) return;
     const Placed<dim, Real> pa = a.placed(), pb = b ? b->placed() : pa;
-    const Real size = std::min(geometry::size(*a.shape), b ? geometry::size(*b->shape) : geometry::size(*a.shape));
+    const Real size = smaller_size(a, b);
     const Real r = std::min(reduced_radius(pa, b ? &pb : nullptr, c.point), size / 2);
     const Real film = std::max(gap, Real(l.roughness) * r), mu = Real(l.viscosity), pi = Real(M_PI);
     const Real coefficient = dim == 3 ? 6 * pi * mu * r * r * (1 / film - 1 / resolved)
