@@ -1,7 +1,7 @@
 #pragma once
 // A body as a collision law's sub-steps move it inside one fluid step: the world frame
-// throughout, the fluid's load held (with the linearised drag the interface method gives, so
-// that the fluid damps the motion within the step), and the contact impulse summed over the step.
+// throughout, the fluid's load held (with the fluid the interface method makes follow the body
+// carried as mass), and the contact impulse summed over the step.
 #include <Eigen/Geometry>
 
 #include "dfsi/collision/contact.hpp"
@@ -18,10 +18,9 @@ struct MovingBody {
   Vec<dim, Real> position, velocity;
   rigid::Orientation<dim, Real> orientation;
   Angular angular_velocity;                               // world frame
-  Real inverse_mass = 0;                                  // 0: held in place
+  Real inverse_mass = 0;                                  // of body and fluid carried; 0: held in place
   AngularMatrix inverse_inertia = AngularMatrix::Zero();  // world frame, 0: not turning
-  Vec<dim, Real> held_force = Vec<dim, Real>::Zero();     // fluid, weight and user forces at rest
-  Real drag = 0;                                          // and the fluid's, −drag V, as it moves
+  Vec<dim, Real> held_force = Vec<dim, Real>::Zero();     // fluid, weight and user forces
   Angular held_torque = Angular::Zero();
   Vec<dim, Real> pressing = Vec<dim, Real>::Zero();       // the acceleration of the load it puts on a contact
   Vec<dim, Real> contact_force = Vec<dim, Real>::Zero();  // of the contacts, this sub-step
@@ -47,13 +46,19 @@ struct MovingBody {
     contact_torque += geometry::moment(Vec<dim, Real>(x - position), f);
   }
 
-  // A particle as the sub-steps of the step to t start it, with its held loads: the fluid's as
-  // the coupling linearises it, F_k − D (V − V_k), and the weight and user forces in `force`. A
-  // body whose rotation is held at t does not turn (coupling/coupled_step.hpp does the same).
+  // A particle as the sub-steps of the step from t − dt to t start it, with its held loads: the
+  // fluid's as the coupling linearises it, F_k − D (V − V_k), and the weight and user forces in
+  // `force`. D Δt is the fluid the interface method makes follow the body in the step (SPM's
+  // inner fluid: D ∝ 1/Δt), so that this part of the load depends on how far the velocity moves
+  // over the step, not on its path: the sub-steps carry it as mass, m + D Δt under
+  // F_k + D (V_k − V^n), and end at the velocity the coupled body solve gives; a contact stops
+  // what moves with the body. A body whose rotation is held at t does not turn
+  // (coupling/coupled_step.hpp does the same).
   static MovingBody start(const particles::Particle<dim, Real>& p, const coupling::Loads<dim, Real>& load,
-                          const coupling::BodyForce<dim, Real>& force, Real t) {
+                          const coupling::BodyForce<dim, Real>& force, Real t, Real dt) {
     MovingBody m;
     const auto& s = p.state();
+    const auto& trial = p.body().trial();
     m.position = s.position;
     m.velocity = s.velocity;
     m.orientation = s.orientation;
@@ -62,23 +67,29 @@ struct MovingBody {
     m.id = p.id();
     const bool translates = p.motion() == particles::Motion::Free;
     const bool rotates = (translates || p.motion() == particles::Motion::Rotating) && !p.rotation_held(t);
-    if (translates) m.inverse_mass = 1 / p.body().mass().mass;
-    if (rotates) m.inverse_inertia = world_inverse_inertia(p.body().mass().inertia, s.orientation);
-    m.drag = load.damping.translation;
-    m.held_force = load.force + m.drag * p.body().trial().velocity + force.force;
-    m.held_torque = load.torque + force.torque;
+    const auto& D = load.damping;
+    m.held_force = force.force;
+    m.held_torque = force.torque;
+    if (translates) {
+      m.inverse_mass = 1 / (p.body().mass().mass + dt * D.translation);
+      m.held_force += load.force + D.translation * (trial.velocity - s.velocity);
+    }
+    if (rotates) {
+      m.inverse_inertia = (world_inertia(p.body().mass().inertia, s.orientation) + dt * D.rotation).inverse();
+      m.held_torque += load.torque + D.rotation * (trial.orientation.to_world(trial.angular_velocity) - m.angular_velocity);
+    }
     // the load a contact must hold: the held force, or the weight and user forces alone if they
     // are larger (the fluid's drag balances them while a body settles, not once it rests)
     m.pressing = m.inverse_mass * (force.force.squaredNorm() > m.held_force.squaredNorm() ? force.force : m.held_force);
     return m;
   }
 
-  // Semi-implicit Euler over a sub-step h: velocities from the forces (the fluid's drag
-  // implicit), then positions from the new velocities; the contact impulse summed.
+  // Semi-implicit Euler over a sub-step h: velocities from the forces, then positions from the
+  // new velocities; the contact impulse summed.
   void move(Real h) {
     impulse += h * contact_force;
     angular_impulse += h * contact_torque;
-    velocity = (velocity + h * inverse_mass * (held_force + contact_force)) / (1 + h * inverse_mass * drag);
+    velocity += h * inverse_mass * (held_force + contact_force);
     angular_velocity += h * inverse_inertia * (held_torque + contact_torque);
     position += h * velocity;
     if constexpr (dim == 2) {
@@ -92,13 +103,12 @@ struct MovingBody {
   }
 
  private:
-  static AngularMatrix world_inverse_inertia(const geometry::Inertia<dim, Real>& inertia,
-                                             const rigid::Orientation<dim, Real>& q) {
+  static AngularMatrix world_inertia(const geometry::Inertia<dim, Real>& inertia, const rigid::Orientation<dim, Real>& q) {
     if constexpr (dim == 2) {
-      return AngularMatrix::Constant(1 / inertia[0]);
+      return AngularMatrix::Constant(inertia[0]);
     } else {
       const Eigen::Matrix<Real, 3, 3> r = q.body_to_world();
-      return r * inertia.cwiseInverse().asDiagonal() * r.transpose();
+      return r * inertia.asDiagonal() * r.transpose();
     }
   }
 };

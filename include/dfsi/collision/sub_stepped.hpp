@@ -59,7 +59,7 @@ class SubSteppedContacts {
     if (t != step_end_ || contact_forces_.size() != bodies.size()) {
       step_end_ = t;
       moving_.resize(bodies.size());
-      for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = Moving::start(bodies[n], loads[n], forces[n], t);
+      for (std::size_t n = 0; n < bodies.size(); ++n) moving_[n] = Moving::start(bodies[n], loads[n], forces[n], t, dt);
       advance(g, walls, t - dt, dt);
       touched_.clear();
       contact_forces_.resize(bodies.size());
@@ -69,9 +69,9 @@ class SubSteppedContacts {
         f.torque = moving_[n].angular_impulse / dt;
         if (moving_[n].touched) touched_.push_back(moving_[n].id);
         f.restart = moving_[n].touched || std::binary_search(touched_before_.begin(), touched_before_.end(), moving_[n].id);
-        f.displacement = moving_[n].touched
-                             ? Vec<dim, Real>(moving_[n].position - bodies[n].state().position - dt * moving_[n].velocity)
-                             : Vec<dim, Real>(Vec<dim, Real>::Zero());
+        // a restarted body's BDF1 step ends where the sub-steps do, touched in this step or not
+        f.displacement = f.restart ? Vec<dim, Real>(moving_[n].position - bodies[n].state().position - dt * moving_[n].velocity)
+                                   : Vec<dim, Real>(Vec<dim, Real>::Zero());
       }
       std::sort(touched_.begin(), touched_.end());
     }

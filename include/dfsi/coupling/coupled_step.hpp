@@ -12,7 +12,7 @@
 //   void begin_coupled_step(Flow&, std::vector<Particle>&, Real dt)  phase 1: what the first pass needs
 //   void fluid_pass(Flow&, std::vector<Particle>&, Real dt)          phase 2: fills loads_
 //   void after_bodies(Flow&, std::vector<Particle>&, Real dt)        the pass after the body solve
-//   Vec gravity() const; bool damped_loads() const                   phase 3 and 4's settings
+//   Vec gravity() const                                              phase 3's weight
 //   void end_coupled_step()                                           after the step is accepted
 //   void checkpoint_method(Archive&, std::vector<Particle>&,         what it keeps from one step
 //                          const std::string& prefix)                to the next
@@ -34,7 +34,8 @@ template <int dim, class Real = double>
 struct Loads {
   Vec<dim, Real> force = Vec<dim, Real>::Zero();  // hydrodynamic + buoyancy
   geometry::AngularVector<dim, Real> torque = geometry::AngularVector<dim, Real>::Zero();
-  rigid::Damping<dim, Real> damping;  // their dependence on the body's trial velocity, where the method gives it
+  rigid::Damping<dim, Real>
+      damping;  // their dependence on the body's trial velocity, where the method gives it (the body solve takes it)
 };
 
 // A force and torque on a body besides the fluid's (phase 3), world frame, torque about its centre.
@@ -46,7 +47,7 @@ struct BodyForce {
   // integrator starts again from its current state (BDF1), so that the step gives the whole jump
   // and the next steps' history does not carry it on as an acceleration.
   bool restart = false;
-  // With an impulse: where the body's path within the step ends, less where its velocity at the
+  // With a restart: where the body's path within the step ends, less where its velocity at the
   // end would have taken it over the step (BDF1's path): the timing of the jump within the step.
   Vec<dim, Real> displacement = Vec<dim, Real>::Zero();
 };
@@ -153,8 +154,8 @@ class CoupledStep {
     if constexpr (!std::is_same_v<std::decay_t<BodyForces>, NoBodyForces>) body_forces(particles, t_new, forces_);
   }
 
-  // Phase 4: each moving body advanced for its loads and forces (with the loads' damping if the
-  // method asks) and its velocities relaxed; returns the largest change of velocity or angular
+  // Phase 4: each moving body advanced for its loads (with their damping) and forces and its
+  // velocities relaxed; returns the largest change of velocity or angular
   // velocity from the previous iterate.
   Real solve_bodies(std::vector<Particle>& particles, Real dt, Real t_new) {
     Real change = 0;
@@ -174,10 +175,8 @@ class CoupledStep {
     const bool translates = p.motion() == particles::Motion::Free;
     const bool rotates = !p.rotation_held(t_new);
     rigid::Damping<dim, Real> damping;
-    if (derived().damped_loads()) {
-      if (translates) damping.translation = l.damping.translation;
-      if (rotates) damping.rotation = l.damping.rotation;
-    }
+    if (translates) damping.translation = l.damping.translation;
+    if (rotates) damping.rotation = l.damping.rotation;
     body.solve(dt, translates ? Vec<dim, Real>(l.force + forces_[n].force) : Vec<dim, Real>::Zero(),
                rotates ? geometry::AngularVector<dim, Real>(l.torque + forces_[n].torque)
                        : geometry::AngularVector<dim, Real>::Zero(),

@@ -88,7 +88,6 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
       }
   }
   Vec<dim, Real> gravity() const { return parameters_.gravity; }
-  static constexpr bool damped_loads() { return false; }
 
   void end_coupled_step() { ghost_.accept(); }
 

@@ -137,10 +137,8 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   template <class Archive>
   void checkpoint_method(Archive&, std::vector<Particle>&, const std::string&) {}
 
-  // Phases 3 and 4 of the step (coupling/coupled_step.hpp): the bodies' weight, and the loads'
-  // damping in the body solve if asked.
+  // Phase 3 of the step (coupling/coupled_step.hpp): the bodies' weight.
   Vec<dim, Real> gravity() const { return parameters_.gravity; }
-  bool damped_loads() const { return parameters_.linearised_loads; }
 
   // F = ρ ∫ φ_i f dV − ρ V g (3-22) and T = ρ ∫ r × φ_i f dV (3-23) over the particle's
   // box, for the form's force density f(i, j, k, x) per unit mass. A form that knows how φ_i f
@@ -173,8 +171,10 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
     const Real dv = grid_.cell_volume(), rho = parameters_.fluid_density;
     l.force = rho * dv * l.force - rho * geometry::volume(p.shape()) * parameters_.gravity;
     l.torque = rho * dv * l.torque;  // buoyancy acts through the centre of a uniform body
-    l.damping.translation *= rho * dv;
-    l.damping.rotation *= rho * dv;
+    // without linearised loads the body solve takes none, nor then do a contact's sub-steps
+    const Real damping = parameters_.linearised_loads ? rho * dv : Real(0);
+    l.damping.translation *= damping;
+    l.damping.rotation *= damping;
     return l;
   }
 

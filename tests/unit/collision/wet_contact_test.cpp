@@ -1,7 +1,8 @@
 // The collision laws in dfsi::Solver: a disk settling through a viscous fluid lands on the
 // floor and comes to rest on it, overlapping it by no more than the law allows (the soft
-// sphere, SSCM) or held off it (PPCM, the soft sphere's lubrication film); a checkpoint taken in
-// mid-contact restores the contact.
+// sphere, SSCM) or held off it (PPCM, the soft sphere's lubrication film); a dry contact shorter
+// than a fluid step gives back no more than its restitution; a checkpoint taken in mid-contact
+// restores the contact.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -67,18 +68,24 @@ TEST_CASE("soft sphere in the solver: a settling disk lands on the floor and res
   CHECK(end.velocity.norm() < 1e-3 * -fastest_down);
 }
 
-// Lands the disk by a law: the lowest gap, the fastest fall, the fastest rise after it, and the
-// state at t = 5.
+// A disk landed by a law: the lowest gap, the fastest fall, its speed at the start of the step
+// in which it first touches, and the fastest rise after its fall.
+struct Landing {
+  double lowest = 1, fastest_down = 0, impact = 0, fastest_up = 0;
+};
 template <class Solver>
-void land(Solver& solver, double& lowest, double& fastest_down, double& fastest_up) {
-  lowest = 1, fastest_down = 0, fastest_up = 0;
+Landing land(Solver& solver) {
+  Landing l;
   while (solver.time() < 5) {
+    const double before = solver.particles()[0].state().velocity[1];
     solver.step(solver.time_step(0.5));
     const auto& now = solver.particles()[0].state();
-    lowest = std::min(lowest, double(now.position[1]) - radius);
-    fastest_down = std::min(fastest_down, double(now.velocity[1]));
-    if (now.velocity[1] > 0 && fastest_down < -0.1) fastest_up = std::max(fastest_up, double(now.velocity[1]));
+    if (l.lowest >= 0 && now.position[1] < radius) l.impact = -before;
+    l.lowest = std::min(l.lowest, double(now.position[1]) - radius);
+    l.fastest_down = std::min(l.fastest_down, double(now.velocity[1]));
+    if (now.velocity[1] > 0 && l.fastest_down < -0.1) l.fastest_up = std::max(l.fastest_up, double(now.velocity[1]));
   }
+  return l;
 }
 
 TEST_CASE("the thesis's laws in the solver: a settling disk lands and rests, within the SSCM's course or held off by PPCM",
@@ -87,27 +94,27 @@ TEST_CASE("the thesis's laws in the solver: a settling disk lands and rests, wit
   collision::SimplifiedSpringParameters spring;
   spring.viscosity = 0.05;
   auto sscm = landing_disk<collision::SimplifiedSpring>(collision::SimplifiedSpring<2>(spring));
-  double lowest, down, up;
-  land(sscm, lowest, down, up);
+  const Landing by_spring = land(sscm);
   const auto& rest = sscm.particles()[0].state();
-  INFO("SSCM: lands at " << down << ", rises at " << up << ", lowest gap " << lowest << ", rests at " << rest.position[1] - radius
-                         << " moving at " << rest.velocity.norm());
-  CHECK(down < -0.1);
-  CHECK(up < 0.05 * -down);
-  CHECK(lowest > -0.002);
+  INFO("SSCM: lands at " << by_spring.fastest_down << ", rises at " << by_spring.fastest_up << ", lowest gap " << by_spring.lowest
+                         << ", rests at " << rest.position[1] - radius << " moving at " << rest.velocity.norm());
+  CHECK(by_spring.fastest_down < -0.1);
+  CHECK(by_spring.fastest_up < 0.05 * -by_spring.fastest_down);
+  CHECK(by_spring.lowest > -0.002);
   CHECK(rest.position[1] - radius < 0.02);
-  CHECK(rest.velocity.norm() < 0.01 * -down);  // the parting spring holds the load, neutrally
+  CHECK(rest.velocity.norm() < 0.01 * -by_spring.fastest_down);  // the parting spring holds the load, neutrally
   // PPCM: ξ a cell; ε_P holds the buoyant weight π R² g (ρs/ρf − 1) off the floor
   collision::PseudoPressureParameters pressure;
   pressure.stiffness = 2000, pressure.thickness = 1.0 / 32;
   auto ppcm = landing_disk<collision::PseudoPressure>(collision::PseudoPressure<2>(pressure));
-  land(ppcm, lowest, down, up);
+  const Landing by_pressure = land(ppcm);
   const auto& held = ppcm.particles()[0].state();
-  INFO("PPCM: lands at " << down << ", rises at " << up << ", lowest gap " << lowest << ", rests at " << held.position[1] - radius
-                         << " moving at " << held.velocity.norm());
-  CHECK(lowest > 0);
+  INFO("PPCM: lands at " << by_pressure.fastest_down << ", rises at " << by_pressure.fastest_up << ", lowest gap "
+                         << by_pressure.lowest << ", rests at " << held.position[1] - radius << " moving at "
+                         << held.velocity.norm());
+  CHECK(by_pressure.lowest > 0);
   CHECK(held.position[1] - radius < 2 * pressure.thickness);
-  CHECK(held.velocity.norm() < 0.03 * -down);  // no dissipation of its own: the fluid's only
+  CHECK(held.velocity.norm() < 0.03 * -by_pressure.fastest_down);  // no dissipation of its own: the fluid's only
 }
 
 TEST_CASE("soft sphere in the solver: a run restored from a checkpoint in mid-contact takes the same steps", "[collision]") {
@@ -135,23 +142,39 @@ TEST_CASE("soft sphere in the solver: the lubrication film lands a disk at St 0.
           "[collision]") {
   // e = 0.9 dry; the film of the box's fluid (ν = 0.05, ρf = 1) under a cell slows the approach
   // so much at this Stokes number that the disk does not reach the floor by t = 5
-  double lowest[2], down[2], up[2];
+  Landing l[2];
   for (int lubricated : {0, 1}) {
     collision::SoftSphereParameters contact;
     contact.restitution = contact.tangential_restitution = 0.9;
     if (lubricated) contact.lubrication.viscosity = 0.05;
     auto solver = landing_disk(collision::SoftSphere<2>(contact));
-    land(solver, lowest[lubricated], down[lubricated], up[lubricated]);
+    l[lubricated] = land(solver);
     if (!lubricated) continue;
     const auto& rest = solver.particles()[0].state();
-    INFO("lands at " << down[1] << ", rises at " << up[1] << ", lowest gap " << lowest[1] << ", at t = 5 at gap "
-                     << rest.position[1] - radius << " moving at " << rest.velocity.norm());
-    CHECK(lowest[1] > 0);
-    CHECK(up[1] < 0.01 * -down[1]);
+    INFO("lands at " << l[1].fastest_down << ", rises at " << l[1].fastest_up << ", lowest gap " << l[1].lowest
+                     << ", at t = 5 at gap " << rest.position[1] - radius << " moving at " << rest.velocity.norm());
+    CHECK(l[1].lowest > 0);
+    CHECK(l[1].fastest_up < 0.01 * -l[1].fastest_down);
     CHECK(rest.position[1] - radius < 1.0 / 32);  // within a cell
-    CHECK(rest.velocity.norm() < 0.02 * -down[1]);
+    CHECK(rest.velocity.norm() < 0.02 * -l[1].fastest_down);
   }
-  INFO("without the film it lands at " << down[0] << " and rises at " << up[0]);
-  CHECK(down[1] == Approx(down[0]).epsilon(0.01));  // the same fall: the film acts under a cell only
-  CHECK(lowest[0] < 0);                             // and without it the disk touches
+  INFO("without the film it lands at " << l[0].fastest_down << " and rises at " << l[0].fastest_up);
+  CHECK(l[1].fastest_down == Approx(l[0].fastest_down).epsilon(0.01));  // the same fall: the film acts under a cell only
+  CHECK(l[0].lowest < 0);                                               // and without it the disk touches
+}
+
+TEST_CASE("soft sphere in the solver: a dry contact shorter than the fluid step gives back at most e of the landing speed",
+          "[collision]") {
+  // The contact (T_c ≈ 0.05) ends within one fluid step (≈ 0.12 at CFL 0.5): the body's step
+  // must end where its sub-steps put it, or the overlap it is left with is released next step.
+  for (double e : {0.9, 1.0}) {
+    collision::SoftSphereParameters contact;
+    contact.restitution = contact.tangential_restitution = e;
+    auto solver = landing_disk(collision::SoftSphere<2>(contact));
+    const Landing l = land(solver);
+    INFO("e = " << e << ": lands at " << l.impact << ", rises at " << l.fastest_up << ", lowest gap " << l.lowest);
+    CHECK(l.impact > 0.1);
+    CHECK(l.fastest_up > 0.5 * e * l.impact);  // it does rebound: the fluid takes a part only
+    CHECK(l.fastest_up < e * l.impact);
+  }
 }
