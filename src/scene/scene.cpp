@@ -201,6 +201,7 @@ ParticleSpec read_particle(Section& s, int dim) {
   else p.euler = s.vector("euler", 3, std::array<double, 3>{});
   p.motion = s.text("motion", std::string("free"), {"free", "fixed", "rotating"});
   p.hold_rotation_until = s.number("hold_rotation_until", -1e300);
+  p.hold_until = s.number("hold_until", -1e300);
   if (s.has("restitution")) p.restitution = s.number("restitution", {}, 1e-300, 1);
   if (s.has("tangential_restitution")) p.tangential_restitution = s.number("tangential_restitution", {}, 1e-300, 1);
   if (s.has("friction")) p.friction = s.number("friction", {}, 0);
@@ -302,6 +303,7 @@ std::vector<ParticleSpec> read_particle_csv(const std::filesystem::path& file, i
                                            "psi",
                                            "motion",
                                            "hold_rotation_until",
+                                           "hold_until",
                                            "restitution",
                                            "tangential_restitution",
                                            "friction"};
@@ -310,7 +312,7 @@ std::vector<ParticleSpec> read_particle_csv(const std::filesystem::path& file, i
     if (!known.count(columns[i]))
       fail(
           "{}:1: column {} '{}' is not one of shape, size1-3, density, x, y, z, vx, vy, vz, angle, phi, theta, psi, "
-          "motion, hold_rotation_until, restitution, tangential_restitution, friction",
+          "motion, hold_rotation_until, hold_until, restitution, tangential_restitution, friction",
           file.string(), i + 1, columns[i]);
   std::vector<ParticleSpec> out;
   int number = 1;

@@ -71,6 +71,7 @@ particles::Particle<dim> make_particle(int id, const ParticleSpec& p, rigid::Sch
                                                : particles::Motion::Free;
   particles::Particle<dim> particle(id, shape, p.density, s, motion, scheme);
   particle.hold_rotation_until(p.hold_rotation_until);
+  particle.hold_until(p.hold_until);
   return particle;
 }
 

@@ -52,8 +52,8 @@ struct MovingBody {
   // inner fluid: D ∝ 1/Δt), so that this part of the load depends on how far the velocity moves
   // over the step, not on its path: the sub-steps carry it as mass, m + D Δt under
   // F_k + D (V_k − V^n), and end at the velocity the coupled body solve gives; a contact stops
-  // what moves with the body. A body whose rotation is held at t does not turn
-  // (coupling/coupled_step.hpp does the same).
+  // what moves with the body. A body held at t does not move, one whose rotation is held does not
+  // turn (coupling/coupled_step.hpp does the same).
   static MovingBody start(const particles::Particle<dim, Real>& p, const coupling::Loads<dim, Real>& load,
                           const coupling::BodyForce<dim, Real>& force, Real t, Real dt) {
     MovingBody m;
@@ -65,8 +65,9 @@ struct MovingBody {
     m.angular_velocity = s.orientation.to_world(s.angular_velocity);
     m.shape = &p.shape();
     m.id = p.id();
-    const bool translates = p.motion() == particles::Motion::Free;
-    const bool rotates = (translates || p.motion() == particles::Motion::Rotating) && !p.rotation_held(t);
+    const bool translates = p.motion() == particles::Motion::Free && !p.translation_held(t);
+    const bool rotates =
+        (p.motion() == particles::Motion::Free || p.motion() == particles::Motion::Rotating) && !p.rotation_held(t);
     const auto& D = load.damping;
     m.held_force = force.force;
     m.held_torque = force.torque;

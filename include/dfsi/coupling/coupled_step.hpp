@@ -172,7 +172,7 @@ class CoupledStep {
     }
     if (forces_[n].restart) body.restart();
     const auto previous = body.trial();
-    const bool translates = p.motion() == particles::Motion::Free;
+    const bool translates = p.motion() == particles::Motion::Free && !p.translation_held(t_new);
     const bool rotates = !p.rotation_held(t_new);
     rigid::Damping<dim, Real> damping;
     if (translates) damping.translation = l.damping.translation;

@@ -2,6 +2,7 @@
 // A rigid particle: its shape, density, how it moves, and its rigid-body integrator (which
 // holds the state). surface() evaluates the shape's f at a world point through the
 // particle's position and orientation.
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <string>
@@ -58,7 +59,11 @@ class Particle {
   // A free body whose rotation is held (no torque, ω stays as it starts) up to time t: the
   // constraint of a body released to turn only once the flow has developed.
   void hold_rotation_until(Real t) { rotation_held_until_ = t; }
-  bool rotation_held(Real t) const { return t <= rotation_held_until_; }
+  bool rotation_held(Real t) const { return t <= std::max(rotation_held_until_, held_until_); }
+  // A free body held in place (neither moving nor turning: its velocities stay as they start)
+  // up to time t: a body released once the flow around it has developed.
+  void hold_until(Real t) { held_until_ = t; }
+  bool translation_held(Real t) const { return t <= held_until_; }
   State prescribed_state(Real t) const {
     if (!trajectory_) fail("particle {}: no prescribed trajectory", id_);
     return trajectory_(t);
@@ -125,6 +130,7 @@ class Particle {
   rigid::Integrator<dim, Real> body_;
   Trajectory trajectory_;
   Real rotation_held_until_ = -std::numeric_limits<Real>::infinity();
+  Real held_until_ = -std::numeric_limits<Real>::infinity();
 };
 
 }  // namespace dfsi::particles

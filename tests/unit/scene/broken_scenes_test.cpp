@@ -54,6 +54,7 @@ density = 1.5
 position = [0.5, 0.75]
 angle = 0.0
 hold_rotation_until = 0.0
+hold_until = 0.0
 motion = "free"
 
 [[probe]]
@@ -224,6 +225,7 @@ TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]")
       {with("angle = 0.0", "angle = nan"), "angle"},
       {with("angle = 0.0", "angle = inf"), "angle"},
       {with("hold_rotation_until = 0.0", "hold_rotation_until = nan"), "hold_rotation_until"},
+      {with("hold_until = 0.0", "hold_until = inf"), "hold_until"},
       {with("motion = \"free\"", "motion = \"spinning\""), "motion"},
       {with("motion = \"free\"", "motion = \"free\"\ncolour = \"red\""), "colour"},
       {base + second_disk, "overlap"},

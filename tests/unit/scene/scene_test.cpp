@@ -58,6 +58,7 @@ density = 2.0
 position = [0.5, 0.75]
 angle = 0.3
 hold_rotation_until = 0.05
+hold_until = 0.02
 )");
   const auto s = dfsi::scene::read(file);
   CHECK(s.dimension == 2);
@@ -74,6 +75,7 @@ hold_rotation_until = 0.05
   CHECK(s.particles[0].size[1] == 0.05);
   CHECK(s.particles[0].euler[0] == 0.3);
   CHECK(s.particles[0].hold_rotation_until == 0.05);
+  CHECK(s.particles[0].hold_until == 0.02);
   CHECK(s.output == file.parent_path() / "out");
 }
 

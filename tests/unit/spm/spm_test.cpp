@@ -256,30 +256,40 @@ TEST_CASE("Prescribed motions: the in-line oscillation (3-30)/(3-31) and plungin
   CHECK(plunge(2.5).position[1] - 10 == Approx(0.5 * (1 - std::exp(-9.2 * 0.5)) * std::sin(M_PI / 2)));
 }
 
-TEST_CASE("A free body whose rotation is held does not turn until its release", "[spm]") {
-  // an ellipse at 45° in a uniform stream feels a torque; held until t = 0.1 it must not turn
-  grid::Grid<2> g({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2));
-  grid::BoundaryConditions<2> bc;
-  bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
-  flow::FractionalStep<2> flow(g, bc, 0.02);
-  flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
-  rigid::State<2> s;
-  s.position = Vec<2>(2, 1);
-  s.orientation = rigid::Orientation<2>(M_PI / 4);
-  std::vector<particles::Particle<2>> ps;
-  ps.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(0.4, 0.15)}, 2.0, s, particles::Motion::Rotating);
-  ps[0].hold_rotation_until(0.1);
-  spm::Parameters<2> prm;
-  prm.interface_thickness = g.spacing(0);
-  spm::TwoProjection<2> coupling(g, prm);
-  coupling::Options options;
-  options.converge_fluid = false;
-  while (flow.time() < 0.1 - 1e-12) coupling.step(flow, ps, 0.02, options);
-  CHECK(std::abs(coupling.loads()[0].torque[0]) > 1e-3);  // the flow does push on it
-  CHECK(ps[0].state().angular_velocity[0] == 0);
-  CHECK(ps[0].state().orientation.angle() == Approx(M_PI / 4));
-  for (int n = 0; n < 5; ++n) coupling.step(flow, ps, 0.02, options);
-  CHECK(std::abs(ps[0].state().angular_velocity[0]) > 1e-3);  // released, it turns
+TEST_CASE("A body held, or its rotation held, neither moves nor turns until its release", "[spm]") {
+  // an ellipse at 45° in a uniform stream feels a force and a torque; held until t = 0.1 it must
+  // not turn, and held in place it must not move either
+  for (const bool in_place : {false, true}) {
+    INFO((in_place ? "held in place" : "rotation held"));
+    grid::Grid<2> g({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2));
+    grid::BoundaryConditions<2> bc;
+    bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
+    flow::FractionalStep<2> flow(g, bc, 0.02);
+    flow.set_initial([](const Vec<2>&) { return Vec<2>(1, 0); });
+    rigid::State<2> s;
+    s.position = Vec<2>(2, 1);
+    s.orientation = rigid::Orientation<2>(M_PI / 4);
+    std::vector<particles::Particle<2>> ps;
+    ps.emplace_back(0, geometry::Ellipsoid<2>{Vec<2>(0.4, 0.15)}, 2.0, s,
+                    in_place ? particles::Motion::Free : particles::Motion::Rotating);
+    if (in_place) ps[0].hold_until(0.1);
+    else ps[0].hold_rotation_until(0.1);
+    spm::Parameters<2> prm;
+    prm.interface_thickness = g.spacing(0);
+    spm::TwoProjection<2> coupling(g, prm);
+    coupling::Options options;
+    options.converge_fluid = false;
+    while (flow.time() < 0.1 - 1e-12) coupling.step(flow, ps, 0.02, options);
+    CHECK(std::abs(coupling.loads()[0].torque[0]) > 1e-3);  // the flow does push on it
+    CHECK(coupling.loads()[0].force.norm() > 1e-3);
+    CHECK(ps[0].state().angular_velocity[0] == 0);
+    CHECK(ps[0].state().orientation.angle() == Approx(M_PI / 4));
+    CHECK(ps[0].state().velocity.norm() == 0);
+    CHECK((ps[0].state().position - s.position).norm() < 1e-12);
+    for (int n = 0; n < 5; ++n) coupling.step(flow, ps, 0.02, options);
+    CHECK(std::abs(ps[0].state().angular_velocity[0]) > 1e-3);  // released, it turns
+    if (in_place) CHECK(ps[0].state().velocity.norm() > 1e-3);  // and moves
+  }
 }
 
 TEST_CASE("A fixed Gaussian bump blocks the channel where it stands and the stream speeds up over it", "[spm]") {
