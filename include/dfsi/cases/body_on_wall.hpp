@@ -91,7 +91,7 @@ struct Result {
   std::vector<Sample> samples;
   double wall_seconds = 0;
   double final_speed = 0;                 // the mean of u over the last unit of time
-  double stop_time = NAN;                 // from when it stays slower than 1% of U, a unit of time at least (NaN: never)
+  double stop_time = NAN;                 // from when it slides slower than 1% of U, a unit of time at least (NaN: never)
   double rebound_time = NAN, bounce = 0;  // its first rise after its fall, and how high its centre rose
   double largest_turn = 0;                // |angle − its start|
 };
@@ -166,7 +166,7 @@ Result run_with(const Case& c) {
     }
     result.final_speed = time > 0 ? sum / time : NAN;
     std::size_t first = result.samples.size();
-    while (first > 0 && std::hypot(result.samples[first - 1].u, result.samples[first - 1].v) < 0.01) --first;
+    while (first > 0 && std::abs(result.samples[first - 1].u) < 0.01) --first;
     if (first > 0 && first < result.samples.size() && result.samples[first].t < end - 1)
       result.stop_time = result.samples[first].t;
     return result;

@@ -60,8 +60,9 @@ class Particle {
   // constraint of a body released to turn only once the flow has developed.
   void hold_rotation_until(Real t) { rotation_held_until_ = t; }
   bool rotation_held(Real t) const { return t <= std::max(rotation_held_until_, held_until_); }
-  // A free body held in place (neither moving nor turning: its velocities stay as they start)
-  // up to time t: a body released once the flow around it has developed.
+  // A free body held up to time t: neither accelerating nor turning, it moves on at the velocity
+  // it starts with (in place if it starts at rest); a body released once the flow around it has
+  // developed, or once it has reached a wall.
   void hold_until(Real t) { held_until_ = t; }
   bool translation_held(Real t) const { return t <= held_until_; }
   State prescribed_state(Real t) const {

@@ -42,7 +42,7 @@ struct ParticleSpec {
   std::array<double, 3> euler{};  // angle in 2D (first entry), Euler angles (φ, θ, ψ) in 3D
   std::string motion = "free";
   double hold_rotation_until = -1e300;  // rotation held (no torque) up to this time
-  double hold_until = -1e300;           // held in place (neither moving nor turning) up to this time
+  double hold_until = -1e300;           // held (not accelerating, not turning) up to this time
   // its surface where it differs from the collision law's (collision::ContactMaterial)
   std::optional<double> restitution, tangential_restitution, friction;
 };
