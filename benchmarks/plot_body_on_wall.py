@@ -27,7 +27,9 @@ for name, data in ellipses:
     axes[0][1].plot(data["t"], data["y"], label=name.replace("_", " "))
     axes[1][1].plot(data["t"], np.degrees(data["angle"]), label=name.replace("_", " "))
 if ellipses:
-    axes[0][1].set(ylabel="centre height", title="ellipse falling on a frictionless wall (thesis 6.5.1.3)")
+    # from just before it reaches the floor: the fall before it is held at U
+    axes[0][1].set(ylabel="centre height", title="ellipse falling on a frictionless wall (thesis 6.5.1.3)",
+                   xlim=(6, None), ylim=(0.2, 0.8))
     axes[1][1].set(xlabel="t U / L", ylabel="angle (degrees)")
 for ax in axes.flat:
     ax.grid(alpha=0.3)
