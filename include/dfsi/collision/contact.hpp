@@ -171,9 +171,45 @@ Contact<dim, Real> contact(const Placed<dim, Real>& a, const Placed<dim, Real>& 
   return ba;
 }
 
+namespace detail {
+
+// A block's point of contact with the wall through `plane` with normal n (into the wall), body
+// frame: the vertex deepest towards the wall, or, where more than one vertex is past the wall,
+// their centre weighted by how deep each is. A face lying nearly flat then touches near its
+// centre, and the point moves smoothly towards the deeper edge as it tilts: a restoring torque,
+// where the deepest vertex alone would jump from corner to corner and rock the block.
+template <int dim, class Real>
+Vec<dim, Real> block_support(const geometry::Block<dim, Real>& block, const Placed<dim, Real>& body, const Vec<dim, Real>& n,
+                             Real plane) {
+  const int axis = n[0] != 0 ? 0 : n[1] != 0 ? 1 : 2;
+  constexpr int corners = 1 << dim;
+  Vec<dim, Real> vertex[corners];
+  Real depth[corners], most = -std::numeric_limits<Real>::infinity();
+  int deepest = 0;
+  for (int k = 0; k < corners; ++k) {
+    for (int d = 0; d < dim; ++d) vertex[k][d] = k >> d & 1 ? block.half[d] : -block.half[d];
+    depth[k] = n[axis] * ((body.position + body.orientation.to_world(vertex[k]))[axis] - plane);  // > 0: past the wall
+    if (depth[k] > most) most = depth[k], deepest = k;
+  }
+  // apart from the wall, the vertices as near as the nearest (a flat face: its centre) weigh alike
+  const Real level = most > 0 ? Real(0) : most - Real(1e-9) * block.half.maxCoeff();
+  Vec<dim, Real> point = Vec<dim, Real>::Zero();
+  Real total = 0;
+  for (int k = 0; k < corners; ++k)
+    if (depth[k] > level) point += (depth[k] - level) * vertex[k], total += depth[k] - level;
+  point /= total;
+  // the weighted centre lies on the face or edge the deep vertices share; as deep as the deepest
+  const Vec<dim, Real>& v = vertex[deepest];
+  const Vec<dim, Real> nb = body.orientation.to_body(n);
+  return point + (v - point).dot(nb) * nb;
+}
+
+}  // namespace detail
+
 // The contact of a body with the wall of the domain on face (axis, side), the wall being the
 // plane x_axis = plane and the body on the domain's side of it: the body's surface point
-// farthest towards the wall (its support point), the normal pointing into the wall.
+// farthest towards the wall (its support point; a block's as block_support gives it), the
+// normal pointing into the wall.
 template <int dim, class Real>
 Contact<dim, Real> wall_contact(const Placed<dim, Real>& body, int axis, int side, Real plane) {
   Vec<dim, Real> n = Vec<dim, Real>::Zero();
@@ -189,10 +225,7 @@ Contact<dim, Real> wall_contact(const Placed<dim, Real>& body, int axis, int sid
           const Vec<dim, Real> a2n = s.semi_axes.cwiseProduct(s.semi_axes).cwiseProduct(nb);
           return a2n / s.semi_axes.cwiseProduct(nb).norm();
         } else if constexpr (std::is_same_v<S, geometry::Block<dim, Real>>) {
-          // the vertex, edge or face towards n; on a face (a zero component) its centre
-          Vec<dim, Real> v;
-          for (int d = 0; d < dim; ++d) v[d] = std::abs(nb[d]) < Real(1e-12) ? Real(0) : std::copysign(s.half[d], nb[d]);
-          return v;
+          return detail::block_support(s, body, n, plane);
         } else {
           return body.orientation.to_body(Vec<dim, Real>(
               detail::minimise_over_surface(body, [&](const Vec<dim, Real>& x) { return -x.dot(n); }) - body.position));

@@ -144,6 +144,47 @@ TEMPLATE_TEST_CASE_SIG("soft sphere: materials per body give the pair the geomet
   CHECK_THROWS_WITH(law.set_material(3, {1.5, 0.5, 0}), Catch::Contains("restitution"));
 }
 
+TEST_CASE("soft sphere: a block dropped tilted on the floor comes to rest flat, and friction holds it below mu N",
+          "[collision]") {
+  // the copper block of thesis 6.5.1.5 lying on its long side (weight less buoyancy), landing
+  // on a corner 0.02 rad from flat: the contact moves from corner to corner as it rocks, and the
+  // dashpot takes the rocking out
+  const geometry::Shape<2> block = geometry::Block<2>{Vec<2>(1, 0.25)};
+  const grid::Grid<2> g({8, 8}, Vec<2>(0, 0), Vec<2>(4, 4));
+  const double weight = 7.96 * 9.81 * geometry::volume(block), friction = 0.36;
+  Moving<2> b = ball<2>(1, block, 8.96, Vec<2>(2, 0.27), Vec<2>(0, -0.5));
+  b.inverse_inertia.setConstant(1 / geometry::principal_inertia(block, 8.96)[0]);
+  b.orientation = rigid::Orientation<2>(0.02);
+  b.held_force = Vec<2>(0, -weight);
+  b.pressing = b.inverse_mass * b.held_force;
+  collision::SoftSphereParameters p = dry(0.5, friction);
+  p.contact_time = 0.02;
+  collision::SoftSphere<2> law(p);
+  std::vector<Moving<2>> bodies{b};
+  auto run = [&](double from, double to) {
+    for (double t = from; t < to - 1e-9; t += 0.01) law.advance(bodies, g, grid::BoundaryConditions<2>{}, t, 0.01);
+  };
+  run(0, 3);
+  const Moving<2>& now = bodies[0];
+  const double tilt = now.orientation.angle(), lowest = now.position[1] - 0.25 * std::cos(tilt) - 1 * std::abs(std::sin(tilt));
+  INFO("at rest at tilt " << tilt << ", moving at " << now.velocity.norm() << ", turning at " << now.angular_velocity.norm()
+                          << ", lowest point " << lowest);
+  CHECK(std::abs(tilt) < 1e-4);
+  CHECK(now.velocity.norm() < 1e-3);
+  CHECK(now.angular_velocity.norm() * 1 < 1e-4 * 0.5);  // its ends, against the landing speed
+  CHECK(std::abs(lowest) < 0.01 * 2);                   // the course: 1% of its size
+  // pushed along the floor by 0.8 μ N it stays; by 1.4 μ N it slides, μ N holding it back
+  const double x0 = bodies[0].position[0];
+  bodies[0].held_force[0] = 0.8 * friction * weight;
+  run(3, 4);
+  INFO("moved " << bodies[0].position[0] - x0 << " under 0.8 μ N");
+  CHECK(std::abs(bodies[0].position[0] - x0) < 1e-3);
+  bodies[0].held_force[0] = 1.4 * friction * weight;
+  run(4, 5);
+  const double slides = 0.4 * friction * weight * bodies[0].inverse_mass;  // a unit of time at (1.4 − 1) μ N / m
+  CHECK(bodies[0].velocity[0] == Approx(slides).epsilon(0.05));
+}
+
 TEST_CASE("soft sphere: 100 disks dropped into a box come to rest in a pile, no overlap past 1% of a diameter", "[collision]") {
   const geometry::Shape<2> disk = geometry::Sphere<2>{0.5};
   const grid::Grid<2> g({12, 24}, Vec<2>(0, 0), Vec<2>(12, 24));
