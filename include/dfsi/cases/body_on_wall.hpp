@@ -15,8 +15,8 @@
 //     in a closed 10 × 10 box of no-slip walls onto its frictionless floor; Fr 0.51 and Re 20 or
 //     2000 on the major diameter L = 2; held until it reaches the floor, as the thesis holds its
 //     rotation and its fall speed until the collision.
+#include <array>
 #include <cmath>
-#include <limits>
 #include <vector>
 
 #include "dfsi/cases/common.hpp"

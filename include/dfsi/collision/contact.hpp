@@ -173,15 +173,14 @@ Contact<dim, Real> contact(const Placed<dim, Real>& a, const Placed<dim, Real>& 
 
 namespace detail {
 
-// A block's point of contact with the wall through `plane` with normal n (into the wall), body
-// frame: the vertex deepest towards the wall, or, where more than one vertex is past the wall,
+// A block's point of contact with the wall x_axis = plane with normal n (into the wall; nb in
+// the body frame), body frame: the vertex deepest towards the wall, or, where more than one vertex is past the wall,
 // their centre weighted by how deep each is. A face lying nearly flat then touches near its
 // centre, and the point moves smoothly towards the deeper edge as it tilts: a restoring torque,
 // where the deepest vertex alone would jump from corner to corner and rock the block.
 template <int dim, class Real>
-Vec<dim, Real> block_support(const geometry::Block<dim, Real>& block, const Placed<dim, Real>& body, const Vec<dim, Real>& n,
-                             Real plane) {
-  const int axis = n[0] != 0 ? 0 : n[1] != 0 ? 1 : 2;
+Vec<dim, Real> block_support(const geometry::Block<dim, Real>& block, const Placed<dim, Real>& body, int axis,
+                             const Vec<dim, Real>& n, const Vec<dim, Real>& nb, Real plane) {
   constexpr int corners = 1 << dim;
   Vec<dim, Real> vertex[corners];
   Real depth[corners], most = -std::numeric_limits<Real>::infinity();
@@ -200,7 +199,6 @@ Vec<dim, Real> block_support(const geometry::Block<dim, Real>& block, const Plac
   point /= total;
   // the weighted centre lies on the face or edge the deep vertices share; as deep as the deepest
   const Vec<dim, Real>& v = vertex[deepest];
-  const Vec<dim, Real> nb = body.orientation.to_body(n);
   return point + (v - point).dot(nb) * nb;
 }
 
@@ -225,7 +223,7 @@ Contact<dim, Real> wall_contact(const Placed<dim, Real>& body, int axis, int sid
           const Vec<dim, Real> a2n = s.semi_axes.cwiseProduct(s.semi_axes).cwiseProduct(nb);
           return a2n / s.semi_axes.cwiseProduct(nb).norm();
         } else if constexpr (std::is_same_v<S, geometry::Block<dim, Real>>) {
-          return detail::block_support(s, body, n, plane);
+          return detail::block_support(s, body, axis, n, nb, plane);
         } else {
           return body.orientation.to_body(Vec<dim, Real>(
               detail::minimise_over_surface(body, [&](const Vec<dim, Real>& x) { return -x.dot(n); }) - body.position));
