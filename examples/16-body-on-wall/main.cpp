@@ -18,7 +18,7 @@ int main(int argc, char** argv) try {
   using namespace body_on_wall;
   std::string which = "block", law = "soft-sphere", method = dfsi::methods::name(Case{}.method);
   bool friction = false;
-  double reynolds = 20, spacing = 0, end = 0, course = Case{}.spring.course, epsilon = Case{}.epsilon;
+  double reynolds = 20, spacing = 0, end = 0, course = Case{}.spring.course, epsilon = 0;
   CLI::App app{"a body meets a wall and moves on it: the copper block in a stream, or the falling ellipse"};
   app.add_option("--case", which, "block (thesis 6.5.1.5) or ellipse (6.5.1.3)")
       ->check(CLI::IsMember({"block", "ellipse"}))
@@ -36,14 +36,15 @@ int main(int argc, char** argv) try {
   app.add_option("--course", course, "SSCM: the collision course σ, a fraction of the body's size")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--epsilon", epsilon, "the coupling's ε of (4-27)")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--epsilon", epsilon, "the coupling's ε of (4-27) (0: the case's, 0.2 for the block, 0.1 for the ellipse)")
+      ->check(CLI::NonNegativeNumber);
   dfsi::io::add_method(app, method);
   CLI11_PARSE(app, argc, argv);
   Case c = which == "block" ? copper_block(friction) : falling_ellipse(reynolds);
   if (spacing > 0) c.spacing = spacing;
   if (end > 0) c.end_time = end;
   c.spring.course = course;
-  c.epsilon = epsilon;
+  if (epsilon > 0) c.epsilon = epsilon;
   if (law == "sscm") c.law = Case::Law::SimplifiedSpring;
   c.method = dfsi::methods::parse_method(method);
   const Result r = run(c);

@@ -61,6 +61,7 @@ struct Case {
 
 inline Case copper_block(bool friction) {
   Case c;
+  c.epsilon = 0.2;  // with 0.1 SSCM's frictionless block found no convergence in 100 passes as its face landed
   if (friction) c.static_friction = 0.53, c.kinetic_friction = 0.36;
   return c;
 }
@@ -141,10 +142,7 @@ Result run_with(const Case& c) {
     solver.options().epsilon = c.epsilon;
     Result result;
     double rebound_height = 0;
-    RunSettings<Solver> run;
-    run.end_time = c.end_time;
-    run.cfl = c.cfl;
-    run.progress_seconds = 10;
+    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl);
     run.observe = [&](const Solver& now) {
       const auto& b = now.particles()[0].state();
       const Sample x{now.time(),    b.position[0], b.position[1],        b.orientation.angle(),

@@ -74,10 +74,7 @@ Result run(const Case& c, const Collision<3, double>& collision) {
     solver.options().velocity_scale = approach_speed;
     solver.options().length_scale = 1;
     Result result;
-    RunSettings<Solver> run;
-    run.end_time = c.end_time;
-    run.cfl = c.cfl;
-    run.progress_seconds = 10;
+    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl);
     run.observe = [&](const Solver& solver) {
       const auto& st = solver.particles()[0].state();
       result.samples.push_back({solver.time(), double(st.position[1]) - 0.5, double(st.velocity[1])});

@@ -1,12 +1,14 @@
 #pragma once
 // What the case definitions share: where the published reference data they compare with is
-// read from, a stream through the box, and the observer that looks at nothing.
+// read from, a stream through the box, a run at a CFL number, and the observer that looks at
+// nothing.
 #include <cstdlib>
 #include <filesystem>
 #include <string>
 
 #include "dfsi/core/error.hpp"
 #include "dfsi/grid/boundary.hpp"
+#include "dfsi/run.hpp"
 
 namespace dfsi::cases {
 
@@ -35,6 +37,16 @@ grid::BoundaryConditions<dim> stream_through(const Vec<dim>& U) {
   bc.set(0, 0, stream).set(0, 1, grid::BoundaryCondition<dim>::convective_outflow());
   for (int d = 1; d < dim; ++d) bc.set_axis(d, stream);
   return bc;
+}
+
+// A case's run to end_time at a CFL number, its progress printed every 10 s of wall time.
+template <class Solver>
+RunSettings<Solver> run_at_cfl(double end_time, double cfl) {
+  RunSettings<Solver> run;
+  run.end_time = end_time;
+  run.cfl = cfl;
+  run.progress_seconds = 10;
+  return run;
 }
 
 // An observer of a run's steps that looks at nothing: the default of the cases' on_step.

@@ -97,10 +97,7 @@ Result run_with(const Case& c, void (*configure)(const Case&, Collision<dim>&)) 
     solver.options().velocity_scale = 1;
     solver.options().length_scale = 1;
     Result result;
-    RunSettings<Solver> run;
-    run.end_time = c.end_time;
-    run.cfl = c.cfl;
-    run.progress_seconds = 10;
+    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl);
     bool parted = false;
     run.observe = [&](const Solver& s) {
       const auto &a = s.particles()[0].state(), &b = s.particles()[1].state();

@@ -96,7 +96,15 @@ Overlap<dim, Real> overlap(const grid::Grid<dim, Real>& g, const Placed<dim, Rea
   o.depth =
       std::max(a.signed_distance(o.centre) + course_a + (b ? b->signed_distance(o.centre) + course_b : wall.behind(o.centre)),
                Real(0));
-  if (!b) normal[wall.axis] = wall.side ? 1 : -1;
+  if (!b) {
+    normal[wall.axis] = wall.side ? 1 : -1;
+    // the contact point midway between the wall and the body's surface across from it, not at
+    // (6-9)'s centroid: on a grid coarser than the course that lies on the nodes half a cell
+    // behind the wall, and friction would hold still a point that far outside the body (a sphere
+    // of 8 cells rolling on the floor slipped 13% of its speed)
+    const Real surface = o.centre[wall.axis] - normal[wall.axis] * std::max(-a.signed_distance(o.centre), Real(0));
+    o.centre[wall.axis] = (surface + wall.plane) / 2;
+  }
   o.normal = normal.norm() > 0 ? Vec<dim, Real>(normal.normalized()) : Vec<dim, Real>((b->position - a.position).normalized());
   return o;
 }

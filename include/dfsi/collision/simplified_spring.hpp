@@ -90,15 +90,23 @@ class SimplifiedSpringLaw {
                bearing = along(Vec<dim, Real>(a.inverse_mass * a.held_force),
                                b ? Vec<dim, Real>(b->inverse_mass * b->held_force) : zero);
     if (p.stiffness == 0) begin(p, a, b, pa, pb, x, u, approach, mass, pressing, course_a + course_b);
-    // (6-24), (6-25): the spring k δ while the bodies close, e_N² k δ once they part, the load
-    // they bear at least (the thesis's force against the weight of a body at rest, 6.5.1.1);
-    // back on k if they close deeper than they had
+    // (6-24), (6-25): the spring k δ while the bodies close, e_N² k δ once they part; back on k
+    // if they close deeper than they had. Where e_N² k would not hold the load the pair bears, a
+    // floor (the thesis's force against the weight of a body at rest, 6.5.1.1) takes over: a
+    // spring that holds it at the deepest overlap, or at the course where they closed past it
+    // (their surfaces through each other), m a δ / min(δ_max, σ), critically damped, so that
+    // the pair comes to rest there. A floor of the load alone, whatever δ and undamped, left the
+    // rest neutral: it cancelled the fluid's drag on any motion off the wall with the rest of the
+    // load, and a body resting on a wall drifted off it at whatever speed it was given.
     const Real delta = o.depth;
     if (p.unloading != 0 && delta > p.deepest) p.unloading = 0;
     if (p.unloading == 0 && approach < 0) p.unloading = 1;
     p.deepest = std::max(p.deepest, delta);
-    const Real normal =
-        p.unloading != 0 ? std::max(p.restitution * p.restitution * p.stiffness * delta, mass * bearing) : p.stiffness * delta;
+    const Real parting = p.restitution * p.restitution * p.stiffness,
+               floor = p.deepest > 0 ? mass * bearing / std::min(p.deepest, p.course) : Real(0);
+    const Real normal = p.unloading == 0   ? p.stiffness * delta
+                        : parting >= floor ? parting * delta
+                                           : std::max(floor * delta + 2 * std::sqrt(mass * floor) * approach, Real(0));
     Vec<dim, Real> f = -normal * n;  // on a
     f += friction(a, b, x, Vec<dim, Real>(u - approach * n), n, normal, h);
     a.apply(x, f);

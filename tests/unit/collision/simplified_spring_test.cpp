@@ -51,6 +51,7 @@ TEST_CASE("SSCM overlap (6-8)-(6-13): the lens of two grown disks and the cap of
   CHECK((w.normal - Vec<2>(0, -1)).norm() < 1e-12);
   CHECK(w.depth == Approx(h).epsilon(1e-3));
   CHECK(std::abs(w.centre[0] - 2) < 1e-9);
+  CHECK(w.centre[1] == Approx(0.025).epsilon(1e-3));  // midway between the floor and the disk, 0.05 above it
   const collision::Placed<2> far{&disk, Vec<2>(2, 0.7), level};
   CHECK(collision::overlap(g, far, course, collision::Wall<double>{1, 0, 0.0}).volume == 0);
 }

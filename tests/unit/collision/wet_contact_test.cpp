@@ -2,11 +2,13 @@
 // floor and comes to rest on it, overlapping it by no more than the law allows (the soft
 // sphere, SSCM) or held off it (PPCM, the soft sphere's lubrication film); a dry contact shorter
 // than a fluid step gives back no more than its restitution; a checkpoint taken in mid-contact
-// restores the contact.
+// restores the contact; a sphere on the floor of a shear flow rolls or slides as its friction
+// says.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 
+#include "dfsi/cases/sphere_in_shear.hpp"
 #include "dfsi/collision/pseudo_pressure.hpp"
 #include "dfsi/collision/simplified_spring.hpp"
 #include "dfsi/collision/soft_sphere.hpp"
@@ -102,7 +104,9 @@ TEST_CASE("the thesis's laws in the solver: a settling disk lands and rests, wit
   CHECK(by_spring.fastest_up < 0.05 * -by_spring.fastest_down);
   CHECK(by_spring.lowest > -0.002);
   CHECK(rest.position[1] - radius < 0.02);
-  CHECK(rest.velocity.norm() < 0.01 * -by_spring.fastest_down);  // the parting spring holds the load, neutrally
+  // and stays there: with the undamped floor of the load alone it rose 0.0023 off its lowest by t = 5
+  CHECK(rest.position[1] - radius - by_spring.lowest < 0.001);
+  CHECK(rest.velocity.norm() < 0.01 * -by_spring.fastest_down);  // the floor holds it at rest
   // PPCM: ξ a cell; ε_P holds the buoyant weight π R² g (ρs/ρf − 1) off the floor
   collision::PseudoPressureParameters pressure;
   pressure.stiffness = 2000, pressure.thickness = 1.0 / 32;
@@ -177,4 +181,25 @@ TEST_CASE("soft sphere in the solver: a dry contact shorter than the fluid step 
     CHECK(l.fastest_up > 0.5 * e * l.impact);  // it does rebound: the fluid takes a part only
     CHECK(l.fastest_up < e * l.impact);
   }
+}
+
+// Thesis 6.5.1.4 on 6 cells per diameter, to T = 0.2 (steady from about 0.1), at Re_w 10:
+// SSCM's μ_s = 0.8 holds the sphere's contact point still, the soft sphere's μ = 0.15 lets it
+// slide (as the thesis's sphere does at Re_w 10). With the wall contact's point at (6-9)'s centroid, half
+// a cell behind the floor, SSCM's sphere slipped 17% of its speed.
+TEST_CASE("a sphere on the floor of a Couette flow rolls under SSCM's static friction and slides under mu 0.15", "[collision]") {
+  cases::sphere_in_shear::Case c;
+  c.cells_per_diameter = 6;
+  c.end_time = 0.2;
+  const auto sscm = cases::sphere_in_shear::run(c);
+  c.law = cases::sphere_in_shear::Case::Law::SoftSphere;
+  const auto soft = cases::sphere_in_shear::run(c);
+  const auto slip = [](const cases::sphere_in_shear::Result& r) { return (r.final_u - r.final_rolling) / r.final_u; };
+  INFO("SSCM: u " << sscm.final_u << ", rolling " << sscm.final_rolling << "; soft sphere: u " << soft.final_u << ", rolling "
+                  << soft.final_rolling);
+  CHECK(sscm.final_u > 0.03);  // it moves downstream, slower than the flow at its centre (0.0625)
+  CHECK(sscm.final_u < 0.0625);
+  CHECK(std::abs(slip(sscm)) < 0.04);
+  CHECK(slip(soft) > 0.15);
+  CHECK(soft.samples.back().gap > -0.01 * c.diameter);  // resting on the floor, not sinking into it
 }
