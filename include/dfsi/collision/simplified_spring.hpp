@@ -145,13 +145,19 @@ class SimplifiedSpringLaw {
   }
 
   // (6.3.2) the tangential force on a: the force that holds the contact point still over the
-  // sub-step against its slip and the held loads, while within μ_s |F_N| (rolling); else
-  // kinetic friction against the slip (6-26)–(6-29).
+  // sub-step against its slip and the held loads' acceleration of it, while within μ_s |F_N|
+  // (rolling); else kinetic friction against the slip (6-26)–(6-29).
   Vec<dim, Real> friction(const Moving& a, const Moving* b, const Vec<dim, Real>& x, const Vec<dim, Real>& slip,
                           const Vec<dim, Real>& n, Real normal, Real h) const {
     if (parameters_.static_friction == 0 || normal <= 0) return Vec<dim, Real>::Zero();
-    const Vec<dim, Real> held = a.inverse_mass * a.held_force -
-                                (b ? Vec<dim, Real>(b->inverse_mass * b->held_force) : Vec<dim, Real>(Vec<dim, Real>::Zero()));
+    // the held loads' acceleration of the contact point, its turning part included: the fluid's
+    // torque on a sphere rolling in shear slips it as its force does
+    const auto accelerating = [&x](const Moving& m) {
+      return Vec<dim, Real>(
+          m.inverse_mass * m.held_force +
+          geometry::cross(typename Moving::Angular(m.inverse_inertia * m.held_torque), Vec<dim, Real>(x - m.position)));
+    };
+    const Vec<dim, Real> held = accelerating(a) - (b ? accelerating(*b) : Vec<dim, Real>(Vec<dim, Real>::Zero()));
     Vec<dim, Real> drift = slip + h * (held - held.dot(n) * n);
     if (drift.norm() == 0) return Vec<dim, Real>::Zero();
     const Vec<dim, Real> t = drift.normalized();

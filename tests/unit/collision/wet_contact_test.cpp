@@ -199,7 +199,7 @@ TEST_CASE("a sphere on the floor of a Couette flow rolls under SSCM's static fri
                   << soft.final_rolling);
   CHECK(sscm.final_u > 0.03);  // it moves downstream, slower than the flow at its centre (0.0625)
   CHECK(sscm.final_u < 0.0625);
-  CHECK(std::abs(slip(sscm)) < 0.04);
+  CHECK(std::abs(slip(sscm)) < 0.01);  // 0.1%; 1.4% on 8 cells while static friction held against the force alone
   CHECK(slip(soft) > 0.15);
   CHECK(soft.samples.back().gap > -0.01 * c.diameter);  // resting on the floor, not sinking into it
 }
