@@ -36,7 +36,7 @@ struct Case {
   double course = 0.05;  // SSCM's σ, of D
   methods::Method method{methods::Interface::Spm1P, true};
   // the body is 2.5 times the fluid's density: explicit coupling gives Aitken's u and −a ω_z to
-  // four digits in a quarter of the time
+  // four digits in under a third of the time
   coupling::Method coupling = coupling::Method::Explicit;
 };
 
@@ -70,7 +70,7 @@ Result run(const Case& c, const Law<3, double>& law) {
   settings.spm.gravity = settings.sim.gravity = Vec<3>(0, -c.gravity, 0);
   return methods::with_solver<Law>(c.method, g, bc, viscosity, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
-    solver.flow().set_initial([](const Vec<3>& x) { return Vec<3>(x[1], 0, 0); });
+    solver.flow().set_initial([&couette](const Vec<3>& x) { return couette(x, 0); });
     rigid::State<3> s;
     s.position = Vec<3>(c.start_x, a, 0.5);
     particles::Particle<3> sphere(0, geometry::Sphere<3>{a}, c.density_ratio, s);
