@@ -10,7 +10,10 @@
 // them. Solid nodes keep the grid's rows (no fluid row reaches them) and are given the body's
 // rigid velocity after each projection, since left to itself the field inside a moving body
 // grows without bound (docs/sim.md, Findings); a node that leaves the body then starts from
-// the rigid motion. Only the cells of each body's box, widened by the hybrid band and the cloud
+// the rigid motion. Where bodies touch (a collision law lets them; node_map.hpp), the nodes
+// with no fluid between them, and those whose thinned cloud cannot determine a fit, take the
+// wall's velocity and their cloud's mean pressure, and the contact's patch of surface carries no
+// traction. Only the cells of each body's box, widened by the hybrid band and the cloud
 // radius, are visited (DESIGN decision 5).
 #include <algorithm>
 #include <cmath>
@@ -26,6 +29,7 @@
 #include "dfsi/sim/level_set.hpp"
 #include "dfsi/sim/node_map.hpp"
 #include "dfsi/sim/pressure_ghost.hpp"
+#include "dfsi/sim/row_scale.hpp"
 #include "dfsi/sim/surface_loads.hpp"
 
 namespace dfsi::sim {
@@ -53,6 +57,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     Real dirichlet_boundary = 0, neumann_boundary = 0;  // w_b of each condition
     Real laplacian_boundary = 0;                        // w_b of ∇²u of the Dirichlet fit (the wall's viscous term)
     PressureGhost pressure = PressureGhost::WallMomentum;  // the condition of its body
+    bool velocity_fitted = true;                           // false: a contact's node, whose velocity is the wall's (node_map.hpp)
   };
 
   using Angular = geometry::AngularVector<dim, Real>;
@@ -142,23 +147,28 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
               if (nodes_.owner(m) != int(b) || !(std::abs(nodes_.level(m)) < width)) return;
               const Real delta = (1 + std::cos(Real(M_PI) * nodes_.level(m) / width)) / (2 * width);
               const auto wall = surface_point(shape, s, grid_.cell_centre(i, j, k), h);
+              // the contact's patch carries no traction: there is no fluid left there to carry one,
+              // and the collision law stands in for the film's
+              if (nodes_.in_contact(m)) return;
               gather_cloud(wall.point, -1);
-              least_squares_.gradient_weights(wall, Condition::Dirichlet, points_, gradient_weights_, gradient_boundary_);
+              if (!least_squares_.fit(wall, Condition::Dirichlet, points_)) return;
+              least_squares_.wall_gradient_weights(gradient_weights_, gradient_boundary_);
               const Point v = body.trial_velocity_at(wall.point);
               // the wall pressure from the fit the pressure ghost uses, so that the loads read the
               // condition the flow was solved with (docs/sim.md, Findings)
               Real p_wall = 0;
               const PressureGhost condition = pressure_ghost(body);
               if (condition == PressureGhost::Extrapolated) {
-                least_squares_.weights(wall.point, wall, Condition::None, points_, weights_);
+                if (!least_squares_.fit(wall, Condition::None, points_)) return;
+                least_squares_.value_weights(wall.point, weights_);
                 p_wall = sum(weights_, p);
               } else {
                 const Real laplacian_boundary = least_squares_.laplacian_weights(weights_);  // of the Dirichlet fit above
                 const Real dp_dn =
                     pressure_condition(condition, -body.trial_acceleration_at(wall.point, dt_).dot(wall.normal), wall.normal, v,
                                        cells_.data(), weights_.data(), cells_.size(), laplacian_boundary, u, viscosity);
-                p_wall =
-                    least_squares_.weights(wall.point, wall, Condition::Neumann, points_, weights_) * dp_dn + sum(weights_, p);
+                if (!least_squares_.fit(wall, Condition::Neumann, points_)) return;
+                p_wall = least_squares_.value_weights(wall.point, weights_) * dp_dn + sum(weights_, p);
               }
               p_wall *= density;
               Eigen::Matrix<Real, dim, dim> G;  // G(c, d) = ∂u_c/∂x_d at the wall
@@ -294,25 +304,48 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       set_wall(r, p, dt);
       r.begin = cloud_.size();
       gather_cloud(r.surface.point, m);
+      if (cells_.empty())
+        fail("sim: the {} node ({}, {}, {}) of body {} has no fluid node within {} cells of its surface point", name(kind), i, j,
+             k, p.id(), options_.extrapolation.cloud_radius);
       cloud_.insert(cloud_.end(), cells_.begin(), cells_.end());
       r.end = cloud_.size();
-      r.dirichlet_boundary = least_squares_.weights(x, r.surface, Condition::Dirichlet, points_, weights_);
-      dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
+      // A contact's node, or one whose cloud the contact has thinned below a fit, takes the wall's
+      // velocity and its cloud's mean pressure (a zero normal gradient): no fluid between the
+      // bodies is left to extrapolate from (node_map.hpp).
+      const bool fits = !nodes_.in_contact(m);
       r.pressure = pressure_ghost(p);
-      if (r.pressure == PressureGhost::WallMomentum) {
-        r.laplacian_boundary = least_squares_.laplacian_weights(weights_);
-        laplacian_.insert(laplacian_.end(), weights_.begin(), weights_.end());
+      if (fits && least_squares_.fit(r.surface, Condition::Dirichlet, points_)) {
+        r.dirichlet_boundary = least_squares_.value_weights(x, weights_);
+        dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
+        if (r.pressure == PressureGhost::WallMomentum) {
+          r.laplacian_boundary = least_squares_.laplacian_weights(weights_);
+          laplacian_.insert(laplacian_.end(), weights_.begin(), weights_.end());
+        }
+      } else {
+        r.dirichlet_boundary = 1;
+        r.velocity_fitted = false;
       }
+      dirichlet_.resize(cloud_.size(), Real(0));
       laplacian_.resize(cloud_.size(), Real(0));  // zeros where unused: the weight arrays share the cloud's offsets
-      r.neumann_boundary = least_squares_.weights(x, r.surface, Condition::Neumann, points_, weights_);
-      neumann_.insert(neumann_.end(), weights_.begin(), weights_.end());
-      if (r.pressure == PressureGhost::Extrapolated) {
-        least_squares_.weights(x, r.surface, Condition::None, points_, weights_);
-        plain_.insert(plain_.end(), weights_.begin(), weights_.end());
-      }
+      r.neumann_boundary = pressure_weights(fits, r.surface, x, Condition::Neumann, neumann_);
+      if (r.pressure == PressureGhost::Extrapolated) pressure_weights(fits, r.surface, x, Condition::None, plain_);
       plain_.resize(cloud_.size(), Real(0));
       rows_.push_back(r);
     });
+  }
+
+  // The pressure weights of a row on the last gathered cloud, appended to w, and the weight of
+  // its boundary datum: the fit with the condition, or where it cannot be made the cloud's mean.
+  Real pressure_weights(bool fits, const SurfacePoint<dim, Real>& surface, const Point& x, Condition condition,
+                        std::vector<Real>& w) {
+    Real boundary = 0;
+    if (fits && least_squares_.fit(surface, condition, points_)) {
+      boundary = least_squares_.value_weights(x, weights_);
+    } else {
+      weights_.assign(cells_.size(), Real(1) / Real(cells_.size()));
+    }
+    w.insert(w.end(), weights_.begin(), weights_.end());
+    return boundary;
   }
 
   // ... over a row's cloud, plus its boundary term.
@@ -320,40 +353,15 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     return boundary + weighted(cloud_.data() + r.begin, w.data() + r.begin, r.end - r.begin, f);
   }
 
-  // A replaced row's weights: c (1 − α_H) on the grid's row and c α_H S on the extrapolation
-  // (Options::hybrid_cells_a_step). Ghost and fresh rows (α_H = 1) are the extrapolation alone
-  // with S the grid row's diagonal D. The factor c = D / ((1 − α_H) D + α_H S), which leaves
-  // the solution alone, gives every row the grid's diagonal, so that the grid's solver stays a
-  // good preconditioner where the bounded S is far below D (docs/sim.md, Components).
-  struct RowScale {
-    Real diagonal = 0, spatial = 0;
-    const std::vector<Real>* crossing_rate = nullptr;  // r per body
-    RowScale(const linalg::GridOperator<dim, Real>& op, const std::vector<Real>& rates) : crossing_rate(&rates) {
-      for (int d = 0; d < dim; ++d) spatial += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
-      diagonal = op.diagonal + spatial;
-    }
-    Real strength(const Row& r) const {  // S
-      if (r.alpha == 1) return diagonal;
-      return spatial + std::min(diagonal - spatial, (*crossing_rate)[std::size_t(r.body)]);
-    }
-    struct Weights {
-      Real grid, extrapolation;
-    };
-    Weights weights(const Row& r) const {
-      const Real S = strength(r), c = diagonal / ((1 - r.alpha) * diagonal + r.alpha * S);
-      return {c * (1 - r.alpha), c * r.alpha * S};
-    }
-  };
-
   // The grid's operator with the replaced rows (linalg/replaced_rows.hpp), the rows weighted
   // by RowScale and their right-hand sides by the boundary terms of the condition.
   template <class Boundary>
   int solve(const linalg::GridOperator<dim, Real>& op, Real* rhs, Real* x, const Precondition& precondition,
             Boundary&& boundary_term, const std::vector<Real>& w, const char* what) {
-    const RowScale scale(op, crossing_rate_);
+    const RowScale<dim, Real> scale(op, crossing_rate_);
     replaced_.clear();
     for (const Row& r : rows_) {
-      const auto [grid_weight, extrapolation_weight] = scale.weights(r);
+      const auto [grid_weight, extrapolation_weight] = scale.weights(r.alpha, r.body);
       rhs[r.index] = grid_weight * rhs[r.index] + extrapolation_weight * boundary_term(r);
       replaced_.push_back({r.index, grid_weight, extrapolation_weight, r.begin, r.end});
     }

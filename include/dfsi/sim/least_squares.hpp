@@ -57,52 +57,12 @@ class LeastSquares {
   // The fewest cloud points that can determine the fit besides a condition.
   int minimum_cloud() const { return n_ - 1; }
 
-  // The weights of the cloud values (one per point, into `weights`) and, returned, the weight of
-  // the boundary datum g, for the value at x. Fails, naming x, when the cloud cannot determine
-  // the polynomial (too few fluid nodes: bodies touching, or a gap narrower than the cloud).
-  Real weights(const Point& x, const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud,
-               std::vector<Real>& weights) {
-    fit(x, b, condition, cloud);
-    target_.resize(n_);
-    monomials(Point((x - b.point) / h_), target_);
-    return solve(weights);
-  }
-
-  // The weights of ∇² of the last fit (weights() or gradient_weights()), anywhere: the quadratic
-  // basis has a constant Laplacian, the linear one none (all weights 0).
-  Real laplacian_weights(std::vector<Real>& weights) {
-    target_.setZero(n_);
-    if (options_.degree == 2) {
-      int c = 1 + dim;
-      for (int d = 0; d < dim; ++d)
-        for (int e = d; e < dim; ++e, ++c)
-          if (d == e) target_[c] = 2 / (h_ * h_);
-    }
-    return solve(weights);
-  }
-
-  // Likewise for ∂/∂x_d of the fit at x_b itself, d = 0 … dim−1 (the wall gradient a traction
-  // needs); one factorisation serves all of them.
-  void gradient_weights(const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud,
-                        std::array<std::vector<Real>, dim>& weights, std::array<Real, dim>& boundary) {
-    fit(b.point, b, condition, cloud);
-    for (int d = 0; d < dim; ++d) {
-      target_.setZero(n_);
-      target_[1 + d] = 1 / h_;  // only the linear monomial ξ_d has a slope at ξ = 0
-      boundary[std::size_t(d)] = solve(weights[std::size_t(d)]);
-    }
-  }
-
- private:
-  // Builds and factors the KKT matrix of the fit to the cloud with the condition at b; x names
-  // the node in an error.
-  void fit(const Point& x, const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud) {
+  // Fits the cloud with the condition at b (the fit the evaluations below read); false when the
+  // cloud cannot determine the polynomial: too few fluid nodes, or nodes that lie so that the
+  // system is singular (bodies touching, or a gap narrower than the cloud).
+  bool fit(const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud) {
     const int m = int(cloud.size());
-    if (m < minimum_cloud())
-      fail(
-          "sim: the ghost extrapolation at ({}) has {} fluid nodes within {} cells of the interface, needs {}: "
-          "bodies touching or too close for a sharp interface (section 4.2.2), use SPM",
-          coordinates(x), m, options_.cloud_radius, minimum_cloud());
+    if (m < minimum_cloud()) return false;
     B_.resize(m, n_);
     omega_.resize(m);
     const Real R2 = radius() * radius();
@@ -112,6 +72,7 @@ class LeastSquares {
       omega_[j] = q * q;  // smooth, largest near x_b, zero at the cloud's edge
       monomials(Point(offset / h_), B_.row(j));
     }
+    origin_ = b.point;
     constrained_ = condition != Condition::None;
     const int size = n_ + (constrained_ ? 1 : 0);
     K_.setZero(size, size);
@@ -128,11 +89,57 @@ class LeastSquares {
       K_.row(n_).head(n_) = constraint_.transpose();
     }
     lu_.compute(K_);
-    if (!lu_.isInvertible())
+    return lu_.isInvertible();
+  }
+
+  // The weights of the cloud values (one per point, into `weights`) and, returned, the weight of
+  // the boundary datum g, for the value at x of the last fit.
+  Real value_weights(const Point& x, std::vector<Real>& weights) {
+    target_.resize(n_);
+    monomials(Point((x - origin_) / h_), target_);
+    return solve(weights);
+  }
+  // Likewise for ∂/∂x_d of the last fit at x_b itself, d = 0 … dim−1 (the wall gradient a
+  // traction needs); one factorisation serves all of them.
+  void wall_gradient_weights(std::array<std::vector<Real>, dim>& weights, std::array<Real, dim>& boundary) {
+    for (int d = 0; d < dim; ++d) {
+      target_.setZero(n_);
+      target_[1 + d] = 1 / h_;  // only the linear monomial ξ_d has a slope at ξ = 0
+      boundary[std::size_t(d)] = solve(weights[std::size_t(d)]);
+    }
+  }
+
+  // fit() and value_weights() in one, failing, naming x, where the cloud cannot determine the fit.
+  Real weights(const Point& x, const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud,
+               std::vector<Real>& weights) {
+    if (!fit(b, condition, cloud)) undetermined(x, int(cloud.size()));
+    return value_weights(x, weights);
+  }
+
+  // The weights of ∇² of the last fit, anywhere: the quadratic
+  // basis has a constant Laplacian, the linear one none (all weights 0).
+  Real laplacian_weights(std::vector<Real>& weights) {
+    target_.setZero(n_);
+    if (options_.degree == 2) {
+      int c = 1 + dim;
+      for (int d = 0; d < dim; ++d)
+        for (int e = d; e < dim; ++e, ++c)
+          if (d == e) target_[c] = 2 / (h_ * h_);
+    }
+    return solve(weights);
+  }
+
+ private:
+  [[noreturn]] void undetermined(const Point& x, int m) const {
+    if (m < minimum_cloud())
       fail(
-          "sim: the ghost extrapolation at ({}) is singular: its {} fluid nodes do not determine a degree-{} "
-          "polynomial (bodies touching or too close for a sharp interface, section 4.2.2; use SPM)",
-          coordinates(x), m, options_.degree);
+          "sim: the ghost extrapolation at ({}) has {} fluid nodes within {} cells of the interface, needs {}: "
+          "bodies touching or too close for a sharp interface (section 4.2.2)",
+          coordinates(x), m, options_.cloud_radius, minimum_cloud());
+    fail(
+        "sim: the ghost extrapolation at ({}) is singular: its {} fluid nodes do not determine a degree-{} "
+        "polynomial (bodies touching or too close for a sharp interface, section 4.2.2)",
+        coordinates(x), m, options_.degree);
   }
 
   // The weights of the functional target_ of the fitted polynomial, per cloud point; returns w_b
@@ -174,6 +181,7 @@ class LeastSquares {
   Real h_;
   int n_;
   bool constrained_ = true;
+  Point origin_ = Point::Zero();  // x_b of the last fit
   Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic> B_, K_;
   Eigen::Matrix<Real, Eigen::Dynamic, 1> omega_, rhs_, s_, target_, constraint_, Bs_;
   Eigen::FullPivLU<Eigen::Matrix<Real, Eigen::Dynamic, Eigen::Dynamic>> lu_;

@@ -3,14 +3,19 @@
 // level ψ (the nearest body's, positive in the fluid), the body it belongs to and its type of
 // Table 3-1, for the bodies at one placement, and the levels of the accepted step before, which
 // tell fresh nodes. Only each body's box is visited and reset (DESIGN decision 5).
-#include <array>
+//
+// Where two bodies come within about two cells of each other (a collision law lets them touch),
+// the nodes within a cell of both surfaces have no fluid between them to extrapolate from: they
+// are the contact's nodes, put in the nearer body (ψ = 0) so that they are ghost or solid and no
+// fluid row or cloud reads them as fluid (section 4.2.2 would stop the run here).
+#include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "dfsi/core/box.hpp"
-#include "dfsi/core/error.hpp"
 #include "dfsi/grid/grid.hpp"
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/sim/level_set.hpp"
@@ -29,11 +34,12 @@ class NodeMap {
     previous_.assign(n, far());
     owner_.assign(n, -1);
     node_.assign(n, Node::Fluid);
+    contact_.assign(n, 0);
   }
 
   // Levels, owners and types for the bodies at `placement` (one state per body), each over the
-  // cells within `band` of its box; nodes within the hybrid threshold of a surface are hybrid.
-  // Bodies within a cell of each other stop the run (section 4.2.2).
+  // cells within `band` of its box; nodes within the hybrid threshold of a surface are hybrid,
+  // and nodes within a cell of two surfaces are the contact's.
   void place(const std::vector<Particle>& bodies, const std::vector<rigid::State<dim, Real>>& placement, Real band,
              Real threshold) {
     for (const Box<dim>& box : boxes_)
@@ -42,25 +48,22 @@ class NodeMap {
         level_[m] = far();
         owner_[m] = -1;
         node_[m] = Node::Fluid;
+        contact_[m] = 0;
       });
     boxes_.clear();
+    contact_cells_.clear();
     const Real h = grid_.min_spacing();
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const auto& s = placement[b];
       boxes_.push_back(grid::cells_near(grid_, s.position, bodies[b].world_half_extent(), band));
-      int contact = -1;  // a body this one touches
-      std::array<int, 3> contact_cell{};
-      bool overlap = false;
       std::visit(
           [&](const auto& shape) {
             for_each_cell(boxes_.back(), [&](int i, int j, int k) {
               const std::size_t m = std::size_t(index(i, j, k));
               const Real psi = sim::level(shape, s, grid_.cell_centre(i, j, k));
-              // touching bodies: a node within a cell of two surfaces has no fluid between them
-              // to extrapolate from
-              if (psi < h && level_[m] < h && owner_[m] >= 0 && owner_[m] != int(b)) {
-                if (contact < 0) contact = owner_[m], contact_cell = {i, j, k};
-                overlap = overlap || (psi <= 0 && level_[m] <= 0);
+              if (psi < h && level_[m] < h && owner_[m] >= 0 && owner_[m] != int(b) && !contact_[m]) {
+                contact_[m] = 1;
+                contact_cells_.push_back(m);
               }
               if (psi < level_[m]) {
                 level_[m] = psi;
@@ -69,13 +72,8 @@ class NodeMap {
             });
           },
           bodies[b].shape());
-      if (contact >= 0)
-        fail(
-            "sim: bodies {} and {} are {} near cell ({}, {}, {}); a sharp interface needs at least two cells of "
-            "fluid between bodies (section 4.2.2): use SPM, or a collision law that keeps them apart",
-            bodies[std::size_t(contact)].id(), bodies[b].id(), overlap ? "overlapping" : "touching", contact_cell[0],
-            contact_cell[1], contact_cell[2]);
     }
+    for (std::size_t m : contact_cells_) level_[m] = std::min(level_[m], Real(0));
     if (!have_previous_) previous_ = level_;
     for (const Box<dim>& box : boxes_)
       for_each_cell(box, [&](int i, int j, int k) {
@@ -102,6 +100,8 @@ class NodeMap {
   Real level(std::ptrdiff_t m) const { return level_[std::size_t(m)]; }
   int owner(std::ptrdiff_t m) const { return owner_[std::size_t(m)]; }
   Node node(std::ptrdiff_t m) const { return node_[std::size_t(m)]; }
+  // Whether the node lies within a cell of two bodies' surfaces: the contact's, in the nearer body.
+  bool in_contact(std::ptrdiff_t m) const { return contact_[std::size_t(m)] != 0; }
   // Body b's cells at the placement.
   const Box<dim>& box(std::size_t b) const { return boxes_[b]; }
   // The fluid-side nodes (ψ > 0) within R of a point, but the node `self`: their indices and
@@ -141,6 +141,8 @@ class NodeMap {
   std::vector<Real> level_, previous_;
   std::vector<int> owner_;
   std::vector<Node> node_;
+  std::vector<std::uint8_t> contact_;
+  std::vector<std::size_t> contact_cells_;
   bool have_previous_ = false;
   std::vector<Box<dim>> boxes_;
 };

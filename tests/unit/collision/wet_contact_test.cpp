@@ -6,6 +6,7 @@
 // says.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "dfsi/cases/sphere_in_shear.hpp"
@@ -13,6 +14,7 @@
 #include "dfsi/collision/simplified_spring.hpp"
 #include "dfsi/collision/soft_sphere.hpp"
 #include "dfsi/io/checkpoint.hpp"
+#include "dfsi/methods.hpp"
 #include "dfsi/solver.hpp"
 #include "support/scratch.hpp"
 
@@ -181,6 +183,45 @@ TEST_CASE("soft sphere in the solver: a dry contact shorter than the fluid step 
     CHECK(l.fastest_up > 0.5 * e * l.impact);  // it does rebound: the fluid takes a part only
     CHECK(l.fastest_up < e * l.impact);
   }
+}
+
+// SIM with bodies that touch: a disk settling onto a fixed one lands and rests on it. The nodes
+// within a cell of both surfaces are the contact's (sim/node_map.hpp), where the sharp interface
+// used to stop the run ("touching"); their rows take the wall's velocity.
+TEST_CASE("SIM in the solver: a disk settling onto a fixed disk lands and rests on it", "[collision]") {
+  using Policies = methods::WithCollision<methods::SharpInterface, collision::SoftSphere>;
+  grid::Grid<2> g({32, 64}, Vec<2>(0, 0), Vec<2>(1, 2));
+  sim::Parameters<2> p;
+  p.gravity = Vec<2>(0, -1);
+  Solver<2, Policies> solver(g, grid::BoundaryConditions<2>{}, 0.05, p);
+  solver.options().converge_fluid = false;
+  collision::SoftSphereParameters contact;
+  contact.restitution = contact.tangential_restitution = 0.1;
+  solver.collision() = collision::SoftSphere<2>(contact);
+  rigid::State<2> below, above;
+  below.position = Vec<2>(0.5, 0.4);
+  above.position = Vec<2>(0.5, 1.0);
+  solver.add(particles::Particle<2>(1, geometry::Sphere<2>{radius}, 10.0, below, particles::Motion::Fixed));
+  solver.add(particles::Particle<2>(2, geometry::Sphere<2>{radius}, 10.0, above));
+  double lowest = 1, fastest_down = 0;
+  int contact_steps = 0;
+  while (solver.time() < 4) {
+    solver.step(solver.time_step(0.5));
+    const auto& now = solver.particles()[1].state();
+    lowest = std::min(lowest, double(now.position[1]) - 0.4 - 2 * radius);
+    fastest_down = std::min(fastest_down, double(now.velocity[1]));
+    const auto& rows = solver.interface().ghost_fluid().rows();
+    contact_steps += std::any_of(rows.begin(), rows.end(), [](const auto& r) { return !r.velocity_fitted; });
+  }
+  const auto& rest = solver.particles()[1].state();
+  INFO("lands at " << fastest_down << ", lowest gap " << lowest << ", rests at gap " << rest.position[1] - 0.4 - 2 * radius
+                   << " moving at " << rest.velocity.norm() << "; " << contact_steps << " steps with contact rows");
+  CHECK(fastest_down < -0.2);
+  CHECK(contact_steps > 10);
+  CHECK(lowest > -0.02 * 2 * radius);                     // the spring holds the overlap
+  CHECK(rest.position[1] - 0.4 - 2 * radius < 1.0 / 32);  // on the fixed disk, within a cell
+  CHECK(std::abs(rest.position[0] - 0.5) < 1e-6);         // and on its axis
+  CHECK(rest.velocity.norm() < 0.01 * -fastest_down);
 }
 
 // Thesis 6.5.1.4 on 6 cells per diameter, to T = 0.2 (steady from about 0.1), at Re_w 10:

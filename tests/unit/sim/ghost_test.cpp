@@ -220,8 +220,10 @@ TEST_CASE("Ghost extrapolation refuses a cloud that cannot determine it", "[sim]
   std::vector<Vec<2>> cloud{Vec<2>(0.1, 0), Vec<2>(0.2, 0), Vec<2>(0.1, 0.1)};
   std::vector<double> w;
   CHECK_THROWS_WITH(ls.weights(Vec<2>(-0.05, 0), b, sim::Condition::Dirichlet, cloud, w), Catch::Contains("too close"));
+  CHECK_FALSE(ls.fit(b, sim::Condition::Neumann, cloud));
   cloud = {Vec<2>(0.1, 0), Vec<2>(0.2, 0), Vec<2>(0.15, 0), Vec<2>(0.25, 0), Vec<2>(0.05, 0)};  // collinear
   CHECK_THROWS_WITH(ls.weights(Vec<2>(-0.05, 0), b, sim::Condition::Dirichlet, cloud, w), Catch::Contains("singular"));
+  CHECK_FALSE(ls.fit(b, sim::Condition::Neumann, cloud));
   CHECK_THROWS_WITH(sim::LeastSquares<2>({3, 3.0}, 0.1), Catch::Contains("degree 1 or 2"));
 }
 
@@ -279,60 +281,83 @@ TEST_CASE("SIM surface loads: pressure and viscous forces converge to their volu
   }
 }
 
-// A body carried by a uniform stream at the stream's speed leaves it uniform, through fresh and
-// hybrid nodes as it crosses the grid, and feels no force: the extrapolation reproduces
-// constants, so what is left is the solvers' tolerance.
-TEST_CASE("SIM: a body moving with a uniform stream feels no force and leaves the stream uniform", "[sim]") {
+namespace {
+// Disks (radius, start) carried by a uniform stream U at its speed through a 4 × 2 box of 64 × 32
+// cells under SIM, `steps` steps of 0.02: the fresh and unfitted rows met, the largest force, the
+// largest departure from U off the solid nodes, and the node between the first two at the end.
+struct Carried {
+  int fresh = 0, unfitted = 0;
+  double worst_force = 0, worst_departure = 0;
+  sim::Node between = sim::Node::Fluid;
+};
+Carried carried_by_stream(const Vec<2>& U, const std::vector<std::pair<double, Vec<2>>>& disks, int steps) {
   grid::Grid<2> g({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2));
-  const Vec<2> U(1, 0.5);
   grid::BoundaryConditions<2> bc;
   const auto stream = grid::BoundaryCondition<2>::dirichlet([U](const Vec<2>&, double) { return U; });
   bc.set_axis(0, stream).set_axis(1, stream);
   flow::FractionalStep<2> flow(g, bc, 0.01);
   flow.set_initial([U](const Vec<2>&) { return U; });
-  std::vector<particles::Particle<2>> body;
-  body.emplace_back(0, geometry::Sphere<2>{0.4}, 1.0, [U](double t) {
-    rigid::State<2> s;
-    s.position = Vec<2>(1, 0.8) + U * t;
-    s.velocity = U;
-    return s;
-  });
+  std::vector<particles::Particle<2>> bodies;
+  for (const auto& [radius, start] : disks)
+    bodies.emplace_back(int(bodies.size()), geometry::Sphere<2>{radius}, 1.0, [U, start = start](double t) {
+      rigid::State<2> s;
+      s.position = start + U * t;
+      s.velocity = U;
+      return s;
+    });
   sim::SharpInterface<2> sharp(g, {});
-  int fresh = 0;
-  double worst_force = 0;
-  for (int n = 0; n < 40; ++n) {
-    sharp.step(flow, body, 0.02);
-    for (const auto& r : sharp.ghost_fluid().rows()) fresh += r.kind == sim::Node::Fresh;
-    worst_force = std::max(worst_force, sharp.loads()[0].force.norm());
+  Carried c;
+  for (int n = 0; n < steps; ++n) {
+    sharp.step(flow, bodies, 0.02);
+    for (const auto& r : sharp.ghost_fluid().rows()) {
+      c.fresh += r.kind == sim::Node::Fresh;
+      c.unfitted += !r.velocity_fitted;
+    }
+    for (const auto& l : sharp.loads()) c.worst_force = std::max(c.worst_force, l.force.norm());
   }
-  double worst = 0;
   for_each_cell(g.box(), [&](int i, int j, int k) {
     if (sharp.ghost_fluid().node(i, j, k) == sim::Node::Solid) return;
-    worst = std::max(worst, (Vec<2>(flow.velocity(0)(i, j, k), flow.velocity(1)(i, j, k)) - U).norm());
+    c.worst_departure = std::max(c.worst_departure, (Vec<2>(flow.velocity(0)(i, j, k), flow.velocity(1)(i, j, k)) - U).norm());
   });
-  CHECK(fresh > 10);  // the body crossed cells
-  CHECK(worst < 1e-8);
-  CHECK(worst_force < 1e-6);
+  if (bodies.size() > 1) {
+    const Vec<2> mid = (bodies[0].state().position + bodies[1].state().position) / 2;
+    c.between = sharp.ghost_fluid().node(int(mid[0] / g.spacing(0)), int(mid[1] / g.spacing(1)));
+  }
+  return c;
+}
+}  // namespace
+
+// A body carried by a uniform stream at the stream's speed leaves it uniform, through fresh and
+// hybrid nodes as it crosses the grid, and feels no force: the extrapolation reproduces
+// constants, so what is left is the solvers' tolerance.
+TEST_CASE("SIM: a body moving with a uniform stream feels no force and leaves the stream uniform", "[sim]") {
+  const Carried c = carried_by_stream(Vec<2>(1, 0.5), {{0.4, Vec<2>(1, 0.8)}}, 40);
+  CHECK(c.fresh > 10);  // the body crossed cells
+  CHECK(c.unfitted == 0);
+  CHECK(c.worst_departure < 1e-8);
+  CHECK(c.worst_force < 1e-6);
 }
 
-TEST_CASE("SIM stops with a clear error for touching or overlapping bodies, and for a bad blend", "[sim]") {
-  grid::Grid<2> g({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2));
-  sim::GhostFluid<2> sharp(g);
-  auto pair = [](double gap) {
-    std::vector<particles::Particle<2>> bodies;
-    rigid::State<2> a, b;
-    a.position = Vec<2>(1.5, 1.0);
-    b.position = Vec<2>(2.5 + gap, 1.0);
-    bodies.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, a, particles::Motion::Fixed);
-    bodies.emplace_back(1, geometry::Sphere<2>{0.5}, 1.0, b, particles::Motion::Fixed);
-    return bodies;
-  };
-  CHECK_NOTHROW(sharp.update(pair(0.3)));  // almost five cells of fluid between them
-  CHECK_THROWS_WITH(sharp.update(pair(0.0)), Catch::Contains("touching") && Catch::Contains("use SPM"));
-  CHECK_THROWS_WITH(sharp.update(pair(-0.2)), Catch::Contains("overlapping"));
+// Bodies that touch or overlap (a collision law lets them) leave no fluid between them: the
+// nodes within a cell of both surfaces are the contact's, in the nearer body, so no fluid row or
+// cloud reads them; their rows take the wall's velocity and the cloud's mean pressure. Carried
+// by a uniform stream, the pair leaves it uniform and feels no force, as one body does.
+TEST_CASE("SIM: touching and overlapping bodies carried by a uniform stream leave it uniform", "[sim]") {
+  for (const double gap : {0.03, 0.0, -0.05}) {
+    INFO("gap " << gap);
+    const Carried c = carried_by_stream(Vec<2>(1, 0.5), {{0.3, Vec<2>(0.8, 0.6)}, {0.3, Vec<2>(1.4 + gap, 0.7)}}, 20);
+    CHECK(c.between != sim::Node::Fluid);  // the cells between the surfaces are not fluid
+    CHECK(c.unfitted > 0);
+    CHECK(c.worst_departure < 1e-8);
+    CHECK(c.worst_force < 1e-6);
+  }
+}
+
+TEST_CASE("SIM refuses a bad blend by name", "[sim]") {
   sim::GhostFluid<2>::Options bad;
   bad.hybrid_cells_a_step = -1;
-  CHECK_THROWS_WITH(sim::GhostFluid<2>(g, bad), Catch::Contains("cells a step"));
+  CHECK_THROWS_WITH(sim::GhostFluid<2>(grid::Grid<2>({64, 32}, Vec<2>(0, 0), Vec<2>(4, 2)), bad),
+                    Catch::Contains("cells a step"));
 }
 
 // The replaced rows are solved by the capacitance matrix instead of BiCGSTAB: the same solution,

@@ -1,0 +1,37 @@
+#pragma once
+// The scale of a replaced row of the sharp-interface method (ghost_fluid.hpp): c (1 − α_H) on
+// the grid's row and c α_H S on the extrapolation (GhostFluidOptions::hybrid_cells_a_step).
+// Ghost and fresh rows (α_H = 1) are the extrapolation alone with S the grid row's diagonal D.
+// The factor c = D / ((1 − α_H) D + α_H S), which leaves the solution alone, gives every row the
+// grid's diagonal, so that the grid's solver stays a good preconditioner where the bounded S is
+// far below D (docs/sim.md, Components).
+#include <algorithm>
+#include <vector>
+
+#include "dfsi/linalg/grid_operator.hpp"
+
+namespace dfsi::sim {
+
+template <int dim, class Real = double>
+struct RowScale {
+  Real diagonal = 0, spatial = 0;
+  const std::vector<Real>* crossing_rate = nullptr;  // r per body
+  RowScale(const linalg::GridOperator<dim, Real>& op, const std::vector<Real>& rates) : crossing_rate(&rates) {
+    for (int d = 0; d < dim; ++d) spatial += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
+    diagonal = op.diagonal + spatial;
+  }
+  // S of a row with blend α_H of body b.
+  Real strength(Real alpha, int body) const {
+    if (alpha == 1) return diagonal;
+    return spatial + std::min(diagonal - spatial, (*crossing_rate)[std::size_t(body)]);
+  }
+  struct Weights {
+    Real grid, extrapolation;
+  };
+  Weights weights(Real alpha, int body) const {
+    const Real S = strength(alpha, body), c = diagonal / ((1 - alpha) * diagonal + alpha * S);
+    return {c * (1 - alpha), c * alpha * S};
+  }
+};
+
+}  // namespace dfsi::sim
