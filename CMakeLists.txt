@@ -75,7 +75,7 @@ find_package(tomlplusplus 3 QUIET)
 find_package(muparser QUIET)
 if(tomlplusplus_FOUND AND muparser_FOUND)
   set(DFSI_WITH_SCENE ON CACHE INTERNAL "scene files built")
-  add_library(dfsi_scene STATIC src/scene/scene.cpp src/scene/scene_run.cpp src/scene/scene_run_contact.cpp src/scene/scene_run_thesis_contact.cpp
+  add_library(dfsi_scene STATIC src/scene/scene.cpp src/scene/scene_run.cpp src/scene/scene_run_contact.cpp src/scene/scene_run_thesis_contact.cpp src/scene/scene_run_potential.cpp
                                 src/scene/expression.cpp)
   add_library(dfsi::scene ALIAS dfsi_scene)
   set_target_properties(dfsi_scene PROPERTIES EXPORT_NAME scene POSITION_INDEPENDENT_CODE ON)

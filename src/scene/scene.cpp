@@ -216,9 +216,12 @@ CollisionSpec read_collision(Section& s, double dynamic_viscosity) {
             {"restitution", "tangential_restitution", "friction", "contact_time", "contact_steps", "collision_course", "range",
              "substeps", "lubrication", "lubrication_cells", "lubrication_roughness"}},
            {"simplified_spring", {"restitution", "collision_course", "wet", "static_friction", "kinetic_friction", "substeps"}},
-           {"pseudo_pressure", {"stiffness", "thickness", "cutoff", "threshold", "substeps"}}};
+           {"pseudo_pressure", {"stiffness", "thickness", "cutoff", "threshold", "substeps"}},
+           {"repulsion", {"epsilon", "wall_epsilon", "range"}},
+           {"lennard_jones", {"energy"}}};
   CollisionSpec c;
-  c.law = s.text("law", std::string("none"), {"none", "soft_sphere", "simplified_spring", "pseudo_pressure"});
+  c.law = s.text("law", std::string("none"),
+                 {"none", "soft_sphere", "simplified_spring", "pseudo_pressure", "repulsion", "lennard_jones"});
   for (const auto& [law, names] : keys)
     for (const std::string& key : names) {
       if (!s.has(key) || (c.law != "none" && keys.at(c.law).count(key))) continue;
@@ -263,6 +266,13 @@ CollisionSpec read_collision(Section& s, double dynamic_viscosity) {
     p.cutoff = s.number("cutoff", 1e-3, 1e-300, 0.49);
     p.threshold = s.number("threshold", 0.0, 0);
     p.substeps = s.integer("substeps", 10, 1, 100000);
+  } else if (c.law == "repulsion") {
+    collision::Repulsion& p = c.repulsion;
+    p.epsilon = s.number("epsilon", {}, 1e-300);
+    p.wall_epsilon = s.number("wall_epsilon", p.epsilon, 1e-300);
+    p.range = s.number("range", {}, 1e-300);
+  } else if (c.law == "lennard_jones") {
+    c.lennard_jones.energy = s.number("energy", {}, 1e-300);
   }
   return c;
 }

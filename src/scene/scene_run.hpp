@@ -5,7 +5,9 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <type_traits>
 
+#include "dfsi/collision/potential.hpp"
 #include "dfsi/collision/pseudo_pressure.hpp"
 #include "dfsi/collision/simplified_spring.hpp"
 #include "dfsi/collision/soft_sphere.hpp"
@@ -130,6 +132,15 @@ void configure_contacts(collision::PseudoPressure<dim>& law, const Scene& s,
   refuse_start_overlaps(s, bodies, 0.01);
 }
 
+// The repulsive potentials (6-1), (6-2): likewise.
+template <int dim, class Law>
+void configure_contacts(collision::Potential<dim, Law>& law, const Scene& s,
+                        const std::vector<particles::Particle<dim>>& bodies) {
+  if constexpr (std::is_same_v<Law, collision::Repulsion>) law = collision::Potential<dim, Law>(s.collision.repulsion);
+  else law = collision::Potential<dim, Law>(s.collision.lennard_jones);
+  refuse_start_overlaps(s, bodies, 0.01);
+}
+
 // What a checkpoint must be of: the scene file's text (a restarted run may not change it).
 inline std::string scene_key(const Scene& s) {
   std::ifstream in(s.file);
@@ -201,10 +212,12 @@ int run_scene(const Scene& s, const RunOptions& run_options) {
 }
 
 // A scene with a collision law: the soft sphere (scene_run_contact.cpp), the thesis's
-// (scene_run_thesis_contact.cpp).
+// (scene_run_thesis_contact.cpp), the repulsive potentials (scene_run_potential.cpp).
 template <int dim>
 int run_with_contacts(const Scene& s, const RunOptions& o);
 template <int dim>
 int run_with_thesis_contacts(const Scene& s, const RunOptions& o);
+template <int dim>
+int run_with_potential(const Scene& s, const RunOptions& o);
 
 }  // namespace dfsi::scene::detail

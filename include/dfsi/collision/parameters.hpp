@@ -1,7 +1,8 @@
 #pragma once
 // The parameters of the collision laws: the soft sphere (collision/soft_sphere.hpp) and a body's
-// surface, the simplified spring (simplified_spring.hpp) and the pseudo pressure
-// (pseudo_pressure.hpp).
+// surface, the simplified spring (simplified_spring.hpp), the pseudo pressure
+// (pseudo_pressure.hpp), and the repulsive potentials with their forces (potential.hpp).
+#include <algorithm>
 #include <cmath>
 
 #include "dfsi/core/error.hpp"
@@ -116,6 +117,49 @@ struct PseudoPressureParameters {
     if (!(threshold >= 0 && std::isfinite(threshold)))
       fail("collision: the pseudo pressure's threshold ρ must be >= 0, got {}", threshold);
     if (substeps < 1) fail("collision: at least 1 sub-step per fluid step, got {}", substeps);
+  }
+};
+
+// (6-2), (6-3): the force's magnitude for a pair at gap g whose centres lie d apart.
+struct Repulsion {
+  double epsilon = 1e-3, wall_epsilon = 1e-3;  // ε_p, ε_w: the smaller, the stiffer
+  double range = 0;                            // ρ: the gap below which bodies repel
+
+  void validate() const {
+    if (!(epsilon > 0 && std::isfinite(epsilon))) fail("collision: the repulsion's ε_p must be > 0, got {}", epsilon);
+    if (!(wall_epsilon > 0 && std::isfinite(wall_epsilon)))
+      fail("collision: the repulsion's ε_w must be > 0, got {}", wall_epsilon);
+    if (!(range > 0 && std::isfinite(range))) fail("collision: the repulsion's range ρ must be a length > 0, got {}", range);
+  }
+  template <class Real>
+  Real reach(Real /*sigma*/) const {
+    return Real(range);
+  }
+  template <class Real>
+  Real force(Real gap, Real distance, Real /*sigma*/, bool wall) const {
+    if (gap >= Real(range)) return 0;
+    return Real(1 / (wall ? wall_epsilon : epsilon)) * distance * (Real(range) - gap) * (Real(range) - gap);
+  }
+};
+
+// (6-1): the repulsive Lennard-Jones force at d = σ + g (σ the sum of the radii).
+struct LennardJones {
+  double energy = 0.4;  // ε (the thesis's 0.4 in the units of its case)
+
+  void validate() const {
+    if (!(energy > 0 && std::isfinite(energy))) fail("collision: the Lennard-Jones energy ε must be > 0, got {}", energy);
+  }
+  // the cut-off d = 2^(1/6) σ as a gap
+  template <class Real>
+  Real reach(Real sigma) const {
+    return (std::pow(Real(2), Real(1) / 6) - 1) * sigma;
+  }
+  template <class Real>
+  Real force(Real gap, Real /*distance*/, Real sigma, bool /*wall*/) const {
+    const Real d = sigma + gap;
+    if (d >= std::pow(Real(2), Real(1) / 6) * sigma) return 0;
+    const Real s6 = std::pow(sigma / std::max(d, Real(1e-3) * sigma), Real(6));
+    return Real(energy) * (12 * s6 * s6 - 6 * s6) / d;
   }
 };
 

@@ -11,7 +11,8 @@
 // the gap g of the contact geometry (collision/contact.hpp): R_i + R_j − d_ij = −g with R half a
 // body's size, along the contact normal and at the contact point (so that it turns the body).
 // Both need a parameter set for each case (the thesis's criticism, 6.1); soft_sphere.hpp sets
-// its spring from a restitution coefficient instead.
+// its spring from a restitution coefficient instead. The laws' parameters and forces,
+// collision::Repulsion and collision::LennardJones, are in parameters.hpp.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -19,56 +20,13 @@
 
 #include "dfsi/collision/cell_list.hpp"
 #include "dfsi/collision/contact.hpp"
-#include "dfsi/core/error.hpp"
+#include "dfsi/collision/parameters.hpp"
 #include "dfsi/coupling/coupled_step.hpp"
 #include "dfsi/grid/boundary.hpp"
 #include "dfsi/grid/grid.hpp"
 #include "dfsi/particles/particle.hpp"
 
 namespace dfsi::collision {
-
-// (6-2), (6-3): the force's magnitude for a pair at gap g whose centres lie d apart.
-struct Repulsion {
-  double epsilon = 1e-3, wall_epsilon = 1e-3;  // ε_p, ε_w: the smaller, the stiffer
-  double range = 0;                            // ρ: the gap below which bodies repel
-
-  void validate() const {
-    if (!(epsilon > 0 && std::isfinite(epsilon))) fail("collision: the repulsion's ε_p must be > 0, got {}", epsilon);
-    if (!(wall_epsilon > 0 && std::isfinite(wall_epsilon)))
-      fail("collision: the repulsion's ε_w must be > 0, got {}", wall_epsilon);
-    if (!(range > 0 && std::isfinite(range))) fail("collision: the repulsion's range ρ must be a length > 0, got {}", range);
-  }
-  template <class Real>
-  Real reach(Real /*sigma*/) const {
-    return Real(range);
-  }
-  template <class Real>
-  Real force(Real gap, Real distance, Real /*sigma*/, bool wall) const {
-    if (gap >= Real(range)) return 0;
-    return Real(1 / (wall ? wall_epsilon : epsilon)) * distance * (Real(range) - gap) * (Real(range) - gap);
-  }
-};
-
-// (6-1): the repulsive Lennard-Jones force at d = σ + g (σ the sum of the radii).
-struct LennardJones {
-  double energy = 0.4;  // ε (the thesis's 0.4 in the units of its case)
-
-  void validate() const {
-    if (!(energy > 0 && std::isfinite(energy))) fail("collision: the Lennard-Jones energy ε must be > 0, got {}", energy);
-  }
-  // the cut-off d = 2^(1/6) σ as a gap
-  template <class Real>
-  Real reach(Real sigma) const {
-    return (std::pow(Real(2), Real(1) / 6) - 1) * sigma;
-  }
-  template <class Real>
-  Real force(Real gap, Real /*distance*/, Real sigma, bool /*wall*/) const {
-    const Real d = sigma + gap;
-    if (d >= std::pow(Real(2), Real(1) / 6) * sigma) return 0;
-    const Real s6 = std::pow(sigma / std::max(d, Real(1e-3) * sigma), Real(6));
-    return Real(energy) * (12 * s6 * s6 - 6 * s6) / d;
-  }
-};
 
 template <int dim, class Law, class Real = double>
 class Potential {

@@ -48,13 +48,16 @@ struct ParticleSpec {
 };
 
 // How bodies touch ([collision]): law "none" (they may not), "soft_sphere" (the key
-// `collision_course` is max_overlap), "simplified_spring" (thesis 6.3) or "pseudo_pressure"
-// (6.4), each with its parameters.
+// `collision_course` is max_overlap), "simplified_spring" (thesis 6.3), "pseudo_pressure" (6.4),
+// or the repulsive potentials "repulsion" (6-2) and "lennard_jones" (6-1), each with its
+// parameters.
 struct CollisionSpec {
   std::string law = "none";
   collision::SoftSphereParameters soft_sphere;
   collision::SimplifiedSpringParameters simplified_spring;  // viscosity: the scene's fluid's, if wet
   collision::PseudoPressureParameters pseudo_pressure;
+  collision::Repulsion repulsion;
+  collision::LennardJones lennard_jones;
 };
 
 struct Scene {

@@ -133,11 +133,12 @@ position = [0.5, 0.1]
   const Outcome o = run(write("touching.toml", touching));
   INFO(o.message);
   CHECK(o.code == 0);
-  // the thesis's laws (6.3, 6.4) and the lubricated soft sphere: the same bodies, the surfaces
-  // the law's
-  for (const std::string law_section : {"law = \"simplified_spring\"\ncollision_course = 0.1\nstatic_friction = 0.3\n",
-                                        "law = \"pseudo_pressure\"\nstiffness = 100\nthickness = 0.02\n",
-                                        "law = \"soft_sphere\"\nrestitution = 0.9\nlubrication = true\n"}) {
+  // the thesis's laws (6.3, 6.4), the lubricated soft sphere and the potentials (6-1), (6-2): the
+  // same bodies, the surfaces the law's
+  for (const std::string law_section :
+       {"law = \"simplified_spring\"\ncollision_course = 0.1\nstatic_friction = 0.3\n",
+        "law = \"pseudo_pressure\"\nstiffness = 100\nthickness = 0.02\n", "law = \"repulsion\"\nepsilon = 1e-4\nrange = 0.02\n",
+        "law = \"lennard_jones\"\nenergy = 1e-4\n", "law = \"soft_sphere\"\nrestitution = 0.9\nlubrication = true\n"}) {
     std::string scene = touching;
     scene.replace(scene.find("law = \"soft_sphere\""),
                   std::string("law = \"soft_sphere\"\nrestitution = 0.5\nfriction = 0.2\ncollision_course = 0.02\n").size(),
@@ -267,6 +268,10 @@ TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]")
       {base + law + "\"pseudo_pressure\"\nthickness = 0.01\n", "stiffness"},
       {base + law + "\"pseudo_pressure\"\nstiffness = 10\nthickness = 0\n", "thickness"},
       {base + law + "\"pseudo_pressure\"\nstiffness = 10\nthickness = 0.01\nfriction = 0.1\n", "friction"},
+      {base + law + "\"repulsion\"\nepsilon = 1e-4\n", "range"},
+      {base + law + "\"repulsion\"\nepsilon = 0\nrange = 0.02\n", "epsilon"},
+      {base + law + "\"lennard_jones\"\nenergy = 0.4\nrange = 0.02\n", "range"},
+      {base + law + "\"lennard_jones\"\n", "energy"},
   };
   REQUIRE(cases.size() >= 100);
   for (std::size_t n = 0; n < cases.size(); ++n) {
