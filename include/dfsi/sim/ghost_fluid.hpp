@@ -11,7 +11,8 @@
 // rigid velocity after each projection, since left to itself the field inside a moving body
 // grows without bound (docs/sim.md, Findings); a node that leaves the body then starts from
 // the rigid motion. Where bodies touch (a collision law lets them; node_map.hpp), the nodes
-// with no fluid between them, and those whose thinned cloud cannot determine a fit, take the
+// with no fluid between them, and those whose thinned cloud cannot determine a well-conditioned
+// fit, take the
 // wall's velocity and their cloud's mean pressure, and the contact's patch of surface carries no
 // traction. Only the cells of each body's box, widened by the hybrid band and the cloud
 // radius, are visited (DESIGN decision 5).
@@ -24,8 +25,8 @@
 #include "dfsi/flow/fractional_step.hpp"
 #include "dfsi/linalg/replaced_rows.hpp"
 #include "dfsi/particles/particle.hpp"
+#include "dfsi/sim/conditioned_fit.hpp"
 #include "dfsi/sim/ghost_fluid_options.hpp"
-#include "dfsi/sim/least_squares.hpp"
 #include "dfsi/sim/level_set.hpp"
 #include "dfsi/sim/node_map.hpp"
 #include "dfsi/sim/pressure_ghost.hpp"
@@ -64,7 +65,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   using SurfaceLoads = sim::SurfaceLoads<dim, Real>;
 
   GhostFluid(const grid::Grid<dim, Real>& g, const Options& options = {})
-      : grid_(g), options_(options), nodes_(g), least_squares_(options.extrapolation, g.min_spacing()), solver_(options.solver) {
+      : grid_(g), options_(options), nodes_(g), fits_(options.extrapolation, g.min_spacing()), solver_(options.solver) {
     if (!(options.hybrid_cells_a_step >= 0))
       fail("sim: the hybrid blend's cells a step C_H is 0 (the thesis's blend), positive or infinite, not {}",
            options.hybrid_cells_a_step);
@@ -86,7 +87,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     laplacian_.clear();
     plain_.clear();
     const Real h = grid_.min_spacing();
-    const Real band = std::max(threshold(), least_squares_.radius()) + 2 * h;  // the rows' clouds and the loads' band
+    const Real band = std::max(threshold(), fits_.radius()) + 2 * h;  // the rows' clouds and the loads' band
     moving_ = false;
     crossing_rate_.clear();
     for (std::size_t b = 0; b < bodies.size(); ++b) {
@@ -151,24 +152,28 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
               // and the collision law stands in for the film's
               if (nodes_.in_contact(m)) return;
               gather_cloud(wall.point, -1);
-              if (!least_squares_.fit(wall, Condition::Dirichlet, points_)) return;
-              least_squares_.wall_gradient_weights(gradient_weights_, gradient_boundary_);
+              const Point probe = wall.point - h * wall.normal;  // where a ghost node would be
+              LeastSquares<dim, Real>* velocity = fits_.fit(wall, Condition::Dirichlet, points_, probe);
+              if (!velocity) return;
+              velocity->wall_gradient_weights(gradient_weights_, gradient_boundary_);
               const Point v = body.trial_velocity_at(wall.point);
               // the wall pressure from the fit the pressure ghost uses, so that the loads read the
               // condition the flow was solved with (docs/sim.md, Findings)
               Real p_wall = 0;
               const PressureGhost condition = pressure_ghost(body);
               if (condition == PressureGhost::Extrapolated) {
-                if (!least_squares_.fit(wall, Condition::None, points_)) return;
-                least_squares_.value_weights(wall.point, weights_);
+                LeastSquares<dim, Real>* pressure = fits_.fit(wall, Condition::None, points_, probe);
+                if (!pressure) return;
+                pressure->value_weights(wall.point, weights_);
                 p_wall = sum(weights_, p);
               } else {
-                const Real laplacian_boundary = least_squares_.laplacian_weights(weights_);  // of the Dirichlet fit above
+                const Real laplacian_boundary = velocity->laplacian_weights(weights_);  // of the Dirichlet fit above
                 const Real dp_dn =
                     pressure_condition(condition, -body.trial_acceleration_at(wall.point, dt_).dot(wall.normal), wall.normal, v,
                                        cells_.data(), weights_.data(), cells_.size(), laplacian_boundary, u, viscosity);
-                if (!least_squares_.fit(wall, Condition::Neumann, points_)) return;
-                p_wall = least_squares_.value_weights(wall.point, weights_) * dp_dn + sum(weights_, p);
+                LeastSquares<dim, Real>* pressure = fits_.fit(wall, Condition::Neumann, points_, probe);
+                if (!pressure) return;
+                p_wall = pressure->value_weights(wall.point, weights_) * dp_dn + sum(weights_, p);
               }
               p_wall *= density;
               Eigen::Matrix<Real, dim, dim> G;  // G(c, d) = ∂u_c/∂x_d at the wall
@@ -258,9 +263,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   }
 
   // The fluid nodes within the cloud radius of a surface point, but `self`, into cells_ and points_.
-  void gather_cloud(const Point& at, std::ptrdiff_t self) {
-    nodes_.fluid_cloud(at, least_squares_.radius(), self, cells_, points_);
-  }
+  void gather_cloud(const Point& at, std::ptrdiff_t self) { nodes_.fluid_cloud(at, fits_.radius(), self, cells_, points_); }
   // Σ w_j f_j over n cloud nodes (solver order), on a field with ghost layers.
   Real weighted(const std::ptrdiff_t* cells, const Real* w, std::size_t n, const grid::Field<dim, Real>& f) const {
     Real v = 0;
@@ -309,16 +312,16 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
              k, p.id(), options_.extrapolation.cloud_radius);
       cloud_.insert(cloud_.end(), cells_.begin(), cells_.end());
       r.end = cloud_.size();
-      // A contact's node, or one whose cloud the contact has thinned below a fit, takes the wall's
-      // velocity and its cloud's mean pressure (a zero normal gradient): no fluid between the
-      // bodies is left to extrapolate from (node_map.hpp).
+      // A contact's node, or one whose cloud a contact has thinned below a well-conditioned fit
+      // (conditioned_fit.hpp), takes the wall's velocity and its cloud's mean pressure (a zero
+      // normal gradient): no fluid between the bodies is left to extrapolate from (node_map.hpp).
       const bool fits = !nodes_.in_contact(m);
       r.pressure = pressure_ghost(p);
-      if (fits && least_squares_.fit(r.surface, Condition::Dirichlet, points_)) {
-        r.dirichlet_boundary = least_squares_.value_weights(x, weights_);
+      if (LeastSquares<dim, Real>* velocity = fits ? fits_.fit(r.surface, Condition::Dirichlet, points_, x) : nullptr) {
+        r.dirichlet_boundary = velocity->value_weights(x, weights_);
         dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
         if (r.pressure == PressureGhost::WallMomentum) {
-          r.laplacian_boundary = least_squares_.laplacian_weights(weights_);
+          r.laplacian_boundary = velocity->laplacian_weights(weights_);
           laplacian_.insert(laplacian_.end(), weights_.begin(), weights_.end());
         }
       } else {
@@ -339,8 +342,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   Real pressure_weights(bool fits, const SurfacePoint<dim, Real>& surface, const Point& x, Condition condition,
                         std::vector<Real>& w) {
     Real boundary = 0;
-    if (fits && least_squares_.fit(surface, condition, points_)) {
-      boundary = least_squares_.value_weights(x, weights_);
+    if (LeastSquares<dim, Real>* pressure = fits ? fits_.fit(surface, condition, points_, x) : nullptr) {
+      boundary = pressure->value_weights(x, weights_);
     } else {
       weights_.assign(cells_.size(), Real(1) / Real(cells_.size()));
     }
@@ -373,7 +376,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   grid::Grid<dim, Real> grid_;
   Options options_;
   NodeMap<dim, Real> nodes_;
-  LeastSquares<dim, Real> least_squares_;
+  ConditionedFit<dim, Real> fits_;
   linalg::ReplacedRowSolver<dim, Real> solver_;
   std::vector<linalg::ReplacedRow<Real>> replaced_;
   std::vector<rigid::State<dim, Real>> placement_;

@@ -29,6 +29,9 @@ enum class Condition { Dirichlet, Neumann, None };
 struct ExtrapolationOptions {
   int degree = 2;             // of the polynomial basis: 1 (linear) or 2 (quadratic)
   double cloud_radius = 3.0;  // of the cloud around x_b, in cells
+  // the largest Σ |w_j| of a ghost value before the fit falls back to the linear basis, then to
+  // the wall's value (conditioned_fit.hpp)
+  double amplification_limit = 10;
 };
 
 // The number of monomials of total degree ≤ degree in dim variables.

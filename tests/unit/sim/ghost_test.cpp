@@ -9,6 +9,7 @@
 #include "dfsi/geometry/sphere.hpp"
 #include "dfsi/grid/grid.hpp"
 #include "dfsi/linalg/fft.hpp"
+#include "dfsi/sim/conditioned_fit.hpp"
 #include "dfsi/sim/least_squares.hpp"
 #include "dfsi/sim/nodes.hpp"
 #include "dfsi/sim/sharp_interface.hpp"
@@ -225,6 +226,48 @@ TEST_CASE("Ghost extrapolation refuses a cloud that cannot determine it", "[sim]
   CHECK_THROWS_WITH(ls.weights(Vec<2>(-0.05, 0), b, sim::Condition::Dirichlet, cloud, w), Catch::Contains("singular"));
   CHECK_FALSE(ls.fit(b, sim::Condition::Neumann, cloud));
   CHECK_THROWS_WITH(sim::LeastSquares<2>({3, 3.0}, 0.1), Catch::Contains("degree 1 or 2"));
+}
+
+// A cloud in a gap of a cell between bodies: one column of fluid nodes does not determine the
+// quadratic, a column whose nodes are staggered by a hundredth of a cell determines it only with
+// an amplification far past the limit; both fall back to the linear fit, which reproduces a
+// linear field. A full half-plane of nodes keeps the quadratic, and one node has no fit.
+TEST_CASE("Ghost extrapolation falls back to the linear fit where the cloud leaves the quadratic ill-conditioned", "[sim]") {
+  const double h = 0.1;
+  sim::ConditionedFit<2> fits({2, 3.0}, h);
+  sim::SurfacePoint<2> b;
+  b.normal = Vec<2>(1, 0);
+  const Vec<2> ghost(-0.5 * h, 0);
+  const auto linear_field = [](const Vec<2>& x) { return 0.3 + 2 * x[0] - x[1]; };
+  std::vector<Vec<2>> column, staggered, half_plane;
+  for (int j = -2; j <= 2; ++j) {
+    column.emplace_back(0.5 * h, j * h);
+    staggered.emplace_back((0.5 + 0.01 * (j & 1)) * h, j * h);
+    for (int i = 0; i < 3; ++i) half_plane.emplace_back((i + 0.5) * h, j * h);
+  }
+  std::vector<double> w;
+  for (const auto* cloud : {&column, &staggered}) {
+    sim::LeastSquares<2>* fit = fits.fit(b, sim::Condition::Dirichlet, *cloud, ghost);
+    REQUIRE(fit != nullptr);
+    CHECK(fit->basis() == 3);
+    const double wb = fit->value_weights(ghost, w);
+    double value = wb * linear_field(b.point);
+    for (std::size_t j = 0; j < w.size(); ++j) value += w[j] * linear_field((*cloud)[j]);
+    CHECK(value == Approx(linear_field(ghost)).epsilon(1e-10));
+  }
+  sim::LeastSquares<2> quadratic({2, 3.0}, h);
+  REQUIRE(quadratic.fit(b, sim::Condition::Dirichlet, staggered));  // determined, but:
+  quadratic.value_weights(ghost, w);
+  double amplification = 0;
+  for (double x : w) amplification += std::abs(x);
+  CHECK(amplification > 100);
+  sim::LeastSquares<2>* full = fits.fit(b, sim::Condition::Dirichlet, half_plane, ghost);
+  REQUIRE(full != nullptr);
+  CHECK(full->basis() == 6);
+  CHECK(fits.fit(b, sim::Condition::Dirichlet, {Vec<2>(0.5 * h, 0)}, ghost) == nullptr);
+  sim::ExtrapolationOptions bad;
+  bad.amplification_limit = 1;
+  CHECK_THROWS_WITH(sim::ConditionedFit<2>(bad, h), Catch::Contains("amplification limit"));
 }
 
 // Surface loads from fields whose loads are known by the divergence theorem: p = g·x gives the
