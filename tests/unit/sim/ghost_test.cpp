@@ -6,6 +6,8 @@
 #include <functional>
 #include <random>
 
+#include "dfsi/geometry/block.hpp"
+#include "dfsi/geometry/ellipsoid.hpp"
 #include "dfsi/geometry/sphere.hpp"
 #include "dfsi/grid/grid.hpp"
 #include "dfsi/linalg/fft.hpp"
@@ -268,6 +270,44 @@ TEST_CASE("Ghost extrapolation falls back to the linear fit where the cloud leav
   sim::ExtrapolationOptions bad;
   bad.amplification_limit = 1;
   CHECK_THROWS_WITH(sim::ConditionedFit<2>(bad, h), Catch::Contains("amplification limit"));
+}
+
+// The guard leaves a lone body alone: disks, ellipses and rectangles down to 2 cells across,
+// spheres and blocks at 5, in five placements each, get the same rows with it as without it.
+template <int dim, class Shape>
+int rows_the_guard_changes(const Shape& shape, int cells) {
+  std::array<int, dim> n;
+  n.fill(cells);
+  grid::Grid<dim> g(n, Vec<dim>::Zero(), Vec<dim>::Constant(2.0));
+  int changed = 0;
+  for (int shift = 0; shift < 5; ++shift) {
+    rigid::State<dim> s;
+    s.position = Vec<dim>::Constant(1.0 + 0.013 * shift);
+    if constexpr (dim == 2) s.orientation = rigid::Orientation<2>(0.3 * shift);
+    std::vector<particles::Particle<dim>> body;
+    body.emplace_back(0, shape, 2.0, s, particles::Motion::Fixed);
+    typename sim::GhostFluid<dim>::Options unguarded;
+    unguarded.extrapolation.amplification_limit = 1e12;
+    sim::GhostFluid<dim> guarded(g), plain(g, unguarded);
+    guarded.update(body);
+    plain.update(body);
+    REQUIRE(guarded.rows().size() == plain.rows().size());
+    for (std::size_t r = 0; r < plain.rows().size(); ++r)
+      changed += guarded.rows()[r].dirichlet_boundary != plain.rows()[r].dirichlet_boundary ||
+                 guarded.rows()[r].neumann_boundary != plain.rows()[r].neumann_boundary;
+  }
+  return changed;
+}
+
+TEST_CASE("Ghost extrapolation: the conditioning guard leaves every row of a lone body alone", "[sim]") {
+  for (int cells : {8, 16}) {
+    INFO(cells << " cells on 2");
+    CHECK(rows_the_guard_changes<2>(geometry::Sphere<2>{0.5}, cells) == 0);
+    CHECK(rows_the_guard_changes<2>(geometry::Ellipsoid<2>{Vec<2>(0.5, 0.25)}, cells) == 0);
+    CHECK(rows_the_guard_changes<2>(geometry::Block<2>{Vec<2>(0.5, 0.25)}, cells) == 0);
+  }
+  CHECK(rows_the_guard_changes<3>(geometry::Sphere<3>{0.5}, 10) == 0);
+  CHECK(rows_the_guard_changes<3>(geometry::Block<3>{Vec<3>(0.5, 0.25, 0.3)}, 10) == 0);
 }
 
 // Surface loads from fields whose loads are known by the divergence theorem: p = g·x gives the
