@@ -1,13 +1,16 @@
 #!/bin/sh
 # Thesis 6.5.2: two cylinders (2D) or two spheres (3D) at Re 20 and 150 with the pseudo pressure
-# (PPCM) and the simplified spring (SSCM), then docs/two_cylinders.png or docs/two_spheres.png.
-# 2D: 12 cells per d, about 6 minutes on two cores; 3D: 6 cells per d in a 6 × 6 cross-section,
-# about 35 minutes on two cores.
+# (PPCM) and the simplified spring (SSCM), then docs/two_cylinders.png or docs/two_spheres.png;
+# in 2D also SSCM under SIM at Re 20 on 12 and 24 cells per d and at Re 150 on 12 (the thesis
+# ran SIM here too), docs/two_cylinders_sim.png. 2D: 12 cells per d, about 6 minutes on two
+# cores, and the SIM runs about 15 more; 3D: 6 cells per d in a 6 × 6 cross-section, about 35
+# minutes on two cores.
 #   benchmarks/run_two_bodies.sh [build] [2|3]
 set -e
 build=${1:-build}
 dim=${2:-2}
 out="$build/results/two_bodies"
+method=spm-2p-cal  # the case's (cases/two_bodies.hpp)
 if [ "$dim" = 3 ]; then
   shape=spheres cells=6 size="--dim 3 --cells 6 --width 6" png=docs/two_spheres.png
 else
@@ -20,6 +23,14 @@ for re in 20 150; do
   "$build/examples/two_bodies" $size --re $re --law sscm | tail -n 1 &
   wait
 done
-/usr/bin/python3 benchmarks/plot_two_bodies.py $png "$out"/${shape}_ppcm_re20_${cells}cells.csv \
-  "$out"/${shape}_sscm_re20_${cells}cells.csv "$out"/${shape}_ppcm_re150_${cells}cells.csv \
-  "$out"/${shape}_sscm_re150_${cells}cells.csv
+/usr/bin/python3 benchmarks/plot_two_bodies.py $png "$out"/${shape}_ppcm_re20_${cells}cells_$method.csv \
+  "$out"/${shape}_sscm_re20_${cells}cells_$method.csv "$out"/${shape}_ppcm_re150_${cells}cells_$method.csv \
+  "$out"/${shape}_sscm_re150_${cells}cells_$method.csv
+[ "$dim" = 3 ] && exit 0
+"$build/examples/two_bodies" --re 20 --law sscm --method sim --cells 24 | tail -n 1 &
+for re in 20 150; do
+  "$build/examples/two_bodies" --re $re --law sscm --method sim --cells 12 | tail -n 1
+done
+wait
+/usr/bin/python3 benchmarks/plot_two_bodies.py docs/two_cylinders_sim.png "$out"/cylinders_sscm_re20_12cells_sim.csv \
+  "$out"/cylinders_sscm_re20_24cells_sim.csv "$out"/cylinders_sscm_re150_12cells_sim.csv

@@ -36,8 +36,8 @@ int main(int argc, char** argv) try {
   CLI11_PARSE(app, argc, argv);
   c.method = dfsi::methods::parse_method(method);
   const Result r = dim == 2 ? run<2>(c) : run<3>(c);
-  const std::string tag =
-      fmt::format("{}_{}_re{:g}_{}cells", dim == 2 ? "cylinders" : "spheres", name(c.law), c.reynolds, c.cells_per_diameter);
+  const std::string tag = fmt::format("{}_{}_re{:g}_{}cells_{}", dim == 2 ? "cylinders" : "spheres", name(c.law), c.reynolds,
+                                      c.cells_per_diameter, dfsi::methods::name(c.method));
   const auto file = dfsi::io::results_dir() / "two_bodies" / (tag + ".csv");
   dfsi::io::CsvWriter csv(file, {"t", "distance", "relative_velocity"});
   for (const Sample& x : r.samples) csv.row({x.t, x.distance, x.relative});
