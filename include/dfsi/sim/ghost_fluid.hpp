@@ -10,12 +10,10 @@
 // them. Solid nodes keep the grid's rows (no fluid row reaches them) and are given the body's
 // rigid velocity after each projection, since left to itself the field inside a moving body
 // grows without bound (docs/sim.md, Findings); a node that leaves the body then starts from
-// the rigid motion. Where bodies touch (a collision law lets them; node_map.hpp), the nodes
-// with no fluid between them, and those whose thinned cloud cannot determine a well-conditioned
-// fit, take the
-// wall's velocity and their cloud's mean pressure, and the contact's patch of surface carries no
-// traction. Only the cells of each body's box, widened by the hybrid band and the cloud
-// radius, are visited (DESIGN decision 5).
+// the rigid motion. Where bodies touch (node_map.hpp), nodes with no fluid between them and
+// those whose thinned cloud has no well-conditioned fit take the wall's velocity and their
+// cloud's mean pressure; the contact's patch carries no traction. Only the cells of each body's
+// box, widened by the hybrid band and the cloud radius, are visited (DESIGN decision 5).
 #include <algorithm>
 #include <cmath>
 #include <limits>
