@@ -145,10 +145,10 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
               const std::ptrdiff_t m = nodes_.index(i, j, k);
               if (nodes_.owner(m) != int(b) || !(std::abs(nodes_.level(m)) < width)) return;
               const Real delta = (1 + std::cos(Real(M_PI) * nodes_.level(m) / width)) / (2 * width);
-              const auto wall = surface_point(shape, s, grid_.cell_centre(i, j, k), h);
               // the contact's patch carries no traction: there is no fluid left there to carry one,
               // and the collision law stands in for the film's
               if (nodes_.in_contact(m)) return;
+              const auto wall = surface_point(shape, s, grid_.cell_centre(i, j, k), h);
               gather_cloud(wall.point, -1);
               const Point probe = wall.point - h * wall.normal;  // where a ghost node would be
               LeastSquares<dim, Real>* velocity = fits_.fit(wall, Condition::Dirichlet, points_, probe);
@@ -313,9 +313,9 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       // A contact's node, or one whose cloud a contact has thinned below a well-conditioned fit
       // (conditioned_fit.hpp), takes the wall's velocity and its cloud's mean pressure (a zero
       // normal gradient): no fluid between the bodies is left to extrapolate from (node_map.hpp).
-      const bool fits = !nodes_.in_contact(m);
+      const bool extrapolable = !nodes_.in_contact(m);
       r.pressure = pressure_ghost(p);
-      if (LeastSquares<dim, Real>* velocity = fits ? fits_.fit(r.surface, Condition::Dirichlet, points_, x) : nullptr) {
+      if (LeastSquares<dim, Real>* velocity = extrapolable ? fits_.fit(r.surface, Condition::Dirichlet, points_, x) : nullptr) {
         r.dirichlet_boundary = velocity->value_weights(x, weights_);
         dirichlet_.insert(dirichlet_.end(), weights_.begin(), weights_.end());
         if (r.pressure == PressureGhost::WallMomentum) {
@@ -328,8 +328,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
       }
       dirichlet_.resize(cloud_.size(), Real(0));
       laplacian_.resize(cloud_.size(), Real(0));  // zeros where unused: the weight arrays share the cloud's offsets
-      r.neumann_boundary = pressure_weights(fits, r.surface, x, Condition::Neumann, neumann_);
-      if (r.pressure == PressureGhost::Extrapolated) pressure_weights(fits, r.surface, x, Condition::None, plain_);
+      r.neumann_boundary = pressure_weights(extrapolable, r.surface, x, Condition::Neumann, neumann_);
+      if (r.pressure == PressureGhost::Extrapolated) pressure_weights(extrapolable, r.surface, x, Condition::None, plain_);
       plain_.resize(cloud_.size(), Real(0));
       rows_.push_back(r);
     });
@@ -337,10 +337,10 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
 
   // The pressure weights of a row on the last gathered cloud, appended to w, and the weight of
   // its boundary datum: the fit with the condition, or where it cannot be made the cloud's mean.
-  Real pressure_weights(bool fits, const SurfacePoint<dim, Real>& surface, const Point& x, Condition condition,
+  Real pressure_weights(bool extrapolable, const SurfacePoint<dim, Real>& surface, const Point& x, Condition condition,
                         std::vector<Real>& w) {
     Real boundary = 0;
-    if (LeastSquares<dim, Real>* pressure = fits ? fits_.fit(surface, condition, points_, x) : nullptr) {
+    if (LeastSquares<dim, Real>* pressure = extrapolable ? fits_.fit(surface, condition, points_, x) : nullptr) {
       boundary = pressure->value_weights(x, weights_);
     } else {
       weights_.assign(cells_.size(), Real(1) / Real(cells_.size()));
