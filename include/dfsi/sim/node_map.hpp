@@ -17,6 +17,7 @@
 
 #include "dfsi/core/box.hpp"
 #include "dfsi/grid/grid.hpp"
+#include "dfsi/io/checkpoint.hpp"
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/sim/level_set.hpp"
 #include "dfsi/sim/nodes.hpp"
@@ -35,6 +36,7 @@ class NodeMap {
     owner_.assign(n, -1);
     node_.assign(n, Node::Fluid);
     contact_.assign(n, 0);
+    was_contact_.assign(n, 0);
   }
 
   // Levels, owners and types for the bodies at `placement` (one state per body), each over the
@@ -87,12 +89,17 @@ class NodeMap {
   void accept() {
     previous_ = level_;
     have_previous_ = true;
+    for (std::size_t m : previous_contact_cells_) was_contact_[m] = 0;
+    previous_contact_cells_ = contact_cells_;
+    for (std::size_t m : previous_contact_cells_) was_contact_[m] = 1;
   }
   // The accepted levels, visited with an archive (io/checkpoint.hpp).
   template <class Archive>
   void checkpoint(Archive& archive, const std::string& prefix) {
     archive.value(prefix + "have_previous", have_previous_);
     archive.array(prefix + "previous_level", previous_.data(), previous_.size());
+    io::checkpoint_vector(archive, prefix + "previous_contact", previous_contact_cells_);
+    for (std::size_t m : previous_contact_cells_) was_contact_[m] = 1;
   }
 
   // The node's index in the solvers' cell order.
@@ -104,8 +111,9 @@ class NodeMap {
   bool in_contact(std::ptrdiff_t m) const { return contact_[std::size_t(m)] != 0; }
   // Body b's cells at the placement.
   const Box<dim>& box(std::size_t b) const { return boxes_[b]; }
-  // The fluid-side nodes (ψ > 0) within R of a point, but the node `self`: their indices and
-  // centres.
+  // The fluid-side nodes (ψ > 0) within R of a point, but the node `self` and the nodes that
+  // were the contact's a step ago: their indices and centres. Those are fresh where a contact
+  // opens, a column of them whose values would be extrapolated from each other alone.
   void fluid_cloud(const Vec<dim, Real>& at, Real R, std::ptrdiff_t self, std::vector<std::ptrdiff_t>& cells,
                    std::vector<Vec<dim, Real>>& points) const {
     cells.clear();
@@ -113,7 +121,7 @@ class NodeMap {
     for_each_cell(grid::cells_near(grid_, at, Vec<dim, Real>(Vec<dim, Real>::Zero()), R), [&](int a, int c, int e) {
       const std::ptrdiff_t q = index(a, c, e);
       const Vec<dim, Real> y = grid_.cell_centre(a, c, e);
-      if (q == self || !(level_[std::size_t(q)] > 0) || (y - at).norm() >= R) return;
+      if (q == self || !(level_[std::size_t(q)] > 0) || was_contact_[std::size_t(q)] || (y - at).norm() >= R) return;
       cells.push_back(q);
       points.push_back(y);
     });
@@ -143,6 +151,8 @@ class NodeMap {
   std::vector<Node> node_;
   std::vector<std::uint8_t> contact_;
   std::vector<std::size_t> contact_cells_;
+  std::vector<std::uint8_t> was_contact_;  // the contact's a step ago (the accepted placement)
+  std::vector<std::size_t> previous_contact_cells_;
   bool have_previous_ = false;
   std::vector<Box<dim>> boxes_;
 };

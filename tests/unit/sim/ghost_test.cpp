@@ -1,5 +1,6 @@
 // The sharp-interface building blocks: node classification (Table 3-1) and the least-squares
 // ghost extrapolation (section 3.1.4.2) on a circle and a sphere.
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "dfsi/linalg/fft.hpp"
 #include "dfsi/sim/conditioned_fit.hpp"
 #include "dfsi/sim/least_squares.hpp"
+#include "dfsi/sim/node_map.hpp"
 #include "dfsi/sim/nodes.hpp"
 #include "dfsi/sim/sharp_interface.hpp"
 
@@ -214,6 +216,48 @@ TEST_CASE("Node classification follows Table 3-1, with the hybrid band and fresh
   CHECK(sim::blending(sim::Node::Hybrid, threshold, threshold) == 0);
   CHECK(sim::blending(sim::Node::Fresh, 0.05, threshold) == 1);
   CHECK(sim::blending(sim::Node::Ghost, -0.05, threshold) == 1);
+}
+
+// Where a contact opens, the nodes that were the contact's a step ago are fresh, a column of
+// them between the surfaces: no cloud reads them for that step (their values would be
+// extrapolated from each other alone), and from the next accepted step on they are fluid again.
+TEST_CASE("SIM nodes: where a contact opens, no cloud reads the contact's nodes of the step before", "[sim]") {
+  const double h = 0.1;
+  const grid::Grid<2> g({40, 20}, Vec<2>(0, 0), Vec<2>(4, 2));
+  std::vector<particles::Particle<2>> bodies;
+  for (int b = 0; b < 2; ++b) bodies.emplace_back(b, geometry::Sphere<2>{0.5}, 1.0, rigid::State<2>{}, particles::Motion::Fixed);
+  auto placed_apart = [&](double gap) {
+    std::vector<rigid::State<2>> placement(2);
+    placement[0].position = Vec<2>(1.5, 1);
+    placement[1].position = Vec<2>(2.5 + gap, 1);
+    return placement;
+  };
+  sim::NodeMap<2> nodes(g);
+  const double band = 4 * h, threshold = sim::hybrid_threshold(true, h);
+  nodes.place(bodies, placed_apart(0), band, threshold);
+  std::vector<std::ptrdiff_t> contact;
+  for_each_cell(g.box(), [&](int i, int j, int k) {
+    if (nodes.in_contact(nodes.index(i, j, k))) contact.push_back(nodes.index(i, j, k));
+  });
+  REQUIRE(!contact.empty());
+  nodes.accept();
+  nodes.place(bodies, placed_apart(2 * h), band, threshold);
+  std::vector<std::ptrdiff_t> cells;
+  std::vector<Vec<2>> points;
+  auto reads_the_contact = [&] {
+    int read = 0;
+    nodes.fluid_cloud(Vec<2>(2, 1), 3 * h, -1, cells, points);
+    for (std::ptrdiff_t m : contact) read += int(std::count(cells.begin(), cells.end(), m));
+    return read;
+  };
+  int fresh = 0;
+  for (std::ptrdiff_t m : contact) fresh += nodes.node(m) == sim::Node::Fresh;
+  CHECK(fresh > 0);  // the contact has opened: its nodes are in the fluid now
+  CHECK(reads_the_contact() == 0);
+  CHECK(!cells.empty());  // the fluid around the gap is still read
+  nodes.accept();
+  nodes.place(bodies, placed_apart(2 * h), band, threshold);
+  CHECK(reads_the_contact() == fresh);
 }
 
 TEST_CASE("Ghost extrapolation refuses a cloud that cannot determine it", "[sim]") {
