@@ -1,10 +1,10 @@
 #!/bin/sh
 # Thesis 6.5.2: two cylinders (2D) or two spheres (3D) at Re 20 and 150 with the pseudo pressure
 # (PPCM) and the simplified spring (SSCM), then docs/two_cylinders.png or docs/two_spheres.png;
-# in 2D also SSCM under SIM at Re 20 on 12 and 24 cells per d and at Re 150 on 12 (the thesis
-# ran SIM here too), docs/two_cylinders_sim.png. 2D: 12 cells per d, about 6 minutes on two
-# cores, and the SIM runs about 15 more; 3D: 6 cells per d in a 6 × 6 cross-section, about 35
-# minutes on two cores.
+# in 2D also SSCM under SIM at Re 20 and 150 on 12 and 24 cells per d (the thesis ran SIM here
+# too), docs/two_cylinders_sim.png. 2D: 12 cells per d, about 6 minutes on two cores, and the
+# SIM runs about 25 more; 3D: 6 cells per d in a 6 × 6 cross-section, about 35 minutes on two
+# cores.
 #   benchmarks/run_two_bodies.sh [build] [2|3]
 set -e
 build=${1:-build}
@@ -27,10 +27,12 @@ done
   "$out"/${shape}_sscm_re20_${cells}cells_$method.csv "$out"/${shape}_ppcm_re150_${cells}cells_$method.csv \
   "$out"/${shape}_sscm_re150_${cells}cells_$method.csv
 [ "$dim" = 3 ] && exit 0
-"$build/examples/two_bodies" --re 20 --law sscm --method sim --cells 24 | tail -n 1 &
-for re in 20 150; do
-  "$build/examples/two_bodies" --re $re --law sscm --method sim --cells 12 | tail -n 1
+for cells in 24 12; do
+  for re in 20 150; do
+    "$build/examples/two_bodies" --re $re --law sscm --method sim --cells $cells | tail -n 1 &
+  done
+  wait
 done
-wait
 /usr/bin/python3 benchmarks/plot_two_bodies.py docs/two_cylinders_sim.png "$out"/cylinders_sscm_re20_12cells_sim.csv \
-  "$out"/cylinders_sscm_re20_24cells_sim.csv "$out"/cylinders_sscm_re150_12cells_sim.csv
+  "$out"/cylinders_sscm_re20_24cells_sim.csv "$out"/cylinders_sscm_re150_12cells_sim.csv \
+  "$out"/cylinders_sscm_re150_24cells_sim.csv
