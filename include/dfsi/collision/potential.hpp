@@ -67,8 +67,7 @@ class Potential {
       if (bodies[n].motion() == particles::Motion::Fixed) continue;
       const Real size = geometry::size(bodies[n].shape());
       for (int face = 0; face < 2 * dim; ++face) {
-        const grid::BcKind kind = walls.kind(face / 2, face % 2);
-        if (kind != grid::BcKind::MovingWall && kind != grid::BcKind::Slip) continue;
+        if (!walls.wall(face / 2, face % 2)) continue;
         const Real plane = face % 2 ? g.upper(face / 2) : g.lower(face / 2);
         const Real distance = std::abs(centres_[n][face / 2] - plane);
         if (distance > radii_[n] + law_.reach(size)) continue;

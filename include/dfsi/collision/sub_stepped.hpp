@@ -193,8 +193,7 @@ class SubSteppedContacts {
     for (std::size_t n = 0; n < moving_.size(); ++n) {
       if (!moving_[n].moves()) continue;
       for (int face = 0; face < 2 * dim; ++face) {
-        const grid::BcKind kind = walls.kind(face / 2, face % 2);
-        if (kind != grid::BcKind::MovingWall && kind != grid::BcKind::Slip) continue;  // walls only
+        if (!walls.wall(face / 2, face % 2)) continue;
         const Real plane = face % 2 ? g.upper(face / 2) : g.lower(face / 2);
         if (std::abs(centres_[n][face / 2] - plane) < reach_[n] + margin) wall_candidates_.emplace_back(int(n), face);
       }

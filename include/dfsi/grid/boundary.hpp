@@ -65,6 +65,12 @@ class BoundaryConditions {
   const Condition& face(int axis, int side) const { return faces_[2 * axis + side]; }
   BcKind kind(int axis, int side) const { return face(axis, side).kind; }
   bool periodic(int axis) const { return kind(axis, 0) == BcKind::Periodic; }
+  // A solid wall, which bodies can touch: no-slip (at rest or moving) or slip; not periodic,
+  // inflow or outflow.
+  bool wall(int axis, int side) const {
+    const BcKind k = kind(axis, side);
+    return k == BcKind::MovingWall || k == BcKind::Slip;
+  }
 
   // Stops on conditions that cannot be discretised, naming the face.
   void validate() const {
