@@ -98,6 +98,7 @@ class NodeMap {
   void checkpoint(Archive& archive, const std::string& prefix) {
     archive.value(prefix + "have_previous", have_previous_);
     archive.array(prefix + "previous_level", previous_.data(), previous_.size());
+    for (std::size_t m : previous_contact_cells_) was_contact_[m] = 0;  // restoring replaces them
     io::checkpoint_vector(archive, prefix + "previous_contact", previous_contact_cells_);
     for (std::size_t m : previous_contact_cells_) was_contact_[m] = 1;
   }
