@@ -3,7 +3,11 @@
 // the configured basis where it is well-conditioned, else by the linear one, else none. A cloud
 // squeezed into a gap under two cells between bodies lies almost on a line, and the quadratic
 // fit through it amplifies the fluid's values without bound: a ghost node's Σ |w_j| is about 4
-// on a smooth surface and rose to 179 in a 1.5-cell gap, where the run then diverged.
+// on a smooth surface and rose to 179 in a 1.5-cell gap, where the run then diverged. A basis
+// is taken only where the cloud over-determines it: a fit with exactly as many points as it
+// needs interpolates them, and in the one-cell wedge between a tipping block's face and the
+// floor such rows read each other and grew by 1.5 a step (docs/sim.md). An infinite limit
+// turns the guard off.
 #include <cmath>
 #include <vector>
 
@@ -27,10 +31,12 @@ class ConditionedFit {
 
   // The fit of the cloud with the condition at b whose value at `probe` amplifies the cloud's
   // values at most by the limit (Σ |w_j|): the configured basis's, or the linear one's; nullptr
-  // when neither is determined and within it. The evaluations of the returned fit read it.
+  // when neither is over-determined and within it. The evaluations of the returned fit read it.
   LeastSquares<dim, Real>* fit(const SurfacePoint<dim, Real>& b, Condition condition, const std::vector<Point>& cloud,
                                const Point& probe) {
+    const bool guarded = std::isfinite(limit_);
     for (LeastSquares<dim, Real>* f : {&configured_, &linear_}) {
+      if (guarded && int(cloud.size()) <= f->minimum_cloud()) continue;
       if (!f->fit(b, condition, cloud)) continue;
       f->value_weights(probe, weights_);
       Real amplification = 0;

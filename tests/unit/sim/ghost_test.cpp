@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "dfsi/geometry/block.hpp"
@@ -277,7 +278,8 @@ TEST_CASE("Ghost extrapolation refuses a cloud that cannot determine it", "[sim]
 // A cloud in a gap of a cell between bodies: one column of fluid nodes does not determine the
 // quadratic, a column whose nodes are staggered by a hundredth of a cell determines it only with
 // an amplification far past the limit; both fall back to the linear fit, which reproduces a
-// linear field. A full half-plane of nodes keeps the quadratic, and one node has no fit.
+// linear field. A full half-plane of nodes keeps the quadratic, one node has no fit, and a cloud
+// that determines the quadratic exactly falls back too.
 TEST_CASE("Ghost extrapolation falls back to the linear fit where the cloud leaves the quadratic ill-conditioned", "[sim]") {
   const double h = 0.1;
   sim::ConditionedFit<2> fits({2, 3.0}, h);
@@ -311,6 +313,16 @@ TEST_CASE("Ghost extrapolation falls back to the linear fit where the cloud leav
   REQUIRE(full != nullptr);
   CHECK(full->basis() == 6);
   CHECK(fits.fit(b, sim::Condition::Dirichlet, {Vec<2>(0.5 * h, 0)}, ghost) == nullptr);
+  // five spread nodes determine the quadratic exactly: an interpolation, which the guard leaves
+  // for the linear fit and which only an unguarded fit takes
+  const std::vector<Vec<2>> exact = {Vec<2>(0.5 * h, 0), Vec<2>(1.5 * h, 0), Vec<2>(0.5 * h, h), Vec<2>(0.5 * h, -h),
+                                     Vec<2>(1.5 * h, h)};
+  REQUIRE(quadratic.fit(b, sim::Condition::Dirichlet, exact));
+  REQUIRE(fits.fit(b, sim::Condition::Dirichlet, exact, ghost) != nullptr);
+  CHECK(fits.fit(b, sim::Condition::Dirichlet, exact, ghost)->basis() == 3);
+  sim::ConditionedFit<2> unguarded({2, 3.0, std::numeric_limits<double>::infinity()}, h);
+  REQUIRE(unguarded.fit(b, sim::Condition::Dirichlet, exact, ghost) != nullptr);
+  CHECK(unguarded.fit(b, sim::Condition::Dirichlet, exact, ghost)->basis() == 6);
   sim::ExtrapolationOptions bad;
   bad.amplification_limit = 1;
   CHECK_THROWS_WITH(sim::ConditionedFit<2>(bad, h), Catch::Contains("amplification limit"));
@@ -331,7 +343,7 @@ int rows_the_guard_changes(const Shape& shape, int cells) {
     std::vector<particles::Particle<dim>> body;
     body.emplace_back(0, shape, 2.0, s, particles::Motion::Fixed);
     typename sim::GhostFluid<dim>::Options unguarded;
-    unguarded.extrapolation.amplification_limit = 1e12;
+    unguarded.extrapolation.amplification_limit = std::numeric_limits<double>::infinity();
     sim::GhostFluid<dim> guarded(g), plain(g, unguarded);
     guarded.update(body);
     plain.update(body);
