@@ -1,7 +1,7 @@
 // Two cylinders (2D) or spheres (3D) in a uniform stream collide, the leader catching up the
 // body in its wake (thesis 6.5.2, cases/two_bodies.hpp): writes the distance between the centres
 // and the relative velocity against time as CSV and prints the contact and the final distance.
-//   two_bodies [--dim 2] [--re 20] [--law ppcm|sscm|soft-sphere] [--cells 12] [--end 30]
+//   two_bodies [--dim 2] [--re 20] [--law ppcm|sscm|soft-sphere|repulsion] [--cells 12] [--end 30]
 #include <CLI/CLI.hpp>
 #include <map>
 #include <string>
@@ -20,7 +20,8 @@ int main(int argc, char** argv) try {
   std::string method = dfsi::methods::name(c.method);
   const std::map<std::string, Law> laws{{"ppcm", Law::PseudoPressure},
                                         {"sscm", Law::SimplifiedSpring},
-                                        {"soft-sphere", Law::SoftSphere}};
+                                        {"soft-sphere", Law::SoftSphere},
+                                        {"repulsion", Law::Repulsion}};
   CLI::App app{"two bodies in a stream collide, the leader catching up the body in its wake"};
   app.add_option("--dim", dim, "2: cylinders, 3: spheres")->check(CLI::IsMember({2, 3}))->capture_default_str();
   app.add_option("--re", c.reynolds, "Reynolds number U d / ν")->check(CLI::PositiveNumber)->capture_default_str();
@@ -32,6 +33,7 @@ int main(int argc, char** argv) try {
   app.add_option("--stiffness", c.pseudo_pressure.stiffness, "PPCM: ε_P of (6-32)")->capture_default_str();
   app.add_option("--thickness", c.pseudo_pressure.thickness, "PPCM: ξ of (6-4), a length")->capture_default_str();
   app.add_option("--course", c.spring.course, "SSCM: the collision course σ, a fraction of d")->capture_default_str();
+  app.add_option("--range", c.repulsion.range, "repulsion: the range ρ of (6-2), a fraction of d")->capture_default_str();
   dfsi::io::add_method(app, method);
   CLI11_PARSE(app, argc, argv);
   c.method = dfsi::methods::parse_method(method);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dfsi/cases/common.hpp"
+#include "dfsi/collision/potential.hpp"
 #include "dfsi/collision/pseudo_pressure.hpp"
 #include "dfsi/collision/simplified_spring.hpp"
 #include "dfsi/collision/soft_sphere.hpp"
@@ -18,13 +19,14 @@
 
 namespace dfsi::cases::two_bodies {
 
-enum class Law { PseudoPressure, SimplifiedSpring, SoftSphere };
+enum class Law { PseudoPressure, SimplifiedSpring, SoftSphere, Repulsion };
 
 inline const char* name(Law l) {
   switch (l) {
     case Law::PseudoPressure: return "ppcm";
     case Law::SimplifiedSpring: return "sscm";
     case Law::SoftSphere: return "soft-sphere";
+    case Law::Repulsion: return "repulsion";
   }
   return "";
 }
@@ -48,6 +50,8 @@ struct Case {
     p.course = 0.05;
     return p;
   }();
+  // the law the thesis's SIM and SPMLS runs of this case use: (6-2) with ε_p = 0.001, ρ = 0.12
+  collision::Repulsion repulsion{1e-3, 1e-3, 0.12};
   collision::SoftSphereParameters soft = [] {
     collision::SoftSphereParameters p;
     p.restitution = p.tangential_restitution = 0.5;
@@ -133,11 +137,17 @@ void set_soft(const Case& c, collision::SoftSphere<dim>& law) {
 }
 
 template <int dim>
+void set_repulsion(const Case& c, collision::GlowinskiRepulsion<dim>& law) {
+  law = collision::GlowinskiRepulsion<dim>(c.repulsion);
+}
+
+template <int dim>
 Result run(const Case& c) {
   switch (c.law) {
     case Law::PseudoPressure: return run_with<dim, collision::PseudoPressure>(c, set_pseudo_pressure<dim>);
     case Law::SimplifiedSpring: return run_with<dim, collision::SimplifiedSpring>(c, set_spring<dim>);
     case Law::SoftSphere: return run_with<dim, collision::SoftSphere>(c, set_soft<dim>);
+    case Law::Repulsion: return run_with<dim, collision::GlowinskiRepulsion>(c, set_repulsion<dim>);
   }
   return {};
 }
