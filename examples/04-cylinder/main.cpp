@@ -5,11 +5,12 @@
 //   cylinder impulsive [--cells 32] [--method spm-2p] [--cfl 0.2] [--until 4.9]
 //            the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard (1995),
 //            C_D history (with SIM's pressure and friction parts) as CSV
-//   cylinder moving-frame [--cells 16] [--cells-a-step 0.25] [--method sim] [--pressure-ghost wall-momentum]
+//   cylinder moving-frame [--dim 2] [--cells 16] [--cells-a-step 0.25] [--method sim] [--pressure-ghost wall-momentum]
 //            [--hybrid 0.25; 0 the thesis's blend, inf]: the Galilean check of cases/moving_frame.hpp;
 //            moving-frame --sweep: D/dx 16, 32 × 0.05, 0.1, 0.25, 0.5 cells a step × SIM with the
 //            wall-momentum ghost and the hybrid blends C_H = 0.25, 0, inf, with the extrapolated
-//            ghost, fresh-only SIM and SPM, as CSV
+//            ghost, fresh-only SIM and SPM, as CSV; with --dim 3 (a sphere) D/dx 8, 16 × 0.25, 0.5
+//            cells a step × SIM, SPM 2P, SPM 1P
 #include <string>
 
 #include "dfsi/cases/bluff_body.hpp"
@@ -85,15 +86,15 @@ void print(const moving_frame::Case& c, const moving_frame::Result& r) {
                                   ? fmt::format(", {}", sim::name(c.pressure_ghost))
                                   : "";
   fmt::print(
-      "moving frame Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS {:.4f}, "
-      "largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
-      c.reynolds, c.cells_per_diameter, c.cells_per_step, dfsi::methods::name(c.method), variant, r.mean_difference,
-      r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
+      "moving frame, {}, Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS "
+      "{:.4f}, largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
+      c.dimension == 2 ? "cylinder" : "sphere", c.reynolds, c.cells_per_diameter, c.cells_per_step, dfsi::methods::name(c.method),
+      variant, r.mean_difference, r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
 }
 
 int moving(moving_frame::Case c, bool sweep) {
   if (sweep) {
-    io::CsvWriter csv(io::results_dir() / "moving_frame.csv",
+    io::CsvWriter csv(io::results_dir() / (c.dimension == 2 ? "moving_frame.csv" : "moving_frame_sphere.csv"),
                       {"cells_per_diameter", "cells_per_step", "method", "pressure_ghost", "hybrid_cells_a_step",
                        "mean_difference", "spurious_rms", "largest_difference", "fixed_cd_end", "wall_seconds"});
     using dfsi::methods::Interface;
@@ -104,15 +105,22 @@ int moving(moving_frame::Case c, bool sweep) {
       Ghost ghost;
       double hybrid_cells_a_step;
     };
-    const std::vector<Variant> variants{{Interface::Sim, Ghost::WallMomentum, bounded},
-                                        {Interface::Sim, Ghost::WallMomentum, thesis},
-                                        {Interface::Sim, Ghost::WallMomentum, spatial},
-                                        {Interface::Sim, Ghost::Extrapolated, bounded},
-                                        {Interface::SimFresh, Ghost::WallMomentum, bounded},
-                                        {Interface::Spm2P, Ghost::WallMomentum, bounded},
-                                        {Interface::Spm1P, Ghost::WallMomentum, bounded}};
-    for (int cells : {16, 32})
-      for (double per_step : {0.05, 0.1, 0.25, 0.5})  // at 0.75 the fixed run's convection blows up too
+    std::vector<Variant> variants{{Interface::Sim, Ghost::WallMomentum, bounded},
+                                  {Interface::Sim, Ghost::WallMomentum, thesis},
+                                  {Interface::Sim, Ghost::WallMomentum, spatial},
+                                  {Interface::Sim, Ghost::Extrapolated, bounded},
+                                  {Interface::SimFresh, Ghost::WallMomentum, bounded},
+                                  {Interface::Spm2P, Ghost::WallMomentum, bounded},
+                                  {Interface::Spm1P, Ghost::WallMomentum, bounded}};
+    std::vector<int> grids{16, 32};
+    std::vector<double> steps{0.05, 0.1, 0.25, 0.5};  // at 0.75 the fixed run's convection blows up too
+    if (c.dimension == 3) {  // the sphere: each method as it runs by default, on what fits in minutes a run
+      variants = {variants[0], variants[5], variants[6]};
+      grids = {8, 16};
+      steps = {0.25, 0.5};
+    }
+    for (int cells : grids)
+      for (double per_step : steps)
         for (const Variant& v : variants) {
           c.cells_per_diameter = cells;
           c.cells_per_step = per_step;
@@ -124,8 +132,10 @@ int moving(moving_frame::Case c, bool sweep) {
           csv.row({double(cells), per_step, double(int(v.method)), double(int(v.ghost)), v.hybrid_cells_a_step, r.mean_difference,
                    r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds});
         }
-    fmt::print("CSV in {} (method: 0 2P, 1 1P, 2 SIM, 3 SIM fresh only; pressure ghost: 1 extrapolated, 3 wall momentum)\n",
-               csv.path().string());
+    std::string codes;
+    for (Interface m : dfsi::methods::all_interfaces) codes += fmt::format("{} {}, ", int(m), dfsi::methods::name(m));
+    fmt::print("CSV in {} (method: {}pressure ghost: {} {}, {} {})\n", csv.path().string(), codes, int(Ghost::Extrapolated),
+               sim::name(Ghost::Extrapolated), int(Ghost::WallMomentum), sim::name(Ghost::WallMomentum));
     return 0;
   }
   print(c, moving_frame::run(c));
@@ -171,6 +181,9 @@ int main(int argc, char** argv) try {
   moving_frame::Case frame;
   std::string frame_method = "sim", frame_ghost = sim::name(frame.pressure_ghost);
   bool sweep = false;
+  moving_app->add_option("--dim", frame.dimension, "2: a cylinder, 3: a sphere (in an 8 × 4 × 4 box)")
+      ->check(CLI::IsMember({2, 3}))
+      ->capture_default_str();
   moving_app->add_option("--cells", frame.cells_per_diameter, "cells per diameter")
       ->check(CLI::Range(2, 4096))
       ->capture_default_str();

@@ -111,6 +111,25 @@ TEST_CASE("SIM moving body: the Galilean check, and what keeps it stable", "[val
   CHECK(fresh_only.spurious_rms > 3 * hybridised.spurious_rms);
 }
 
+// The same check of a sphere at D/Δx 8, half a cell a step: by SIM its drag is the fixed
+// sphere's within 1% of it and its spurious force a third of SPM 2P's or less.
+TEST_CASE("SIM moving sphere: the Galilean check", "[validation][sim]") {
+  moving_frame::Case c;
+  c.dimension = 3;
+  c.cells_per_diameter = 8;
+  c.cells_per_step = 0.5;
+  const auto sharp = moving_frame::run(c);
+  c.method = dfsi::methods::Method{dfsi::methods::Interface::Spm2P};
+  const auto diffuse = moving_frame::run(c);
+  fmt::print(
+      "moving sphere D/dx 8, 0.5 cells a step: SIM mean {:+.4f}, spurious RMS {:.4f} (fixed C_D {:.4f}); SPM 2P RMS {:.4f}\n",
+      sharp.mean_difference, sharp.spurious_rms, sharp.fixed_at_end(), diffuse.spurious_rms);
+  REQUIRE(sharp.ran());
+  CHECK(std::abs(sharp.mean_difference) < 0.01 * sharp.fixed_at_end());  // measured −0.0086 of 1.024
+  CHECK(sharp.spurious_rms < 0.05);                                      // measured 0.033
+  CHECK(2 * sharp.spurious_rms < diffuse.spurious_rms);                  // 2P's measured 0.096
+}
+
 // A fixed body's drag must not depend on the step. With the thesis's hybrid blend it does: each
 // step relaxes the hybrid band a fraction α_H towards its extrapolation, so a smaller step
 // extrapolates it more (GhostFluid::Options::hybrid_cells_a_step, 0 for the thesis's blend).

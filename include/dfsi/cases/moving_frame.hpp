@@ -1,9 +1,11 @@
 #pragma once
-// The Galilean check of a moving body: in a box periodic both ways, a cylinder (D = 1) moving at
-// V = 1 through fluid at rest is the fixed cylinder in fluid moving at −V, seen from a moving
-// frame, so the two drag histories must agree to the discretisation error of a moving
-// interface. The difference measures what a body crossing cells adds: the spurious force of
-// nodes changing type (fresh, hybrid, ghost, solid), at so many cells crossed a step.
+// The Galilean check of a moving body: in a box periodic every way (8 × 4, or 8 × 4 × 4), a
+// cylinder or a sphere (D = 1) moving at V = 1 through fluid at rest is the fixed body in fluid
+// moving at −V, seen from a moving frame, so the two drag histories must agree to the
+// discretisation error of a moving interface. The difference measures what a body crossing
+// cells adds: the spurious force of nodes changing type (fresh, hybrid, ghost, solid), at so
+// many cells crossed a step.
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -17,6 +19,7 @@ namespace dfsi::cases::moving_frame {
 using namespace dfsi;
 
 struct Case {
+  int dimension = 2;  // 2: a cylinder, 3: a sphere
   int cells_per_diameter = 16;
   double cells_per_step = 0.25;  // V Δt / Δx
   double reynolds = 100;
@@ -39,29 +42,37 @@ struct Result {
 
 // One run: the body moving (true) or fixed in the moving stream; C_D after every step, up to the
 // step where the run blew up, if it did.
-inline std::vector<double> drag_history(const Case& c, bool moving, double& seconds) {
+template <int dim>
+std::vector<double> drag_history_in(const Case& c, bool moving, double& seconds) {
   const double V = 1, h = 1.0 / c.cells_per_diameter;
-  grid::Grid<2> g({8 * c.cells_per_diameter, 4 * c.cells_per_diameter}, Vec<2>(0, 0), Vec<2>(8, 4));
-  grid::BoundaryConditions<2> bc;
-  bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
-  methods::Settings<2> settings;
+  std::array<int, dim> cells;
+  cells.fill(4 * c.cells_per_diameter);
+  cells[0] = 8 * c.cells_per_diameter;
+  Vec<dim> upper = Vec<dim>::Constant(4);
+  upper[0] = 8;
+  grid::Grid<dim> g(cells, Vec<dim>::Zero(), upper);
+  grid::BoundaryConditions<dim> bc;
+  for (int axis = 0; axis < dim; ++axis) bc.set_axis(axis, grid::BoundaryCondition<dim>::periodic());
+  const Vec<dim> stream = -V * Vec<dim>::UnitX();
+  const double area = dim == 2 ? 1.0 : M_PI / 4;  // the body's frontal area (D = 1)
+  methods::Settings<dim> settings;
   settings.reynolds = c.reynolds;
   settings.cfl = c.cells_per_step;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   return methods::with_solver(c.method, g, bc, V / c.reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
-    solver.flow().set_initial([&](const Vec<2>&) { return moving ? Vec<2>(0, 0) : Vec<2>(-V, 0); });
-    rigid::State<2> start;
-    start.position = Vec<2>(2, 2);
+    solver.flow().set_initial([&](const Vec<dim>&) { return moving ? Vec<dim>::Zero() : stream; });
+    rigid::State<dim> start;
+    start.position = Vec<dim>::Constant(2);
     if (moving)
-      solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, 1.0, [start, V](double t) {
+      solver.add(particles::Particle<dim>(0, geometry::Sphere<dim>{0.5}, 1.0, [start, stream](double t) {
         auto s = start;
-        s.position[0] += V * t;
-        s.velocity = Vec<2>(V, 0);
+        s.velocity = -stream;
+        s.position -= stream * t;
         return s;
       }));
-    else solver.add(particles::Particle<2>(0, geometry::Sphere<2>{0.5}, 1.0, start, particles::Motion::Fixed));
+    else solver.add(particles::Particle<dim>(0, geometry::Sphere<dim>{0.5}, 1.0, start, particles::Motion::Fixed));
     const double dt = c.cells_per_step * h / V;
     std::vector<double> cd;
     RunSettings<Solver> run;
@@ -70,7 +81,7 @@ inline std::vector<double> drag_history(const Case& c, bool moving, double& seco
     run.progress_seconds = 1e9;
     run.observe = [&](const Solver& s) {
       // the drag opposes the motion relative to the fluid: −x
-      if (s.flow().steps() > 0) cd.push_back(-2 * s.interface().loads()[0].force[0]);
+      if (s.flow().steps() > 0) cd.push_back(-2 * s.interface().loads()[0].force[0] / area);
     };
     try {
       seconds += dfsi::run(solver, run).wall_seconds;
@@ -79,6 +90,11 @@ inline std::vector<double> drag_history(const Case& c, bool moving, double& seco
     }
     return cd;
   });
+}
+
+inline std::vector<double> drag_history(const Case& c, bool moving, double& seconds) {
+  if (c.dimension != 2 && c.dimension != 3) fail("moving frame: the dimension is 2 or 3, not {}", c.dimension);
+  return c.dimension == 2 ? drag_history_in<2>(c, moving, seconds) : drag_history_in<3>(c, moving, seconds);
 }
 
 inline Result run(const Case& c) {
