@@ -37,10 +37,11 @@ int main(int argc, char** argv) try {
   dfsi::io::add_method(app, method);
   CLI11_PARSE(app, argc, argv);
   c.method = dfsi::methods::parse_method(method);
-  const Result r = dim == 2 ? run<2>(c) : run<3>(c);
   const std::string tag = fmt::format("{}_{}_re{:g}_{}cells_{}", dim == 2 ? "cylinders" : "spheres", name(c.law), c.reynolds,
                                       c.cells_per_diameter, dfsi::methods::name(c.method));
   const auto file = dfsi::io::results_dir() / "two_bodies" / (tag + ".csv");
+  c.output = dfsi::io::results_dir() / "two_bodies" / tag;  // the runner's series, kept if the run fails
+  const Result r = dim == 2 ? run<2>(c) : run<3>(c);
   dfsi::io::CsvWriter csv(file, {"t", "distance", "relative_velocity"});
   for (const Sample& x : r.samples) csv.row({x.t, x.distance, x.relative});
   fmt::print(

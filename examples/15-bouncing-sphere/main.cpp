@@ -38,12 +38,13 @@ int main(int argc, char** argv) try {
   dfsi::io::add_method(app, method);
   CLI11_PARSE(app, argc, argv);
   c.method = dfsi::methods::parse_method(method);
-  const Result r = run(c);
   const std::string contact = c.law == Law::WetSimplifiedSpring
                                   ? fmt::format("course{:g}", c.course)
                                   : fmt::format("lubricated{:g}e{:g}", c.film_cells, c.dry_restitution);
-  const auto file = dfsi::io::results_dir() / "bouncing_sphere" /
-                    fmt::format("gap_{}cells_{}_{}.csv", c.cells_per_diameter, contact, dfsi::methods::name(c.method));
+  const std::string tag = fmt::format("gap_{}cells_{}_{}", c.cells_per_diameter, contact, dfsi::methods::name(c.method));
+  const auto file = dfsi::io::results_dir() / "bouncing_sphere" / (tag + ".csv");
+  c.output = dfsi::io::results_dir() / "bouncing_sphere" / tag;  // the runner's series, kept if the run fails
+  const Result r = run(c);
   dfsi::io::CsvWriter csv(file, {"t_s", "gap_over_d", "vertical_velocity"});
   for (const Sample& x : r.samples) csv.row({x.t, x.gap, x.w});
   const Comparison k = compare(r);

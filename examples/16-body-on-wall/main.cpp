@@ -47,10 +47,11 @@ int main(int argc, char** argv) try {
   if (epsilon > 0) c.epsilon = epsilon;
   if (law == "sscm") c.law = Case::Law::SimplifiedSpring;
   c.method = dfsi::methods::parse_method(method);
-  const Result r = run(c);
   const std::string variant = which == "block" ? (friction ? "friction" : "frictionless") : fmt::format("re{:g}", reynolds);
   const std::string tag = fmt::format("{}_{}_{}_h{:g}", which, variant, law, c.spacing);
   const auto file = dfsi::io::results_dir() / "body_on_wall" / (tag + ".csv");
+  c.output = dfsi::io::results_dir() / "body_on_wall" / tag;  // the runner's series, kept if the run fails
+  const Result r = run(c);
   dfsi::io::CsvWriter csv(file, {"t", "x", "y", "angle", "u", "v", "spin"});
   for (const Sample& x : r.samples) csv.row({x.t, x.x, x.y, x.angle, x.u, x.v, x.spin});
   const Sample& last = r.samples.back();

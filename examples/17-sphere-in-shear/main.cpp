@@ -36,9 +36,10 @@ int main(int argc, char** argv) try {
   if (law == "soft-sphere") c.law = Case::Law::SoftSphere;
   c.method = dfsi::methods::parse_method(method);
   if (aitken) c.coupling = dfsi::coupling::Method::Aitken;
-  const Result r = run(c);
   const std::string tag = fmt::format("re{:g}_{}_d{}", c.reynolds, law, c.cells_per_diameter);
   const auto file = dfsi::io::results_dir() / "sphere_in_shear" / (tag + ".csv");
+  c.output = dfsi::io::results_dir() / "sphere_in_shear" / tag;  // the runner's series, kept if the run fails
+  const Result r = run(c);
   dfsi::io::CsvWriter csv(file, {"t", "x", "gap", "u", "rolling"});
   for (const Sample& x : r.samples) csv.row({x.t, x.x, x.gap, x.u, x.rolling});
   const Sample& last = r.samples.back();

@@ -57,6 +57,8 @@ struct Case {
   // projections do between near-parallel constraints (the block's load drifts by 3e-4 of itself a
   // pass), and its sub-iterations do not reach (4-27)
   methods::Method method{methods::Interface::Spm1P, true};
+  // the runner's series and checkpoints (cases/common.hpp, run_at_cfl); none when empty
+  std::filesystem::path output;
 };
 
 inline Case copper_block(bool friction) {
@@ -142,7 +144,7 @@ Result run_with(const Case& c) {
     solver.options().epsilon = c.epsilon;
     Result result;
     double rebound_height = 0;
-    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl);
+    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl, c.output);
     run.observe = [&](const Solver& now) {
       const auto& b = now.particles()[0].state();
       const Sample x{now.time(),    b.position[0], b.position[1],        b.orientation.angle(),

@@ -42,6 +42,8 @@ struct Case {
   double dry_restitution = 0.97;  // of the soft sphere: steel on glass
   double film_cells = 1;          // of the soft sphere: the lubrication below this gap
   methods::Method method{methods::Interface::Spm2P, true};
+  // the runner's series and checkpoints (cases/common.hpp, run_at_cfl); none when empty
+  std::filesystem::path output;
 };
 
 struct Sample {
@@ -74,7 +76,7 @@ Result run(const Case& c, const Collision<3, double>& collision) {
     solver.options().velocity_scale = approach_speed;
     solver.options().length_scale = 1;
     Result result;
-    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl);
+    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl, c.output);
     run.observe = [&](const Solver& solver) {
       const auto& st = solver.particles()[0].state();
       result.samples.push_back({solver.time(), double(st.position[1]) - 0.5, double(st.velocity[1])});

@@ -39,13 +39,17 @@ grid::BoundaryConditions<dim> stream_through(const Vec<dim>& U) {
   return bc;
 }
 
-// A case's run to end_time at a CFL number, its progress printed every 10 s of wall time.
+// A case's run to end_time at a CFL number, its progress printed every 10 s of wall time. Given
+// an output folder, the runner keeps the bodies' series there every step (trajectory.csv,
+// loads.csv) and a checkpoint every 5 minutes, so that a run that fails or is killed keeps what
+// it computed (dfsi/run.hpp); none without one.
 template <class Solver>
-RunSettings<Solver> run_at_cfl(double end_time, double cfl) {
+RunSettings<Solver> run_at_cfl(double end_time, double cfl, const std::filesystem::path& output = {}) {
   RunSettings<Solver> run;
   run.end_time = end_time;
   run.cfl = cfl;
   run.progress_seconds = 10;
+  run.output = output;
   return run;
 }
 

@@ -38,6 +38,8 @@ struct Case {
   // the body is 2.5 times the fluid's density: explicit coupling gives Aitken's u and −a ω_z to
   // four digits in under a third of the time
   coupling::Method coupling = coupling::Method::Explicit;
+  // the runner's series and checkpoints (cases/common.hpp, run_at_cfl); none when empty
+  std::filesystem::path output;
 };
 
 struct Sample {
@@ -81,7 +83,7 @@ Result run(const Case& c, const Law<3, double>& law) {
     solver.options().velocity_scale = 1;
     solver.options().length_scale = c.diameter;
     Result result;
-    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl);
+    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl, c.output);
     run.observe = [&](const Solver& now) {
       const auto& b = now.particles()[0].state();
       result.samples.push_back({now.time(), b.position[0], b.position[1] - a, b.velocity[0], -a * double(b.angular_velocity[2])});

@@ -58,6 +58,8 @@ struct Case {
     return p;
   }();
   methods::Method method{methods::Interface::Spm2P, true};
+  // the runner's series and checkpoints (cases/common.hpp, run_at_cfl); none when empty
+  std::filesystem::path output;
 };
 
 struct Sample {
@@ -101,7 +103,7 @@ Result run_with(const Case& c, void (*configure)(const Case&, Collision<dim>&)) 
     solver.options().velocity_scale = 1;
     solver.options().length_scale = 1;
     Result result;
-    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl);
+    RunSettings<Solver> run = run_at_cfl<Solver>(c.end_time, c.cfl, c.output);
     bool parted = false;
     run.observe = [&](const Solver& s) {
       const auto &a = s.particles()[0].state(), &b = s.particles()[1].state();
