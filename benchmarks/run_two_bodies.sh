@@ -3,8 +3,9 @@
 # (PPCM) and the simplified spring (SSCM), then docs/two_cylinders.png or docs/two_spheres.png;
 # in 2D also the repulsion (6-2) the thesis's SIM runs use, by SPM and by SIM, and SSCM under
 # SIM at Re 20 and 150 on 12 and 24 cells per d, docs/two_cylinders_sim.png. 2D: 12 cells per
-# d, about 8 minutes on two cores, and the SIM runs about 30 more; 3D: 6 cells per d in a
-# 6 × 6 cross-section, about 35 minutes on two cores.
+# d, about 5 minutes on two cores, and the SIM runs about 20 more (from the single runs' times
+# in docs/collision.md); 3D: 6 cells per d in a 6 × 6 cross-section, about 35 minutes on two
+# cores.
 #   benchmarks/run_two_bodies.sh [build] [2|3]
 set -e
 build=${1:-build}
