@@ -7,7 +7,7 @@
 //   hydrodynamic_radius drag --dim 3 --cells 8,16 --methods spm-2p,spm-2p-cal,sim --sigma 0.5
 //            each method at the particle Reynolds number Re = U d / ν (--reynolds, 0.1): the drag's
 //            error against the array's Stokes drag on the exact body; appends to build/results/array_drag.csv
-//   both take --box (L/d, 3); --help lists the options.
+//   both take --box (L/d, 3) and --penalty (SPM 1P's η); --help lists the options.
 #include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
@@ -28,25 +28,27 @@ struct Options {
   std::vector<std::string> methods{"spm-2p"};
   std::vector<double> xis{0}, sigmas{0.1};
   double reynolds = 0.1, side = 3;
+  double penalty = spm::Parameters<2>{}.penalty;  // SPM 1P's η
   std::string csv;
 };
 
 // Each method's drag at Re on each grid, against the array's Stokes drag.
 void drag(const Options& o) {
   io::CsvWriter csv(io::results_dir() / "array_drag.csv",
-                    {"dim", "method", "cells_per_diameter", "box", "sigma", "reynolds", "mean_velocity", "drag_error",
+                    {"dim", "method", "cells_per_diameter", "box", "sigma", "reynolds", "penalty", "mean_velocity", "drag_error",
                      "radius_error", "steps", "wall_seconds"},
                     true);
   const double sigma = o.sigmas.front(), reynolds = o.reynolds, side = o.side;
   for (int n : o.cells)
     for (const auto& text : o.methods) {
       const auto method = dfsi::methods::parse_method(text);
-      const Result r = o.dim == 2 ? run<2>(n, method, sigma, side, reynolds) : run<3>(n, method, sigma, side, reynolds);
+      const Result r =
+          o.dim == 2 ? run<2>(n, method, sigma, side, reynolds, o.penalty) : run<3>(n, method, sigma, side, reynolds, o.penalty);
       csv.row(std::vector<std::string>{std::to_string(o.dim), dfsi::methods::name(method), std::to_string(n),
                                        fmt::format("{:g}", side), fmt::format("{:g}", sigma), fmt::format("{:g}", reynolds),
-                                       fmt::format("{:.10g}", r.mean_velocity), fmt::format("{:.6f}", r.drag_error),
-                                       fmt::format("{:.6f}", r.radius_error), std::to_string(r.steps),
-                                       fmt::format("{:.1f}", r.wall_seconds)});
+                                       fmt::format("{:g}", o.penalty), fmt::format("{:.10g}", r.mean_velocity),
+                                       fmt::format("{:.6f}", r.drag_error), fmt::format("{:.6f}", r.radius_error),
+                                       std::to_string(r.steps), fmt::format("{:.1f}", r.wall_seconds)});
       fmt::print(stderr, "{}D {} d/dx {} sigma {:g} Re {:g}: drag {:+.2f}% from the array's Stokes drag ({} steps, {:.1f} s)\n",
                  o.dim, dfsi::methods::label(method), n, sigma, reynolds, 100 * r.drag_error, r.steps, r.wall_seconds);
     }
@@ -59,17 +61,19 @@ void radius(const Options& o) {
   const int cells = o.cells.front();
   const auto path = o.csv.empty() ? io::results_dir() / "hydrodynamic_radius.csv" : std::filesystem::path(o.csv);
   io::CsvWriter csv(path,
-                    {"dim", "form", "cells_per_diameter", "box", "xi_over_dx", "sigma", "mean_velocity", "radius_error", "steps",
-                     "wall_seconds"},
+                    {"dim", "form", "cells_per_diameter", "box", "xi_over_dx", "sigma", "penalty", "mean_velocity",
+                     "radius_error", "steps", "wall_seconds"},
                     true);
   for (double sigma : o.sigmas)
     for (double xi : o.xis) {
       const dfsi::methods::Method method{form, !(xi > 0), xi > 0 ? xi : 0};  // 0: calibrated
-      const Result r = o.dim == 2 ? run<2>(cells, method, sigma, o.side) : run<3>(cells, method, sigma, o.side);
+      const Result r =
+          o.dim == 2 ? run<2>(cells, method, sigma, o.side, 0, o.penalty) : run<3>(cells, method, sigma, o.side, 0, o.penalty);
       csv.row(std::vector<std::string>{std::to_string(o.dim), dfsi::methods::name(form), std::to_string(cells),
                                        fmt::format("{:g}", o.side), fmt::format("{:g}", xi), fmt::format("{:g}", sigma),
-                                       fmt::format("{:.10g}", r.mean_velocity), fmt::format("{:.6f}", r.radius_error),
-                                       std::to_string(r.steps), fmt::format("{:.1f}", r.wall_seconds)});
+                                       fmt::format("{:g}", o.penalty), fmt::format("{:.10g}", r.mean_velocity),
+                                       fmt::format("{:.6f}", r.radius_error), std::to_string(r.steps),
+                                       fmt::format("{:.1f}", r.wall_seconds)});
       fmt::print(stderr, "{}D {} d/dx {} xi/dx {:g} sigma {:g}: a_h/a - 1 = {:+.4f} ({} steps, {:.1f} s)\n", o.dim,
                  dfsi::methods::name(form), cells, xi, sigma, r.radius_error, r.steps, r.wall_seconds);
     }
@@ -85,6 +89,7 @@ int main(int argc, char** argv) try {
     c->add_option("--dim", o.dim, "2 or 3")->check(CLI::IsMember({2, 3}));
     c->add_option("--cells", o.cells, "cells per diameter (drag: a list)")->delimiter(',');
     c->add_option("--box", o.side, "the array's period L/d")->check(CLI::PositiveNumber);
+    c->add_option("--penalty", o.penalty, "SPM 1P's penalty η")->check(CLI::PositiveNumber)->capture_default_str();
   };
   CLI::App* r = app.add_subcommand("radius", "SPM's error in radius against ξ/Δx and σ (Stokes flow)");
   common(r);

@@ -14,7 +14,7 @@ here = Path(__file__).resolve().parent.parent
 run = np.genfromtxt(folder / "settling_disk_trajectory.csv", delimiter=",", names=True)
 ref = np.loadtxt(here / "examples/05-settling-disk/bergmann2014_fig19_falling_disk_2x6_y_vs_t.csv", comments="#", delimiter=",")
 fig, ax = plt.subplots(1, 2, figsize=(10, 4.5))
-ax[0].plot(run["t"], run["y"], "-", label="dfsi, SPM 2P + Aitken")
+ax[0].plot(run["t"], run["y"], "-", label="dfsi, SPM 1P (calibrated) + Aitken")
 ax[0].plot(ref[:, 0], ref[:, 1], "o", mfc="none", ms=4, label="Bergmann et al. (2014)")
 ax[0].set(xlabel="t [s]", ylabel="height of the centre [cm]")
 ax[1].plot(run["t"], -run["vy"], "-", label="dfsi")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up (Debian packages, build) and runs the main example: the settling disk of Glowinski
-# et al. (2001) with SPM and Aitken-coupled sub-iterations, against Bergmann et al. (2014).
+# et al. (2001) with SPM 1P (the library's default) and Aitken-coupled sub-iterations,
+# against Bergmann et al. (2014).
 # Writes VTI frames, the trajectory (CSV) and a PNG under build/results/settling_disk.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)

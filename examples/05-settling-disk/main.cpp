@@ -1,6 +1,7 @@
 // The settling disk of Glowinski et al. (2001): writes VTI frames and the trajectory as CSV, and
 // prints the largest deviation of its height from Bergmann et al. (2014).
-//   settling_disk [--cells 16] [--coupling aitken] [--method spm-2p] [--output DIR] ...   (--help lists them)
+//   settling_disk [--cells 16] [--coupling aitken] [--method spm-1p-cal] [--output DIR] ...   (--help lists them)
+// The default method is the library's (DefaultPolicies, the calibrated thickness): SPM 1P.
 #include <CLI/CLI.hpp>
 
 #include "dfsi/cases/settling_disk.hpp"
@@ -11,7 +12,7 @@ using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 int main(int argc, char** argv) try {
   settling_disk::Case c;
   c.lands = true;
-  std::string coupling = "aitken", method_name = "spm-2p";
+  std::string coupling = "aitken", method_name = "spm-1p-cal";  // the library's default
   std::filesystem::path out = dfsi::io::results_dir() / "settling_disk";
   CLI::App app{"The settling disk of Glowinski et al. (2001) against the trajectory of Bergmann et al. (2014)"};
   app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 4096))->capture_default_str();

@@ -4,7 +4,7 @@
 // coupling (explicit, constant, Aitken, quasi-Newton) with each SPM form (2P; 1P as the thesis
 // has it; 1P with the loads' damping) still runs through the start-up transient (the thesis:
 // 0.009 for SPM, 0.025 for SIM).
-//   disk_in_channel map [--cells 8] [--end 3] [--sim]   the map (--sim: of SIM alone)
+//   disk_in_channel map [--cells 8] [--end 3] [--sim] [--penalty η]   the map (--sim: of SIM alone)
 //   disk_in_channel run --ratio 0.001 --coupling quasi-newton --method spm-1p [--cells 8] [--end 3]
 //            one run; the methods are spm-2p, spm-1p, spm-1p-lagged (the thesis's 1P) and sim
 #include <CLI/CLI.hpp>
@@ -20,12 +20,13 @@ int main(int argc, char** argv) try {
   CLI::App app{"A free disk released in a uniform stream between moving walls, Re 400: the stability map of the couplings"};
   app.require_subcommand(1);
   int cells = 8;
-  double end_time = 3, gamma = 1;
+  double end_time = 3, gamma = 1, penalty = spm::Parameters<2>{}.penalty;
   bool sim_only = false;
   std::string coupling_name = "aitken", form_name = "spm-1p";
   auto common = [&](CLI::App* c) {
     c->add_option("--cells", cells, "cells per diameter")->check(CLI::Range(2, 256))->capture_default_str();
     c->add_option("--end", end_time, "the end time in d / U")->check(CLI::PositiveNumber)->capture_default_str();
+    c->add_option("--penalty", penalty, "SPM 1P's penalty η")->check(CLI::PositiveNumber)->capture_default_str();
   };
   CLI::App* map_app = app.add_subcommand("map", "the smallest density ratio each coupling and method runs at, by bisection");
   common(map_app);
@@ -43,7 +44,7 @@ int main(int argc, char** argv) try {
   if (run_app->parsed()) {
     const auto method = coupling::parse_method(coupling_name);
     const Form form = parse_form(form_name);
-    const Run r = run(gamma, method, form, cells, end_time);
+    const Run r = run(gamma, method, form, cells, end_time, penalty);
     fmt::print("ρs/ρf {:g}, {} {}: {}; V = {:.4f} at the end, {:.1f} sub-iterations, {:.0f} s\n", gamma, label(form),
                coupling::name(method), r.stable ? "runs" : r.failure, r.final_velocity, r.mean_subiterations, r.wall_seconds);
     return r.stable ? 0 : 1;
@@ -59,7 +60,7 @@ int main(int argc, char** argv) try {
   for (Form form : forms)
     for (auto method :
          {coupling::Method::Explicit, coupling::Method::Constant, coupling::Method::Aitken, coupling::Method::QuasiNewton}) {
-      const Threshold t = bisect(method, form, cells, end_time, runs);
+      const Threshold t = bisect(method, form, cells, end_time, runs, penalty);
       map.row(std::vector<std::string>{coupling::name(method), label(form), fmt::format("{:.6g}", t.stable),
                                        fmt::format("{:.6g}", t.unstable), std::to_string(t.runs)});
       fmt::print("{} {}: runs at ρs/ρf = {:.4g}, fails at {:.4g}\n", label(form), coupling::name(method), t.stable, t.unstable);

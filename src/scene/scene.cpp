@@ -451,7 +451,7 @@ Scene read(const std::filesystem::path& file) {
   }
   {
     Section s(sub_table(root, "method", file, false), "method", file);
-    sc.interface = s.text("interface", std::string("spm-2p"), {"spm-1p", "spm-2p", "sim", "sim-fresh"});
+    sc.interface = s.text("interface", std::string("spm-1p"), {"spm-1p", "spm-2p", "sim", "sim-fresh"});
     sc.interface_thickness = s.number("interface_thickness", 0.0, 0);
     sc.reynolds = s.number("reynolds", 0.0, 0);
     if (const toml::node* n = s.node("thickness")) {

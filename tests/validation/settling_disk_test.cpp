@@ -1,7 +1,9 @@
 // The settling disk (thesis section 4.2.4) with SPM 2P: strongly coupled with Aitken
 // relaxation it follows Bergmann et al. (2014) and lands on the floor by the soft-sphere law,
-// where it comes to rest; explicitly coupled it diverges. SPM 1P follows
-// it too once its loads take the inner fluid's momentum rate (spm/one_projection.hpp).
+// where it comes to rest; explicitly coupled too, its density ratio 1.5 above 2P's explicit
+// limit (0.36, examples/09), once the step also keeps the fluid's CFL number in bounds. SPM 1P, with its loads' inner
+// momentum rate and its penalty η = 3 (spm/one_projection.hpp), follows it more closely than
+// 2P on the same grid.
 #include <catch2/catch.hpp>
 
 #include "dfsi/cases/settling_disk.hpp"
@@ -43,22 +45,33 @@ TEST_CASE("The settling disk with Aitken coupling follows Bergmann et al. (2014)
   CHECK(std::abs(end.vy) < 0.01);
 }
 
-TEST_CASE("The settling disk with SPM 1P follows Bergmann et al. (2014) as closely as 2P's first grids",
+TEST_CASE("The settling disk with SPM 1P follows Bergmann et al. (2014) more closely than 2P on 16 cells",
           "[validation][settling-disk]") {
-  settling_disk::Case c;
+  settling_disk::Case c;                               // 16 cells per diameter
   c.method = {dfsi::methods::Interface::Spm1P, true};  // the calibrated thickness
   const auto r = settling_disk::run(c);
   const auto d = settling_disk::compare(r);
-  fmt::print("settling disk, SPM 1P calibrated: max |y - y_B| {:.4f} cm at t = {:.3f}, peak fall speed {:.2f} cm/s\n", d.max_dy,
-             d.at, r.peak_fall_speed);
+  c.method = {dfsi::methods::Interface::Spm2P, true};
+  const auto two = settling_disk::compare(settling_disk::run(c));
+  fmt::print(
+      "settling disk, calibrated: SPM 1P max |y - y_B| {:.4f} cm at t = {:.3f}, peak fall speed {:.2f} cm/s; 2P {:.4f} cm\n",
+      d.max_dy, d.at, r.peak_fall_speed, two.max_dy);
   CHECK(d.points > 40);
-  CHECK(d.max_dy < 0.25);  // 0.46 cm when its loads carried the inner fluid's inertia
+  CHECK(d.max_dy < 0.20);  // 0.110 measured; 0.22 with the thesis's η = 1, 0.46 when its loads carried the inner fluid's inertia
+  CHECK(d.max_dy <= two.max_dy);  // 0.135
   CHECK(r.peak_fall_speed > 12.0);
   CHECK(r.peak_fall_speed < 15.0);
 }
 
-TEST_CASE("The settling disk diverges with explicit coupling", "[validation][settling-disk]") {
+TEST_CASE("The settling disk runs with explicit coupling", "[validation][settling-disk]") {
   settling_disk::Case c;
   c.coupling = dfsi::coupling::Method::Explicit;
-  CHECK_THROWS_WITH(settling_disk::run(c), Catch::Contains("diverged"));  // the CFL limit, before it leaves the box
+  c.lands = true;
+  const auto r = settling_disk::run(c);
+  const auto d = settling_disk::compare(r);
+  fmt::print("settling disk, explicit: max |y - y_B| {:.4f} cm at t = {:.3f}\n", d.max_dy, d.at);
+  CHECK(r.trajectory.back().t > 0.499);
+  // 0.090 cm measured; with the step set by the disk's speed alone the fluid's CFL number ran
+  // away, past 5 at t = 0.124 s
+  CHECK(d.max_dy < 0.15);
 }

@@ -45,7 +45,9 @@ struct Run {
 
 // The channel is 20 × 12 (the thesis's is 50 long; the start-up transient, where the coupling
 // fails if it does, is over long before the disk has moved a few diameters downstream).
-inline Run run(double density_ratio, coupling::Method method, Form form, int cells, double end_time) {
+// penalty: 1P's η (spm::Parameters::penalty).
+inline Run run(double density_ratio, coupling::Method method, Form form, int cells, double end_time,
+               double penalty = spm::Parameters<2>{}.penalty) {
   constexpr double length = 20, height = 12, reynolds = 400, cfl = 0.3;
   const double h = 1.0 / cells;
   grid::Grid<2> g({int(length * cells), int(height * cells)}, Vec<2>(0, 0), Vec<2>(length, height));
@@ -56,6 +58,7 @@ inline Run run(double density_ratio, coupling::Method method, Form form, int cel
   settings.reynolds = reynolds;
   settings.cfl = cfl;
   settings.spm.linearised_loads = form != Form::OneProjectionLagged;
+  settings.spm.penalty = penalty;
   const methods::Method interface {
     form == Form::TwoProjection    ? methods::Interface::Spm2P
     : form == Form::SharpInterface ? methods::Interface::Sim
@@ -111,14 +114,15 @@ struct Threshold {
   int runs = 0;
 };
 
-inline Threshold bisect(coupling::Method method, Form form, int cells, double end_time, io::CsvWriter& runs) {
+inline Threshold bisect(coupling::Method method, Form form, int cells, double end_time, io::CsvWriter& runs,
+                        double penalty = spm::Parameters<2>{}.penalty) {
   constexpr double lightest = 1e-6, heaviest = 10, factor = 1.1;
   constexpr int confirmations = 4;
   Threshold t;
   std::map<double, bool> tried;  // ratio → runs
   auto trial = [&](double gamma) {
     if (auto it = tried.find(gamma); it != tried.end()) return it->second;
-    const Run r = run(gamma, method, form, cells, end_time);
+    const Run r = run(gamma, method, form, cells, end_time, penalty);
     ++t.runs;
     runs.row(std::vector<std::string>{coupling::name(method), label(form), fmt::format("{:.6g}", gamma), r.stable ? "1" : "0",
                                       fmt::format("{:.6g}", r.failed_at), fmt::format("{:.3f}", r.mean_subiterations),

@@ -34,9 +34,9 @@ struct Case {
     p.restitution = p.tangential_restitution = 0.5;
     return p;
   }();
-  methods::Method method;       // SPM 2P with ξ from (3-29) unless set
-  double penalty = 1;           // η of spm::Parameters (one projection)
-  double thickness_factor = 0;  // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
+  methods::Method method;                         // SPM 2P with ξ from (3-29) unless set
+  double penalty = spm::Parameters<2>{}.penalty;  // η (one projection)
+  double thickness_factor = 0;                    // ξ as a multiple of (3-29); 0: the form's own (1 for 2P, 1.3 for 1P)
 };
 
 struct Sample {
@@ -84,10 +84,15 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
     run.end_time = c.end_time;
     if (!c.lands) run.stop = [&](const Solver& s) { return s.particles()[0].state().position[1] <= c.stop_height; };
     run.progress_seconds = 5;
-    // the disk's CFL number, at least that of 1 cm/s, and at most 1 ms
+    // the disk's CFL number, at least that of 1 cm/s, and at most 1 ms; and the fluid's at most
+    // twice that (0.86–0.93 during the fall at 0.5). With the disk's alone the fluid's ran away:
+    // as the disk lands, the fluid squeezed from under it outruns it (from 24 cells a diameter
+    // the run diverged there), and with explicit coupling it passed 5 at t = 0.124 s
     run.step = [&](const Solver& s) {
       const double speed = std::max(1.0, double(s.particles()[0].state().velocity.norm()));
-      return std::min({c.cfl * h / speed, 1e-3, double(s.interface().max_time_step(s.flow()))});
+      const double fluid = flow::speed_over_spacing(s.flow());  // max |u|/Δx
+      return std::min(
+          {c.cfl * h / speed, fluid > 0 ? 2 * c.cfl / fluid : 1e-3, 1e-3, double(s.interface().max_time_step(s.flow()))});
     };
     run.observe = [&](const Solver& s) {
       const auto& st = s.particles()[0].state();

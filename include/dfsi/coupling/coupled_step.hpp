@@ -2,8 +2,11 @@
 // The time step of flow and bodies that every interface method shares (both SPM forms and SIM),
 // as a list of phases (DESIGN, "Components"):
 //   1. predict: the flow opens its step, the method places the bodies for it;
-//   2. fluid pass: the method imposes the bodies on the flow and measures their loads (fluid
-//      and buoyancy only);
+//   2. fluid pass: from the accepted pressure pⁿ each time (FractionalStep::restart_pressure),
+//      so that a pass is a function of the bodies' velocities alone, the method imposes the
+//      bodies on the flow and measures their loads (fluid and buoyancy only). Carried from
+//      pass to pass, the pressure iterate also iterated the splitting of velocity and pressure,
+//      a memory that Aitken's single factor could not follow (docs/spm.md, docs/sim.md);
 //   3. body forces: gravity, and whatever the caller adds (a collision law, user forces);
 //   4. body solve and relaxation (4-25)/(4-26), then the rest of the method's pass;
 //   5. 2–4 again until the bodies' velocities change by less than ε Δt² (4-27), or once for
@@ -93,6 +96,7 @@ class CoupledStep {
     bool converged = one_pass;
     while (k < max_k && !(k > 1 && converged)) {
       if (k > 0 && options.converge_fluid) remember_iterate(flow);  // only the fluid test needs it
+      flow.restart_pressure();
       derived().fluid_pass(flow, particles, dt);                    // 2
       add_body_forces(particles, t_new, body_forces);               // 3
       const Real body_change = solve_bodies(particles, dt, t_new);  // 4

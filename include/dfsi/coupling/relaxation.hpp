@@ -44,9 +44,8 @@ struct Options {
   // of U, pressure changes in units of ρ U². Give the scales of a dimensional problem here.
   double velocity_scale = 1, length_scale = 1, density_scale = 1;
   // true: (4-27) for the fluid's velocity and pressure too. The default converges on the
-  // particles' velocities alone (the fluid iterate is then whatever those sub-iterations
-  // produced): with two projections the fluid converges like an alternating projection,
-  // slowly, while the particles converge in a few (docs/spm.md).
+  // particles' velocities alone: each pass starts from pⁿ (coupling::CoupledStep), so the fluid
+  // iterate is a function of them and settles with them.
   bool converge_fluid = false;
 
   double nondimensional_step(double dt) const { return dt * velocity_scale / length_scale; }

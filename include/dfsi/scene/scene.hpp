@@ -69,7 +69,7 @@ struct Scene {
   std::array<double, 3> gravity{};
   std::array<Expression, 3> initial_velocity{};  // of the fluid, of x, y, z
   std::array<Face, 6> faces;                     // x_low, x_high, y_low, y_high, z_low, z_high
-  std::string interface = "spm-2p";              // spm-1p, spm-2p, sim, sim-fresh
+  std::string interface = "spm-1p";              // spm-1p (the default, as DefaultPolicies), spm-2p, sim, sim-fresh
   // SPM's ξ; 0: by the rule `thickness` names, "calibrated" (at the particle Reynolds number
   // `reynolds`, 0: Stokes flow) or "3-29" (from Δx, d, Re and CFL; needs `reynolds`)
   double interface_thickness = 0, reynolds = 0;

@@ -8,8 +8,6 @@
 // would flip nodes between fluid and ghost from one pass to the next, and the loads would jump,
 // so that sub-iterations could not converge (docs/sim.md). The geometry is then explicit for a
 // free body, second order in the step; its velocity is not.
-// Each pass also starts from the accepted pressure (FractionalStep::restart_pressure()), so that
-// the sub-iterations solve for the bodies' velocities alone.
 #include <string>
 #include <vector>
 
@@ -68,7 +66,6 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
   // The flow through the ghost-fluid boundary and the loads from its surface tractions.
   template <class Flow>
   void fluid_pass(Flow& flow, std::vector<Particle>& particles, Real) {
-    flow.restart_pressure();  // a pass is a function of the walls' velocities alone
     flow.iterate();
     surface_ = ghost_.surface_loads(particles, flow.trial_velocity(), flow.trial_pressure(), flow.viscosity(),
                                     parameters_.fluid_density);

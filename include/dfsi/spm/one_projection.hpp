@@ -23,8 +23,9 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
 
  public:
   using Particle = particles::Particle<dim, Real>;
-  // Its calibrated thickness (indicator.hpp): ξ/Δx = c0 + c1 σ^p / (1 + Re/Re_c).
-  static constexpr CalibratedThickness calibrated_thickness{0.17, 2.24, 0.77};
+  // Its calibrated thickness (indicator.hpp): ξ/Δx = c0 + c1 σ^p / (1 + Re/Re_c), fitted at
+  // the default penalty η = 3 (Parameters::penalty).
+  static constexpr CalibratedThickness calibrated_thickness{0.14, 1.16, 0.73};
   // The multiple of the correlation (3-29) this form takes for ξ when (3-29) is asked for.
   static constexpr double thickness_factor = one_projection_thickness_factor;
 

@@ -26,9 +26,11 @@ struct Parameters {
   Real fluid_density = 1;
   Vec<dim, Real> gravity = Vec<dim, Real>::Zero();
   // One projection only: the forcing's strength η in η φ (u_p − u*) / Δt. The thesis's (5-3)
-  // has η = 1, which moves the fluid inside a particle only φ/(α + φ) of the way to u_p in a
-  // step (40% with BDF2); a larger η enforces the rigid motion more tightly.
-  Real penalty = 1;
+  // has η = 1, which moves the fluid inside a particle only ηφ/(α + ηφ) of the way to u_p in a
+  // step (40% with BDF2), so that a moving body's inner fluid lags it; η = 3 moves it 67% of the
+  // way, which the settling disk measured best (docs/spm.md). The calibrated thickness of
+  // OneProjection is fitted at this η.
+  Real penalty = 3;
   // Solve each body's equations with the loads' dependence on its own velocity where the form
   // estimates it (rigid::Damping; one projection): sub-iterations then converge for bodies far
   // lighter than the fluid. The converged step is unchanged; an explicitly coupled step becomes
