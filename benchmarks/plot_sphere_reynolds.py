@@ -29,8 +29,8 @@ def main():
     for path in a.csv:
         for r in csv.DictReader(open(path)):
             if "drag_error" in r:  # a periodic array: no C_D of its own, the drag against the array's
-                if r["dim"] != "3":
-                    continue
+                if r["dim"] != "3" or (r["method"].startswith("spm-1p") and float(r["penalty"]) != 3):
+                    continue  # 1P at another penalty than the default η = 3
                 box = f"periodic array of side {float(r['box']):g}, σ {float(r['sigma']):g}"
                 r.update(cd="nan", cd_reference="nan", error=r["drag_error"], xi_over_dx="nan")
             else:
