@@ -27,9 +27,10 @@ struct Result {
 
 // SPM's ξ is the method's: calibrated, fixed in cells, or (3-29).
 // reynolds: U d / ν the force is set for by the array's drag; 0: f = 1e-3 (Re ≈ 4e-4).
-// penalty: SPM 1P's η (spm::Parameters::penalty); 0: the library's default.
+// penalty: SPM 1P's η (spm::Parameters::penalty).
 template <int dim>
-Result run(int cells, const methods::Method& method, double sigma, double side, double reynolds = 0, double penalty = 0) {
+Result run(int cells, const methods::Method& method, double sigma, double side, double reynolds = 0,
+           double penalty = spm::Parameters<dim>{}.penalty) {
   const int n = int(side * cells + 0.5);
   const double L = double(n) / cells, h = 1.0 / cells, nu = 1;
   const double force = reynolds > 0 ? diagnostics::array_drag<dim>(0.5, nu, reynolds * nu, L) / std::pow(L, dim) : 1e-3;
@@ -51,7 +52,7 @@ Result run(int cells, const methods::Method& method, double sigma, double side, 
   methods::Settings<dim> settings;
   settings.reynolds = reynolds;           // 0: Stokes flow, the calibrated thickness as it was fitted
   settings.cfl = reynolds * nu * dt / h;  // of (3-29): U Δt / Δx at U = Re ν / d
-  if (penalty > 0) settings.spm.penalty = penalty;
+  settings.spm.penalty = penalty;
   return methods::with_interface(method, g, settings, [&](auto& coupling) {
     coupling::Options options;
     options.method = coupling::Method::Explicit;

@@ -5,6 +5,7 @@
 // same box. SPM with two projections (or one, or SIM), strongly coupled with Aitken relaxation;
 // the disk lands on the floor and rests there by the soft-sphere collision law.
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "dfsi/cases/common.hpp"
@@ -91,8 +92,8 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
     run.step = [&](const Solver& s) {
       const double speed = std::max(1.0, double(s.particles()[0].state().velocity.norm()));
       const double fluid = flow::speed_over_spacing(s.flow());  // max |u|/Δx
-      return std::min(
-          {c.cfl * h / speed, fluid > 0 ? 2 * c.cfl / fluid : 1e-3, 1e-3, double(s.interface().max_time_step(s.flow()))});
+      const double fluid_step = fluid > 0 ? 2 * c.cfl / fluid : std::numeric_limits<double>::infinity();
+      return std::min({c.cfl * h / speed, fluid_step, 1e-3, double(s.interface().max_time_step(s.flow()))});
     };
     run.observe = [&](const Solver& s) {
       const auto& st = s.particles()[0].state();

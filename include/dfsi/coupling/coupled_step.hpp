@@ -96,7 +96,7 @@ class CoupledStep {
     bool converged = one_pass;
     while (k < max_k && !(k > 1 && converged)) {
       if (k > 0 && options.converge_fluid) remember_iterate(flow);  // only the fluid test needs it
-      flow.restart_pressure();
+      if (k > 0) flow.restart_pressure();                           // the first pass starts from pⁿ (begin_step)
       derived().fluid_pass(flow, particles, dt);                    // 2
       add_body_forces(particles, t_new, body_forces);               // 3
       const Real body_change = solve_bodies(particles, dt, t_new);  // 4
