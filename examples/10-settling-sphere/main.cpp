@@ -1,7 +1,7 @@
 // The settling sphere of thesis section 3.2.3.1 (cases/settling_sphere.hpp): writes the fall
 // history as CSV and prints the terminal velocity.
 //   settling_sphere [--cells 6] [--method spm-2p] [--coupling explicit] [--width 15] [--height 40] [--end 40]
-//                   [--cfl 0.2] [--hybrid 0.25] [--checkpoint-minutes 0]   (--help lists them)
+//                   [--cfl 0.2] [--forcing-cfl 0] [--hybrid 0.25] [--checkpoint-minutes 0]   (--help lists them)
 //   with checkpoints (results/checkpoints/) a run that dies goes on from its last one when started
 //   again, and may be given a later end
 #include <CLI/CLI.hpp>
@@ -28,6 +28,10 @@ int main(int argc, char** argv) try {
   app.add_option("--height", c.height, "the box's height in d")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--end", c.end_time, "the end time in d / U")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--cfl", c.cfl, "the CFL number")->check(CLI::Range(1e-6, 1.0))->capture_default_str();
+  app.add_option("--forcing-cfl", c.forcing_cfl,
+                 "SPM: force as a step of this CFL number would, whatever the step (0: each step's own, the thesis's)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--hybrid", c.hybrid_cells_a_step, "SIM's hybrid blend C_H (0: the thesis's, inf: the spatial)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -39,6 +43,7 @@ int main(int argc, char** argv) try {
   c.coupling = dfsi::coupling::parse_method(coupling_name);
   const std::string tag = std::string(c.coupling == coupling::Method::Aitken ? "_aitken" : "") +
                           (c.cfl == 0.2 ? "" : fmt::format("_cfl{:g}", c.cfl)) +
+                          (c.forcing_cfl == 0 ? "" : fmt::format("_forcing{:g}", c.forcing_cfl)) +
                           (c.hybrid_cells_a_step == default_blend ? "" : fmt::format("_ch{:g}", c.hybrid_cells_a_step));
   const std::string name = fmt::format("settling_sphere_{}_{}{}", c.cells_per_diameter, dfsi::methods::name(c.method), tag);
   const auto out = io::results_dir() / "settling_sphere";
@@ -55,10 +60,11 @@ int main(int argc, char** argv) try {
   const std::string blend =
       c.method.interface == dfsi::methods::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
   fmt::print(
-      "settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}{}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
+      "settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}{}{}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
       "still changing by {:.2e} per unit time); CSV in {}\n",
       c.cells_per_diameter, dfsi::methods::label(c.method), c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit", c.cfl,
-      blend, last.w, last.t, 100 * (last.w - 1), change, out.string());
+      c.forcing_cfl > 0 ? fmt::format(", forcing CFL {:g}", c.forcing_cfl) : "", blend, last.w, last.t, 100 * (last.w - 1),
+      change, out.string());
   return 0;
 } catch (const std::exception& e) {
   fmt::print(stderr, "settling_sphere: {}\n", e.what());

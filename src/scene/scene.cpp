@@ -454,6 +454,7 @@ Scene read(const std::filesystem::path& file) {
     sc.interface = s.text("interface", std::string("spm-1p"), {"spm-1p", "spm-2p", "sim", "sim-fresh"});
     sc.interface_thickness = s.number("interface_thickness", 0.0, 0);
     sc.reynolds = s.number("reynolds", 0.0, 0);
+    sc.forcing_time = s.number("forcing_time", 0.0, 0);
     if (const toml::node* n = s.node("thickness")) {
       if (sc.interface_thickness > 0) s.error(n, "thickness", "names a rule for ξ, and interface_thickness gives ξ: give one");
       sc.thickness = s.text("thickness", {}, {"calibrated", "3-29"});

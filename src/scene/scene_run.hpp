@@ -90,6 +90,7 @@ auto interface_parameters(const Scene& s, const grid::Grid<dim>& g, double d) {
   settings.cfl = s.cfl;
   settings.spm.fluid_density = settings.sim.fluid_density = s.fluid_density;
   settings.spm.gravity = settings.sim.gravity = vec<dim>(s.gravity);
+  settings.spm.forcing_time = s.forcing_time;
   return methods::parameters<Form>(method, g, settings);
 }
 

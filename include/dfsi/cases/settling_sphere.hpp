@@ -26,6 +26,9 @@ struct Case {
   coupling::Method coupling = coupling::Method::Explicit;
   double width = 15, height = 40;  // the sphere starts 8 d below the lid and stops 4 d above the floor
   double end_time = 40, cfl = 0.2;
+  // SPM: the forcing measured over the step of this CFL number at U = 1, whatever the step
+  // (spm::Parameters::forcing_time = forcing_cfl Δx / U); 0: each step's own, the thesis's.
+  double forcing_cfl = 0;
   double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step;  // SIM's blend C_H
   // The fall history (t, z, fall speed), written row by row so that a run that dies keeps it. Empty: none.
   std::filesystem::path csv;
@@ -46,8 +49,9 @@ struct Result {
 // What a checkpoint must match: everything of the case but its end, which a restarted run may
 // move, and where its files go.
 inline std::string checkpoint_key(const Case& c) {
-  return fmt::format("settling sphere, d/dx {}, {}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}", c.cells_per_diameter,
-                     methods::name(c.method), int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step);
+  return fmt::format("settling sphere, d/dx {}, {}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}, forcing CFL {:g}",
+                     c.cells_per_diameter, methods::name(c.method), int(c.coupling), c.width, c.height, c.cfl,
+                     c.hybrid_cells_a_step, c.forcing_cfl);
 }
 
 // The fall from rest; on_step(t) is called after every step of this process (a run resumed from
@@ -61,9 +65,10 @@ Result run(const Case& c, OnStep&& on_step = {}) {
                   Vec<3>(0, 0, 0), Vec<3>(c.width, c.width, c.height));
   methods::Settings<3> settings;
   settings.reynolds = reynolds;
-  settings.cfl = c.cfl;
+  settings.cfl = c.forcing_cfl > 0 ? c.forcing_cfl : c.cfl;  // (3-29)'s: that of the step the forcing is measured over
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   settings.spm.gravity = settings.sim.gravity = Vec<3>(0, 0, -gravity);
+  settings.spm.forcing_time = c.forcing_cfl * h;
   // six walls, the fluid at rest
   return methods::with_solver(c.method, g, grid::BoundaryConditions<3>{}, 1.0 / reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;

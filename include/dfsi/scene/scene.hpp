@@ -74,6 +74,8 @@ struct Scene {
   // `reynolds`, 0: Stokes flow) or "3-29" (from Δx, d, Re and CFL; needs `reynolds`)
   double interface_thickness = 0, reynolds = 0;
   std::string thickness = "calibrated";
+  // SPM: the time the forcing is measured over (spm::Parameters::forcing_time); 0: each step's own
+  double forcing_time = 0;
   std::string coupling = "aitken", integrator = "bdf3";
   // the scales of the convergence test (4-27); 0: the smallest body's size, and the fastest of
   // the boundary, the initial flow and √(a d) for the acceleration a gravity gives a body

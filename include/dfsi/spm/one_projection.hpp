@@ -28,6 +28,8 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   static constexpr CalibratedThickness calibrated_thickness{0.14, 1.16, 0.73};
   // The multiple of the correlation (3-29) this form takes for ξ when (3-29) is asked for.
   static constexpr double thickness_factor = one_projection_thickness_factor;
+  // Its forcing is the penalty on φ itself, scaled by the forcing time (penalty_coefficient).
+  static constexpr bool blends_profile = false;
 
   OneProjection(const grid::Grid<dim, Real>& g, const Parameters<dim, Real>& parameters) : Base(g, parameters) {
     coefficient_ = grid::Field<dim, Real>(g.box(), 0);
@@ -144,16 +146,25 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     return nullptr;
   }
 
-  // (5-4): χ = η φ^k / Δt on the diagonal, χ u_p^k on the right-hand side, one projection, and
-  // the loads of the penalised, projected iterate.
+  // χ of (5-4), η φ/Δt, which moves the fluid inside a share s = η φ/(α + η φ) of the way to
+  // u_p in a step (a = α/Δt the implicit coefficient). With a forcing time τ a step Δt moves it
+  // 1 − (1 − s)^{Δt/τ} (Parameters::forcing_time): χ = a ((1 + η φ/α)^{Δt/τ} − 1).
+  Real penalty_coefficient(Real phi, Real a, Real dt) const {
+    const Real eta_phi = parameters_.penalty * phi, share = this->share_;
+    return share == 1 ? eta_phi / dt : a * std::expm1(share * std::log1p(eta_phi / (a * dt)));
+  }
+
+  // (5-4): χ on the diagonal, χ u_p^k on the right-hand side, one projection, and the loads of
+  // the penalised, projected iterate.
   template <class Flow>
   void fluid_pass(Flow& flow, std::vector<Particle>& particles, Real dt) {
+    const Real a = flow.implicit_coefficient();
     {
       ScopedTimer timer(times_.forcing);
       for (std::size_t n = 0; n < particles.size(); ++n) {
         std::size_t m = 0;
         for_each_cell(profiles_[n].box, [&](int i, int j, int k) {
-          const Real chi = parameters_.penalty * profiles_[n].phi[m++] / dt;
+          const Real chi = penalty_coefficient(profiles_[n].phi[m++], a, dt);
           if (chi == 0) return;
           const Vec<dim, Real> up = particles[n].trial_velocity_at(grid_.cell_centre(i, j, k));
           coefficient_(i, j, k) += chi;
@@ -204,13 +215,16 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
     const Real a = flow.implicit_coefficient(), eta = parameters_.penalty;
     Loads<dim, Real> l = this->integrate_loads(
         p, prof,
-        [&](int i, int j, int k, const Vec<dim, Real>& x) {
+        [&](int i, int j, int k, const Vec<dim, Real>& x, Real phi) {
           Vec<dim, Real> f;
           for (int d = 0; d < dim; ++d) f[d] = flow.provisional_velocity(d)(i, j, k);
-          return Vec<dim, Real>(eta * (f - p.trial_velocity_at(x)) / dt);
+          f -= p.trial_velocity_at(x);
+          // integrate_loads weighs the density by φ: χ/φ per unit velocity difference
+          return Vec<dim, Real>(this->share_ == 1 ? Vec<dim, Real>(eta * f / dt)
+                                                  : Vec<dim, Real>(penalty_coefficient(phi, a, dt) / phi * f));
         },
         [&](Real phi) {
-          const Real chi = eta * phi / dt;
+          const Real chi = penalty_coefficient(phi, a, dt);
           return chi * a / (a + chi);
         });
     const auto& c = flow.bdf_coefficients();

@@ -42,6 +42,16 @@ struct Parameters {
   // (12–18 iterations at 512², docs/performance.md). The split step is what makes 1P cheaper
   // than 2P; its answers are the unsplit ones' within their discretisation error (docs/spm.md).
   bool split_penalty = true;
+  // τ, the time the forcing is measured over. (3-24) and (5-3) force each step as a whole: 2P
+  // blends a share φ of the way to u_p, 1P penalises by η φ / Δt, so the forcing's rate grows
+  // as 1/Δt and the body widens into its profile as the step shrinks (by about ξ ln 2 / 2 a
+  // halving, docs/spm.md): the answer does not converge in the step. τ > 0 makes the forcing a
+  // rate, that of a step τ: where a step τ moves the fluid a share s of the way to u_p, a step
+  // Δt moves it 1 − (1 − s)^{Δt/τ}. 2P blends by that share of φ (φ at Δt = τ, and the inside
+  // kept rigid); 1P penalises so that it moves that share of s = η φ/(α + η φ). The calibrated
+  // thickness is then taken at τ's viscous Courant number, fixed as the step varies. 0: the
+  // thesis's, each step its own τ.
+  Real forcing_time = 0;
 };
 
 // Wall time spent on the particle terms, by phase: the indicators on the particles' boxes, the
@@ -61,12 +71,16 @@ struct ParticleProfile {
   Box<dim> box;
   std::vector<Real> phi;  // in for_each_cell order over box
   Real kept_xi = 0;       // > 0: φ is that of fixed particle kept_id, kept between steps
+  Real kept_share = 1;    // and of that share
   int kept_id = -1;
 
-  void evaluate(const grid::Grid<dim, Real>& g, const particles::Particle<dim, Real>& p, Real xi) {
+  // share ≠ 1: each value is the blend weight 1 − (1 − φ)^share of a step that share of the
+  // forcing time long (Parameters::forcing_time).
+  void evaluate(const grid::Grid<dim, Real>& g, const particles::Particle<dim, Real>& p, Real xi, Real share = 1) {
     const bool fixed = p.motion() == particles::Motion::Fixed;
-    if (fixed && xi == kept_xi && p.id() == kept_id) return;  // a fixed body's φ never changes
+    if (fixed && xi == kept_xi && share == kept_share && p.id() == kept_id) return;  // a fixed body's φ never changes
     kept_xi = fixed ? xi : Real(0);
+    kept_share = share;
     kept_id = p.id();
     const auto& s = p.body().trial();
     box = grid::cells_near(g, s.position, p.world_half_extent(), band_width(xi));
@@ -77,7 +91,8 @@ struct ParticleProfile {
           std::size_t m = 0;
           for_each_cell(box, [&](int i, int j, int k) {
             const Vec<dim, Real> body = s.orientation.to_body(Vec<dim, Real>(g.cell_centre(i, j, k) - s.position));
-            phi[m++] = profile(length * shape.surface(body), xi);
+            const Real value = profile(length * shape.surface(body), xi);
+            phi[m++] = share == 1 ? value : -std::expm1(share * std::log1p(-value));
           });
         },
         p.shape());
@@ -97,6 +112,8 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
       fail("spm: the interface thickness must be positive (or 0 for the calibrated one), got {}", parameters.interface_thickness);
     if (!(parameters.reynolds >= 0))
       fail("spm: the Reynolds number of the calibrated thickness must be ≥ 0 (0: Stokes flow), got {}", parameters.reynolds);
+    if (!(parameters.forcing_time >= 0))
+      fail("spm: the forcing time must be positive (or 0 for each step's own), got {}", parameters.forcing_time);
   }
 
   const Parameters<dim, Real>& parameters() const { return parameters_; }
@@ -106,7 +123,7 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   // largest viscous Courant number it was fitted for.
   template <class Flow>
   Real max_time_step(const Flow& flow) const {
-    if (parameters_.interface_thickness > 0) return std::numeric_limits<Real>::infinity();
+    if (parameters_.interface_thickness > 0 || parameters_.forcing_time > 0) return std::numeric_limits<Real>::infinity();
     return CalibratedThickness::max_step(grid_.min_spacing(), Real(flow.viscosity()));
   }
   const ParticleTimes& particle_times() const { return times_; }
@@ -127,12 +144,22 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   // φ^n for the first loads; later sub-iterations use the φ^k of their forcing.
   template <class Flow>
   void begin_coupled_step(Flow& flow, std::vector<Particle>& particles, Real dt) {
-    xi_ = parameters_.interface_thickness > 0
-              ? parameters_.interface_thickness
-              : Derived::calibrated_thickness(grid_.min_spacing(), Real(flow.viscosity()), dt, parameters_.reynolds);
+    const Real tau = parameters_.forcing_time;
+    share_ = tau > 0 ? dt / tau : Real(1);
+    const Real profile_share = Derived::blends_profile ? share_ : Real(1);
+    if (parameters_.interface_thickness > 0) xi_ = parameters_.interface_thickness;
+    else {
+      const Real dx = grid_.min_spacing(), nu = Real(flow.viscosity());
+      if (tau > CalibratedThickness::max_step(dx, nu) * (1 + Real(1e-9)))
+        fail(
+            "spm: the forcing time τ = {:.4g} gives ν τ/Δx² = {:.3g}, above the {} the calibrated thickness holds for; "
+            "take τ ≤ {:.4g}, or give interface_thickness",
+            tau, nu * tau / (dx * dx), CalibratedThickness::max_viscous_courant, CalibratedThickness::max_step(dx, nu));
+      xi_ = Derived::calibrated_thickness(dx, nu, tau > 0 ? tau : dt, parameters_.reynolds);
+    }
     profiles_.resize(particles.size());
     ScopedTimer timer(times_.profiles);
-    for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], xi_);
+    for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], xi_, profile_share);
   }
   void end_coupled_step() {}
   // φ is evaluated afresh from the bodies each step: nothing of the method's to keep.
@@ -143,7 +170,7 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   Vec<dim, Real> gravity() const { return parameters_.gravity; }
 
   // F = ρ ∫ φ_i f dV − ρ V g (3-22) and T = ρ ∫ r × φ_i f dV (3-23) over the particle's
-  // box, for the form's force density f(i, j, k, x) per unit mass. A form that knows how φ_i f
+  // box, for the form's force density f(i, j, k, x, φ_i) per unit mass. A form that knows how φ_i f
   // falls as the particle's velocity rises (−d(φ) per unit volume and time, d(φ) ≥ 0) gives
   // d too, for the loads' damping: D = ρ ∫ d dV, D_ω = ρ ∫ d (|r|² 1 − r rᵀ) dV.
   struct Undamped {
@@ -161,7 +188,7 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
       if (phi < Real(1e-12)) return;
       const Vec<dim, Real> x = grid_.cell_centre(i, j, k);
       const Vec<dim, Real> r = x - centre;
-      const Vec<dim, Real> f = phi * force_density(i, j, k, x);
+      const Vec<dim, Real> f = phi * force_density(i, j, k, x, phi);
       l.force += f;
       l.torque += geometry::moment(r, f);
       if constexpr (damped) {
@@ -182,6 +209,7 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
 
   Parameters<dim, Real> parameters_;
   Real xi_ = 0;
+  Real share_ = 1;  // Δt/τ, the share of the forcing time the step is (1 without one)
   std::vector<ParticleProfile<dim, Real>> profiles_;
   ParticleTimes times_;
 };

@@ -19,6 +19,8 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
   static constexpr CalibratedThickness calibrated_thickness{0.17, 1.5, 0.75};
   // The multiple of the correlation (3-29) this form takes for ξ when (3-29) is asked for.
   static constexpr double thickness_factor = 1.0;
+  // Its forcing is the blend by φ, so a forcing time scales the profile (Parameters::forcing_time).
+  static constexpr bool blends_profile = true;
 
   TwoProjection(const grid::Grid<dim, Real>& g, const Parameters<dim, Real>& parameters) : Base(g, parameters) {
     for (int c = 0; c < dim; ++c) delta_[c] = grid::Field<dim, Real>(g.box(), 0);
@@ -55,7 +57,7 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
         for (int c = 0; c < dim; ++c) for_each_cell(prof.box, [&](int i, int j, int k) { delta_[c](i, j, k) = 0; });
     }
     ScopedTimer timer(times_.profiles);
-    for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], this->xi_);
+    for (std::size_t n = 0; n < particles.size(); ++n) profiles_[n].evaluate(grid_, particles[n], this->xi_, this->share_);
   }
 
   // (3-22)/(3-23): F = ρ ∫ φ_i (a u* + Σ_{j≥1} c_j u_p^{n+1−j}) dV − ∫ φ_i ρ g dV, the
@@ -69,7 +71,7 @@ class TwoProjection : public SmoothedProfile<dim, Real, TwoProjection<dim, Real>
   Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof) const {
     const auto& c = flow.bdf_coefficients();
     const int order = flow.bdf_order();
-    return this->integrate_loads(p, prof, [&](int i, int j, int k, const Vec<dim, Real>& x) {
+    return this->integrate_loads(p, prof, [&](int i, int j, int k, const Vec<dim, Real>& x, Real) {
       Vec<dim, Real> f;
       for (int d = 0; d < dim; ++d) f[d] = c[0] * flow.trial_velocity(d)(i, j, k);
       for (int level = 1; level <= order; ++level) f += c[level] * p.past_velocity_at(level - 1, x);

@@ -199,6 +199,7 @@ TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]")
       {with("max_subiterations = 50", "max_subiterations = 0"), "max_subiterations"},
       {with("max_subiterations = 50", "max_subiterations = 50\nreynolds = -3"), "reynolds"},
       {with("max_subiterations = 50", "max_subiterations = 50\nreynolds = nan"), "reynolds"},
+      {with("max_subiterations = 50", "max_subiterations = 50\nforcing_time = -0.1"), "forcing_time"},
       {with("max_subiterations = 50", "max_subiterations = 50\nthickness = \"3-29\""), "thickness"},
       {with("max_subiterations = 50", "max_subiterations = 50\nthickness = \"thin\""), "thickness"},
       {with("max_subiterations = 50", "max_subiterations = 50\nconverge_fluid = 1"), "converge_fluid"},

@@ -61,7 +61,8 @@ position = [{x:.17g}, {y:.17g}]
 }
 
 // The settling sphere of thesis 3.2.3.1 (examples/10: d = 1, ρs/ρf = 10, Re 30 at U = 1) in a
-// small box, 4 cells per diameter, written in units u of a sphere of d = 1 cm in 1 g/cm³.
+// small box, 4 cells per diameter, written in units u of a sphere of d = 1 cm in 1 g/cm³; its
+// forcing is measured over the step of CFL 0.4 at U = 1 (forcing_time, a time).
 std::string settling_sphere(const Units& u) {
   return fmt::format(R"(
 [domain]
@@ -76,6 +77,7 @@ gravity = [0.0, 0.0, {g:.17g}]
 [method]
 interface = "spm-2p"
 reynolds = 30
+forcing_time = {tau:.17g}
 coupling = "explicit"
 [time]
 end = {end:.17g}
@@ -90,8 +92,9 @@ position = [{c:.17g}, {c:.17g}, {z:.17g}]
 )",
                      fmt::arg("W", 4.0 / u.length), fmt::arg("H", 6.0 / u.length), fmt::arg("nu", (1.0 / 30) / u.viscosity()),
                      fmt::arg("rho", 1.0 / u.density()), fmt::arg("g", -0.177614 / u.acceleration()),
-                     fmt::arg("end", 5.0 / u.time), fmt::arg("units", u.name), fmt::arg("r", 0.5 / u.length),
-                     fmt::arg("rhos", 10.0 / u.density()), fmt::arg("c", 2.0 / u.length), fmt::arg("z", 4.5 / u.length));
+                     fmt::arg("end", 5.0 / u.time), fmt::arg("tau", 0.1 / u.time), fmt::arg("units", u.name),
+                     fmt::arg("r", 0.5 / u.length), fmt::arg("rhos", 10.0 / u.density()), fmt::arg("c", 2.0 / u.length),
+                     fmt::arg("z", 4.5 / u.length));
 }
 
 // Runs a scene and returns its trajectory in cgs: t, id, position, velocity, orientation, ω.

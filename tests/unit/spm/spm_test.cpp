@@ -352,3 +352,59 @@ TEST_CASE("The calibrated thickness follows the viscous Courant number and bound
   Solver<2> fast(g, lid, 1.0, given);
   CHECK(fast.time_step(0.5) == Approx(0.5 * g.spacing(0) / 1e-3));
 }
+
+// A disk towed at U = 1 through fluid at rest (Re 10, d/Δx 8), its mean drag over t 1.5–2 at
+// the steps Δt (CFL 0.4) to Δt/8: forcing each step as a whole, the profile's body widens as the
+// step shrinks (each halving changes the drag by 0.6–0.9 of the last); with a forcing time τ = Δt
+// the drag converges in the step (measured 0.45 for 2P, 0.52 for 1P).
+TEMPLATE_TEST_CASE("With a forcing time SPM's drag converges in the step, and at Δt = τ it is the thesis's", "[spm]",
+                   spm::TwoProjection<2>, spm::OneProjection<2>) {
+  const double h = 1.0 / 8, step = 0.4 * h;
+  auto mean_drag = [&](double dt, double forcing_time) {
+    grid::Grid<2> g({32, 32}, Vec<2>(0, 0), Vec<2>(4, 4));
+    grid::BoundaryConditions<2> bc;
+    bc.set_axis(0, grid::BoundaryCondition<2>::periodic()).set_axis(1, grid::BoundaryCondition<2>::periodic());
+    flow::FractionalStep<2> flow(g, bc, 0.1);
+    std::vector<particles::Particle<2>> ps;
+    ps.emplace_back(0, geometry::Sphere<2>{0.5}, 1.0, [](double t) {
+      rigid::State<2> s;
+      s.position = Vec<2>(1.03 + t, 2.01);
+      s.velocity = Vec<2>(1, 0);
+      return s;
+    });
+    spm::Parameters<2> prm;
+    prm.interface_thickness = 0.25 * h;
+    prm.forcing_time = forcing_time;
+    TestType coupling(g, prm);
+    double sum = 0;
+    int count = 0;
+    while (flow.time() < 2 - 1e-9) {
+      coupling.step(flow, ps, dt);
+      if (flow.time() > 1.5 + 1e-9) sum += coupling.loads()[0].force[0], ++count;
+    }
+    return sum / count;
+  };
+  CHECK(mean_drag(step, step) == mean_drag(step, 0));  // τ = Δt: the thesis's forcing exactly
+  std::vector<double> own, fixed;
+  for (double dt : {step, step / 2, step / 4, step / 8}) own.push_back(mean_drag(dt, 0)), fixed.push_back(mean_drag(dt, step));
+  auto last_ratio = [](const std::vector<double>& d) { return (d[3] - d[2]) / (d[2] - d[1]); };
+  INFO("drag at dt to dt/8, each step its own forcing: "
+       << own[0] << " " << own[1] << " " << own[2] << " " << own[3] << " (last ratio " << last_ratio(own)
+       << "); forcing time dt: " << fixed[0] << " " << fixed[1] << " " << fixed[2] << " " << fixed[3] << " (last ratio "
+       << last_ratio(fixed) << ")");
+  CHECK(std::abs(fixed[3] - fixed[0]) < 0.6 * std::abs(own[3] - own[0]));
+  CHECK(std::abs(last_ratio(fixed)) < 0.6);  // first order in the step
+  // the calibrated thickness is taken at τ, whatever the step
+  spm::Parameters<2> calibrated;
+  calibrated.forcing_time = step;
+  grid::Grid<2> g({32, 32}, Vec<2>(0, 0), Vec<2>(4, 4));
+  grid::BoundaryConditions<2> bc;
+  flow::FractionalStep<2> flow(g, bc, 0.1);
+  std::vector<particles::Particle<2>> none;
+  TestType coupling(g, calibrated);
+  coupling.step(flow, none, step / 4);
+  CHECK(coupling.interface_thickness() == Approx(TestType::calibrated_thickness(h, 0.1, step)));
+  calibrated.forcing_time = 1.0;  // ν τ/Δx² = 6.4
+  TestType too_long(g, calibrated);
+  CHECK_THROWS_WITH(too_long.step(flow, none, step), Catch::Contains("forcing time"));
+}
