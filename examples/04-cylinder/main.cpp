@@ -1,7 +1,7 @@
 // Steady flow past a fixed cylinder with SPM (two projections or one) or SIM (hybridised or with
 // fresh nodes alone): drag against Dennis & Chang (1970); and two more cases of a cylinder, as
 // subcommands (--help lists the options of each):
-//   cylinder [--reynolds 20] [--cells 16] [--cfl 0.5] [--method spm-2p] [--pressure-ghost …] [--end 40]
+//   cylinder [--reynolds 20] [--cells 16] [--cfl 0.5] [--forcing-cfl 0] [--method spm-2p] [--pressure-ghost …] [--end 40]
 //   cylinder impulsive [--cells 32] [--method spm-2p] [--cfl 0.2] [--until 4.9]
 //            the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard (1995),
 //            C_D history (with SIM's pressure and friction parts) as CSV
@@ -151,6 +151,10 @@ int main(int argc, char** argv) try {
   app.add_option("--reynolds", c.reynolds, "Re = U D / ν")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 4096))->capture_default_str();
   app.add_option("--cfl", c.cfl, "U Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--forcing-cfl", c.forcing_cfl,
+                 "SPM: force as a step of this CFL number would, whatever the step (0: each step's own, the thesis's)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   dfsi::io::add_method(app, method);
   auto add_ghost = [](CLI::App& a, std::string& name) {
     a.add_option("--pressure-ghost", name, "SIM's pressure ghost: by-motion, extrapolated, neumann or wall-momentum")
@@ -210,8 +214,8 @@ int main(int argc, char** argv) try {
   c.pressure_ghost = sim::parse_pressure_ghost(ghost);
   const auto r = bluff_body::run(c);
   const double ref = bluff_body::reference_cd(c.reynolds);
-  fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}, {}: C_D = {:.4f}", c.reynolds, c.cells_per_diameter, c.cfl,
-             dfsi::methods::name(c.method), r.cd);
+  fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}{}, {}: C_D = {:.4f}", c.reynolds, c.cells_per_diameter, c.cfl,
+             c.forcing_cfl > 0 ? fmt::format(" (forcing CFL {:g})", c.forcing_cfl) : "", dfsi::methods::name(c.method), r.cd);
   if (!std::isnan(ref)) fmt::print(" (Dennis & Chang {:.3f}, {:+.1f}%)", ref, 100 * (r.cd / ref - 1));
   fmt::print(", C_L = {:.1e}, drift {:+.1e}", r.cl, r.drift);
   if (std::isfinite(r.cd_pressure)) fmt::print(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);

@@ -2,7 +2,8 @@
 // free stream on every boundary but the convective outflow): drag against (3-28) and Johnson &
 // Patel (1999). The same case as the cylinder's (cases/bluff_body.hpp), in 3D. Its studies over
 // Reynolds numbers, grids and methods are benchmarks/sphere_studies.cpp.
-//   sphere [--reynolds 50] [--cells 8] [--cfl 0.4] [--method spm-2p] [--end 30] [--hybrid 0.25]   (--help lists them)
+//   sphere [--reynolds 50] [--cells 8] [--cfl 0.4] [--forcing-cfl 0] [--method spm-2p] [--end 30] [--hybrid 0.25]
+//   (--help lists them)
 #include <CLI/CLI.hpp>
 #include <string>
 
@@ -13,13 +14,17 @@ using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 
 int main(int argc, char** argv) try {
   CLI::App app{"A fixed sphere in a uniform stream: drag against (3-28) and Johnson & Patel (1999)"};
-  double reynolds = 50, cfl = 0.4, end_time = 30;
+  double reynolds = 50, cfl = 0.4, forcing_cfl = 0, end_time = 30;
   int cells = 8;
   std::string method = "spm-2p";
   double hybrid = dfsi::sim::GhostFluid<3>::Options{}.hybrid_cells_a_step;
   app.add_option("--reynolds", reynolds, "Re = U D / ν")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--cells", cells, "cells per diameter")->check(CLI::Range(2, 1024))->capture_default_str();
   app.add_option("--cfl", cfl, "U Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--forcing-cfl", forcing_cfl,
+                 "SPM: force as a step of this CFL number would, whatever the step (0: each step's own, the thesis's)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   dfsi::io::add_method(app, method);
   app.add_option("--end", end_time, "the end time in D / U")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--hybrid", hybrid, "SIM's hybrid blend C_H (0: the thesis's)")
@@ -30,6 +35,7 @@ int main(int argc, char** argv) try {
   // The case: the sphere of section 3.2.1 with the method asked for.
   auto c = bluff_body::sphere_case(reynolds, cells, cfl, dfsi::methods::parse_method(method), end_time);
   c.hybrid_cells_a_step = hybrid;
+  c.forcing_cfl = forcing_cfl;
   // Run it to a steady state, and compare with the references.
   const auto r = bluff_body::run<3>(c);
   fmt::print("{}\n", bluff_body::sphere_summary(c, r));

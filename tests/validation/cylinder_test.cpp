@@ -67,6 +67,33 @@ TEST_CASE("SPM drag grows with the interface thickness and falls with the CFL nu
   CHECK(by_cfl.back() < by_cfl.front());
 }
 
+// The trend of Figure 3-5 is the forcing's: forcing each step as a whole, C_D rises by 0.04–0.05
+// for each halving of CFL 0.4 → 0.1 (D/Δx 8, Re 20, ξ = 0.25 Δx). Measured over the step of
+// CFL 0.4 (spm::Parameters::forcing_time), it converges at first order (0.44 for 2P, 0.49 for
+// 1P measured to t = 40) and moves a third as far.
+TEST_CASE("With a forcing time SPM's cylinder drag converges in the step", "[validation][cylinder]") {
+  for (auto form : {dfsi::methods::Interface::Spm2P, dfsi::methods::Interface::Spm1P}) {
+    auto drag = [&](double cfl, double forcing_cfl) {
+      bluff_body::Case c;
+      c.cells_per_diameter = 8;
+      c.end_time = 25;
+      c.cfl = cfl;
+      c.forcing_cfl = forcing_cfl;
+      c.method = dfsi::methods::Method(form, false, 0.25);
+      return bluff_body::run(c).cd;
+    };
+    const double own = drag(0.1, 0), start = drag(0.4, 0.4), half = drag(0.2, 0.4), quarter = drag(0.1, 0.4);
+    const double ratio = (quarter - half) / (half - start);
+    fmt::print(
+        "{}: C_D at CFL 0.4, 0.2, 0.1 with the forcing of CFL 0.4: {:.4f} {:.4f} {:.4f} (ratio {:.2f}); "
+        "each step its own at 0.1: {:.4f}\n",
+        dfsi::methods::name(dfsi::methods::Method(form)), start, half, quarter, ratio, own);
+    CHECK(ratio > 0);
+    CHECK(ratio < 0.6);
+    CHECK(std::abs(quarter - start) < 0.5 * std::abs(own - start));
+  }
+}
+
 // SIM on the same cylinder (D/Δx = 8, Re 20): the drag within 8% of Dennis & Chang (the fixed
 // body takes the plain pressure extrapolation), its pressure and viscous parts apart.
 TEST_CASE("SIM cylinder drag: pressure and viscous parts", "[validation][sim]") {

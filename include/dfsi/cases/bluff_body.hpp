@@ -24,6 +24,9 @@ struct Case {
   double reynolds = 20;
   int cells_per_diameter = 16;
   double cfl = 0.5;
+  // SPM: the forcing measured over the step of this CFL number whatever the step
+  // (spm::Parameters::forcing_time = forcing_cfl Δx / U); 0: each step's own, the thesis's
+  double forcing_cfl = 0;
   methods::Method method;                                                          // SPM 2P with ξ from (3-29) unless set
   sim::PressureGhost pressure_ghost = sim::PressureGhost::ByMotion;                // SIM
   double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // SIM; 0: the thesis's blend
@@ -55,9 +58,10 @@ Result loads_now(const Interface& interface) {
 
 // What a checkpoint must match: everything of the case but its end, which a restarted run may move.
 inline std::string checkpoint_key(int dim, const Case& c) {
-  return fmt::format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, {}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}", dim,
-                     c.reynolds, c.cells_per_diameter, c.cfl, methods::name(c.method), int(c.pressure_ghost),
-                     c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
+  return fmt::
+      format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, forcing CFL {:g}, {}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}",
+             dim, c.reynolds, c.cells_per_diameter, c.cfl, c.forcing_cfl, methods::name(c.method), int(c.pressure_ghost),
+             c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
 }
 
 // The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time, in
@@ -78,7 +82,8 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
 
   methods::Settings<dim> settings;
   settings.reynolds = c.reynolds;
-  settings.cfl = c.cfl;
+  settings.cfl = c.forcing_cfl > 0 ? c.forcing_cfl : c.cfl;  // (3-29)'s: that of the step the forcing is measured over
+  settings.spm.forcing_time = c.forcing_cfl * h;             // U = 1
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
   return methods::with_solver(c.method, g, bc, 1.0 / c.reynolds, settings, [&](auto& solver) {
@@ -147,6 +152,7 @@ inline std::string sphere_summary(const Case& c, const Result& r) {
   const double re = c.reynolds, correlation = diagnostics::sphere_drag_coefficient(re), jp = johnson_patel_cd(re);
   std::string s =
       fmt::format("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, c.cells_per_diameter, c.cfl, methods::label(c.method));
+  if (c.forcing_cfl > 0) s += fmt::format(" (forcing CFL {:g})", c.forcing_cfl);
   if (c.method.interface == methods::Interface::Sim) s += fmt::format(" (hybrid blend C_H {:g})", c.hybrid_cells_a_step);
   if (r.xi_over_dx > 0) s += fmt::format(" (xi/dx {:.3f})", r.xi_over_dx);
   s += fmt::format(": C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", r.cd, correlation, 100 * (r.cd / correlation - 1));
