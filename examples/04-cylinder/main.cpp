@@ -151,10 +151,7 @@ int main(int argc, char** argv) try {
   app.add_option("--reynolds", c.reynolds, "Re = U D / ν")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 4096))->capture_default_str();
   app.add_option("--cfl", c.cfl, "U Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--forcing-cfl", c.forcing_cfl,
-                 "SPM: force as a step of this CFL number would, whatever the step (0: each step's own, the thesis's)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  dfsi::io::add_forcing_cfl(app, c.forcing_cfl);
   dfsi::io::add_method(app, method);
   auto add_ghost = [](CLI::App& a, std::string& name) {
     a.add_option("--pressure-ghost", name, "SIM's pressure ghost: by-motion, extrapolated, neumann or wall-momentum")

@@ -21,10 +21,7 @@ int main(int argc, char** argv) try {
   app.add_option("--reynolds", reynolds, "Re = U D / ν")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--cells", cells, "cells per diameter")->check(CLI::Range(2, 1024))->capture_default_str();
   app.add_option("--cfl", cfl, "U Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--forcing-cfl", forcing_cfl,
-                 "SPM: force as a step of this CFL number would, whatever the step (0: each step's own, the thesis's)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  dfsi::io::add_forcing_cfl(app, forcing_cfl);
   dfsi::io::add_method(app, method);
   app.add_option("--end", end_time, "the end time in D / U")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--hybrid", hybrid, "SIM's hybrid blend C_H (0: the thesis's)")

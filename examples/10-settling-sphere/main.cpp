@@ -28,10 +28,7 @@ int main(int argc, char** argv) try {
   app.add_option("--height", c.height, "the box's height in d")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--end", c.end_time, "the end time in d / U")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--cfl", c.cfl, "the CFL number")->check(CLI::Range(1e-6, 1.0))->capture_default_str();
-  app.add_option("--forcing-cfl", c.forcing_cfl,
-                 "SPM: force as a step of this CFL number would, whatever the step (0: each step's own, the thesis's)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  dfsi::io::add_forcing_cfl(app, c.forcing_cfl);
   app.add_option("--hybrid", c.hybrid_cells_a_step, "SIM's hybrid blend C_H (0: the thesis's, inf: the spatial)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

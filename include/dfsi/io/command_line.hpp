@@ -39,5 +39,14 @@ inline CLI::Option* add_methods(CLI::App& app, std::vector<std::string>& names) 
       ->check(method_name())
       ->capture_default_str();
 }
+// --forcing-cfl C into `value`: SPM's forcing measured over the step of CFL number C
+// (spm::Parameters::forcing_time = C Δx / U), whatever the step; 0, each step's own.
+inline CLI::Option* add_forcing_cfl(CLI::App& app, double& value) {
+  return app
+      .add_option("--forcing-cfl", value,
+                  "SPM: force as a step of this CFL number would, whatever the step (0: each step's own, the thesis's)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
 
 }  // namespace dfsi::io

@@ -212,16 +212,14 @@ class OneProjection : public SmoothedProfile<dim, Real, OneProjection<dim, Real>
   template <class Flow>
   Loads<dim, Real> hydrodynamic_loads(const Flow& flow, const Particle& p, const ParticleProfile<dim, Real>& prof, std::size_t n,
                                       Real dt) const {
-    const Real a = flow.implicit_coefficient(), eta = parameters_.penalty;
+    const Real a = flow.implicit_coefficient();
     Loads<dim, Real> l = this->integrate_loads(
         p, prof,
         [&](int i, int j, int k, const Vec<dim, Real>& x, Real phi) {
           Vec<dim, Real> f;
           for (int d = 0; d < dim; ++d) f[d] = flow.provisional_velocity(d)(i, j, k);
-          f -= p.trial_velocity_at(x);
           // integrate_loads weighs the density by φ: χ/φ per unit velocity difference
-          return Vec<dim, Real>(this->share_ == 1 ? Vec<dim, Real>(eta * f / dt)
-                                                  : Vec<dim, Real>(penalty_coefficient(phi, a, dt) / phi * f));
+          return Vec<dim, Real>(penalty_coefficient(phi, a, dt) / phi * (f - p.trial_velocity_at(x)));
         },
         [&](Real phi) {
           const Real chi = penalty_coefficient(phi, a, dt);
