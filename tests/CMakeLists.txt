@@ -48,7 +48,8 @@ dfsi_test(dfsi_convergence convergence
           convergence/taylor_green_test.cpp convergence/ethier_steinman_test.cpp convergence/sim_couette_test.cpp)
 dfsi_test(dfsi_validation validation
           validation/cavity_test.cpp validation/channel_test.cpp validation/cylinder_test.cpp
-          validation/settling_disk_test.cpp validation/stability_map_test.cpp validation/hydrodynamic_radius_test.cpp)
+          validation/settling_disk_test.cpp validation/stability_map_test.cpp validation/hydrodynamic_radius_test.cpp
+          validation/terminal_velocity_test.cpp)
 # Runs of minutes, by hand: ctest -L study
 dfsi_test(dfsi_study study study/disk_pile_test.cpp)
 if(DFSI_WITH_CHOLMOD)

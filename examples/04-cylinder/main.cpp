@@ -2,6 +2,7 @@
 // fresh nodes alone): drag against Dennis & Chang (1970); and two more cases of a cylinder, as
 // subcommands (--help lists the options of each):
 //   cylinder [--reynolds 20] [--cells 16] [--cfl 0.5] [--forcing-cfl 0] [--method spm-2p] [--pressure-ghost …] [--end 40]
+//            [--upstream 8] [--downstream 24] [--half-height 8]
 //   cylinder impulsive [--cells 32] [--method spm-2p] [--cfl 0.2] [--until 4.9]
 //            the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard (1995),
 //            C_D history (with SIM's pressure and friction parts) as CSV
@@ -160,6 +161,15 @@ int main(int argc, char** argv) try {
   };
   add_ghost(app, ghost);
   app.add_option("--end", c.end_time, "the end time in D / U")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--upstream", c.upstream, "the inflow's distance from the centre, in D")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--downstream", c.downstream, "the outflow's distance from the centre, in D")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--half-height", c.half_height, "the lateral faces' distance from the centre, in D (they move with the stream)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 
   CLI::App* impulsive_app =
       app.add_subcommand("impulsive", "the cylinder started impulsively at Re 1000 (Koumoutsakos & Leonard 1995)");
@@ -214,7 +224,7 @@ int main(int argc, char** argv) try {
   fmt::print("cylinder Re {:g}, D/dx = {}, CFL {:g}{}, {}: C_D = {:.4f}", c.reynolds, c.cells_per_diameter, c.cfl,
              c.forcing_cfl > 0 ? fmt::format(" (forcing CFL {:g})", c.forcing_cfl) : "", dfsi::methods::name(c.method), r.cd);
   if (!std::isnan(ref)) fmt::print(" (Dennis & Chang {:.3f}, {:+.1f}%)", ref, 100 * (r.cd / ref - 1));
-  fmt::print(", C_L = {:.1e}, drift {:+.1e}", r.cl, r.drift);
+  fmt::print(", C_L = {:.1e}, drift {:+.1e}, mean C_D over the last quarter {:.4f}", r.cl, r.drift, r.cd_mean);
   if (std::isfinite(r.cd_pressure)) fmt::print(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);
   if (r.xi_over_dx > 0) fmt::print(", xi/dx = {:.3f}", r.xi_over_dx);
   fmt::print(", {} steps in {:.1f} s\n", r.steps, r.wall_seconds);

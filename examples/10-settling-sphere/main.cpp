@@ -1,7 +1,9 @@
 // The settling sphere of thesis section 3.2.3.1 (cases/settling_sphere.hpp): writes the fall
-// history as CSV and prints the terminal velocity.
+// history as CSV and prints the terminal velocity; with --dimension 2 the same for a disk in a
+// channel, whose net weight balances the given C_D at U = 1.
 //   settling_sphere [--cells 6] [--method spm-2p] [--coupling explicit] [--width 15] [--height 40] [--end 40]
-//                   [--cfl 0.2] [--forcing-cfl 0] [--hybrid 0.25] [--checkpoint-minutes 0]   (--help lists them)
+//                   [--cfl 0.2] [--forcing-cfl 0] [--hybrid 0.25] [--checkpoint-minutes 0] [--average 0]
+//                   [--dimension 3] [--reynolds 30] [--density-ratio 10] [--drag-coefficient 0]   (--help lists them)
 //   with checkpoints (results/checkpoints/) a run that dies goes on from its last one when started
 //   again, and may be given a later end
 #include <CLI/CLI.hpp>
@@ -17,8 +19,18 @@ int main(int argc, char** argv) try {
   Case c;
   const double default_blend = c.hybrid_cells_a_step;
   std::string method = "spm-2p", coupling_name = "explicit";
-  double checkpoint_minutes = 0;
+  double checkpoint_minutes = 0, average = 0;
   CLI::App app{"The settling sphere of thesis section 3.2.3.1: its terminal velocity"};
+  app.add_option("--dimension", c.dimension, "3: a sphere, 2: a disk")->check(CLI::IsMember({2, 3}))->capture_default_str();
+  app.add_option("--reynolds", c.reynolds, "Re = U d / ν at U = 1")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--density-ratio", c.density_ratio, "ρs / ρf")->check(CLI::Range(1.0001, 1e6))->capture_default_str();
+  app.add_option("--drag-coefficient", c.drag_coefficient,
+                 "the C_D the net weight balances at U = 1 (0: (3-28)'s; a disk needs one)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--average", average, "the terminal velocity as the mean fall speed over this last time (0: the last)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 256))->capture_default_str();
   dfsi::io::add_method(app, method);
   app.add_option("--coupling", coupling_name, "explicit or aitken")
@@ -42,26 +54,45 @@ int main(int argc, char** argv) try {
                           (c.cfl == 0.2 ? "" : fmt::format("_cfl{:g}", c.cfl)) +
                           (c.forcing_cfl == 0 ? "" : fmt::format("_forcing{:g}", c.forcing_cfl)) +
                           (c.hybrid_cells_a_step == default_blend ? "" : fmt::format("_ch{:g}", c.hybrid_cells_a_step));
-  const std::string name = fmt::format("settling_sphere_{}_{}{}", c.cells_per_diameter, dfsi::methods::name(c.method), tag);
+  const std::string body = c.dimension == 3 && c.reynolds == 30 && c.density_ratio == 10 && c.drag_coefficient == 0
+                               ? "settling_sphere"
+                               : fmt::format("settling_{}_re{:g}_ratio{:g}_cd{:g}", c.dimension == 2 ? "disk" : "sphere",
+                                             c.reynolds, c.density_ratio, c.drag_coefficient);
+  const std::string name = fmt::format("{}_{}_{}{}", body, c.cells_per_diameter, dfsi::methods::name(c.method), tag);
   const auto out = io::results_dir() / "settling_sphere";
   c.csv = out / (name + ".csv");
   if (checkpoint_minutes > 0)
     c.checkpoint = {io::results_dir() / "checkpoints" / (name + ".checkpoint"), 60 * checkpoint_minutes};
   const Result r = run(c);
   fmt::print("{} steps, {:.1f} sub-iterations a step, {:.0f} s\n", r.steps, r.subiterations_a_step, r.wall_seconds);
-  // terminal velocity: the speed at the end, with its change over the last 2 time units
+  // terminal velocity: the speed at the end, or its mean over the last `average`, with the change
+  // of the speed over the last 2 time units
   const Sample& last = r.history.back();
-  std::size_t i = r.history.size() - 1;
-  while (i > 0 && r.history[i].t > last.t - 2) --i;
-  const double change = (last.w - r.history[i].w) / (last.t - r.history[i].t);
+  auto since = [&](double span) {
+    std::size_t i = r.history.size() - 1;
+    while (i > 0 && r.history[i - 1].t >= last.t - span) --i;
+    return i;
+  };
+  const std::size_t before = since(2);
+  const double change = before + 1 < r.history.size() ? (last.w - r.history[before].w) / (last.t - r.history[before].t) : NAN;
+  double terminal = last.w;
+  if (average > 0) {  // the time mean, by the trapezoidal rule over the steps
+    const std::size_t first = since(average);
+    double area = 0;
+    for (std::size_t i = first + 1; i < r.history.size(); ++i)
+      area += 0.5 * (r.history[i].w + r.history[i - 1].w) * (r.history[i].t - r.history[i - 1].t);
+    if (last.t > r.history[first].t) terminal = area / (last.t - r.history[first].t);
+  }
   const std::string blend =
       c.method.interface == dfsi::methods::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
   fmt::print(
-      "settling sphere, d/dx = {}, {}, {} coupling, CFL {:g}{}{}: fall speed {:.4f} at t = {:.2f} ({:+.1f}% from 1, "
-      "still changing by {:.2e} per unit time); CSV in {}\n",
-      c.cells_per_diameter, dfsi::methods::label(c.method), c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit", c.cfl,
-      c.forcing_cfl > 0 ? fmt::format(", forcing CFL {:g}", c.forcing_cfl) : "", blend, last.w, last.t, 100 * (last.w - 1),
-      change, out.string());
+      "settling {}, Re {:g}, density ratio {:g}, d/dx = {}, {}, {} coupling, CFL {:g}{}{}: fall speed {:.4f} at t = {:.2f} "
+      "({:+.1f}% from 1, still changing by {:.2e} per unit time{}); CSV in {}\n",
+      c.dimension == 2 ? "disk" : "sphere", c.reynolds, c.density_ratio, c.cells_per_diameter, dfsi::methods::label(c.method),
+      c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit", c.cfl,
+      c.forcing_cfl > 0 ? fmt::format(", forcing CFL {:g}", c.forcing_cfl) : "", blend, terminal, last.t, 100 * (terminal - 1),
+      change, average > 0 ? fmt::format("; the mean over the last {:g}, where the last is {:.4f}", average, last.w) : "",
+      out.string());
   return 0;
 } catch (const std::exception& e) {
   fmt::print(stderr, "settling_sphere: {}\n", e.what());

@@ -39,6 +39,7 @@ struct Result {
   double cd = 0, cl = 0, xi_over_dx = 0, wall_seconds = 0;
   double cd_pressure = NAN, cd_viscous = NAN;  // SIM's parts of C_D; SPM's volume integral has none
   double drift = NAN;                          // the change of C_D over the last unit of time: how far from steady the run ended
+  double cd_mean = NAN;                        // over the last quarter of the run: a shedding wake's mean
   long steps = 0;
 };
 
@@ -112,6 +113,12 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
     if constexpr (!methods::is_sharp_policy<typename Solver::Interface>)
       r.xi_over_dx = solver.interface().interface_thickness() / h;
     if (long(cd_history.size()) > steps_a_unit) r.drift = r.cd - cd_history[cd_history.size() - 1 - steps_a_unit];
+    if (cd_history.size() >= 4) {
+      const std::size_t quarter = cd_history.size() / 4;
+      double sum = 0;
+      for (std::size_t i = cd_history.size() - quarter; i < cd_history.size(); ++i) sum += cd_history[i];
+      r.cd_mean = sum / double(quarter);
+    }
     r.wall_seconds = summary.wall_seconds;
     r.steps = steps;
     return r;

@@ -2,7 +2,11 @@
 // A sphere (d = 1, ρs/ρf = 10) settling from rest in a closed box of fluid (thesis section
 // 3.2.3.1): gravity is set so that the drag law (3-28) balances the net weight at U = 1,
 // Re = 30 (g = ¾ C_D(30) U² / ((ρs/ρf − 1) d), Froude number U²/(g d) = 5.63 as in the thesis),
-// so the terminal velocity should come out as 1.
+// so the terminal velocity should come out as 1. The same for a disk (2D) in a closed channel,
+// at any Re and density ratio, given the C_D that balances its net weight: that of the fixed
+// disk in the disk's frame (the stream U = 1 between walls moving with it, bluff_body with the
+// channel's half width), so that a disk that moves as the fixed one feels it ends at U = 1.
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -18,9 +22,12 @@
 namespace dfsi::cases::settling_sphere {
 
 using namespace dfsi;
-constexpr double reynolds = 30, density_ratio = 10;
-
 struct Case {
+  int dimension = 3;  // 2: a disk in a channel
+  double reynolds = 30, density_ratio = 10;
+  // C_D at U = 1 that the net weight balances; 0: (3-28)'s at Re, the sphere's in an unbounded
+  // stream. A disk needs one.
+  double drag_coefficient = 0;
   int cells_per_diameter = 6;
   methods::Method method;  // SPM 2P with ξ from (3-29) unless set
   coupling::Method coupling = coupling::Method::Explicit;
@@ -36,7 +43,7 @@ struct Case {
 };
 
 struct Sample {
-  double t, z, w;  // w: the fall speed, −dz/dt
+  double t, z, w;  // z: the height (y in 2D), w: the fall speed, −dz/dt
 };
 
 struct Result {
@@ -49,33 +56,43 @@ struct Result {
 // What a checkpoint must match: everything of the case but its end, which a restarted run may
 // move, and where its files go.
 inline std::string checkpoint_key(const Case& c) {
-  return fmt::format("settling sphere, d/dx {}, {}, coupling {}, box {:g} x {:g}, CFL {:g}, C_H {:g}, forcing CFL {:g}",
-                     c.cells_per_diameter, methods::name(c.method), int(c.coupling), c.width, c.height, c.cfl,
-                     c.hybrid_cells_a_step, c.forcing_cfl);
+  return fmt::format(
+      "settling {}D, Re {:g}, density ratio {:g}, C_D {:g}, d/dx {}, {}, coupling {}, box {:g} x {:g}, "
+      "CFL {:g}, C_H {:g}, forcing CFL {:g}",
+      c.dimension, c.reynolds, c.density_ratio, c.drag_coefficient, c.cells_per_diameter, methods::name(c.method),
+      int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step, c.forcing_cfl);
 }
 
-// The fall from rest; on_step(t) is called after every step of this process (a run resumed from
-// a checkpoint calls it for the steps after it only).
-template <class OnStep = NoObserver>
-Result run(const Case& c, OnStep&& on_step = {}) {
+// The fall from rest in dimension dim; on_step(t) is called after every step of this process (a
+// run resumed from a checkpoint calls it for the steps after it only).
+template <int dim, class OnStep>
+Result run_in(const Case& c, OnStep&& on_step) {
+  if (!(c.density_ratio > 1)) fail("settling body: the density ratio must exceed 1, got {}", c.density_ratio);
+  if (dim == 2 && !(c.drag_coefficient > 0)) fail("settling disk: give the C_D that balances its net weight");
   const double h = 1.0 / c.cells_per_diameter,
-               gravity = 0.75 * diagnostics::sphere_drag_coefficient(reynolds) / (density_ratio - 1);
-  grid::Grid<3> g({int(c.width * c.cells_per_diameter), int(c.width * c.cells_per_diameter),
-                   int(c.height * c.cells_per_diameter)},
-                  Vec<3>(0, 0, 0), Vec<3>(c.width, c.width, c.height));
-  methods::Settings<3> settings;
-  settings.reynolds = reynolds;
+               cd = c.drag_coefficient > 0 ? c.drag_coefficient : diagnostics::sphere_drag_coefficient(c.reynolds),
+               // (ρs/ρf − 1) V g = ½ C_D A U² with U = d = 1: V/A = 2/3 (sphere), π/4 (disk)
+      gravity = dim == 3 ? 0.75 * cd / (c.density_ratio - 1) : 2 * cd / (M_PI * (c.density_ratio - 1));
+  std::array<int, dim> cells;
+  cells.fill(int(c.width * c.cells_per_diameter));
+  cells[dim - 1] = int(c.height * c.cells_per_diameter);
+  Vec<dim> upper = Vec<dim>::Constant(c.width);
+  upper[dim - 1] = c.height;
+  grid::Grid<dim> g(cells, Vec<dim>::Zero(), upper);
+  methods::Settings<dim> settings;
+  settings.reynolds = c.reynolds;
   settings.cfl = c.forcing_cfl > 0 ? c.forcing_cfl : c.cfl;  // (3-29)'s: that of the step the forcing is measured over
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
-  settings.spm.gravity = settings.sim.gravity = Vec<3>(0, 0, -gravity);
+  settings.spm.gravity = settings.sim.gravity = -gravity * Vec<dim>::Unit(dim - 1);
   settings.spm.forcing_time = c.forcing_cfl * h;
-  // six walls, the fluid at rest
-  return methods::with_solver(c.method, g, grid::BoundaryConditions<3>{}, 1.0 / reynolds, settings, [&](auto& solver) {
+  // walls all round, the fluid at rest
+  return methods::with_solver(c.method, g, grid::BoundaryConditions<dim>{}, 1.0 / c.reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
-    rigid::State<3> start;
-    start.position = Vec<3>(c.width / 2, c.width / 2, c.height - 8);  // 8 diameters below the lid, as in the thesis
-    solver.add(
-        particles::Particle<3>(0, geometry::Sphere<3>{0.5}, density_ratio, start, particles::Motion::Free, rigid::Scheme::Bdf3));
+    rigid::State<dim> start;
+    start.position = upper / 2;
+    start.position[dim - 1] = c.height - 8;  // 8 diameters below the lid, as in the thesis
+    solver.add(particles::Particle<dim>(0, geometry::Sphere<dim>{0.5}, c.density_ratio, start, particles::Motion::Free,
+                                        rigid::Scheme::Bdf3));
     coupling::Options& options = solver.options();
     options.method = c.coupling;
     options.converge_fluid = false;
@@ -90,12 +107,12 @@ Result run(const Case& c, OnStep&& on_step = {}) {
       return flow::held_step(s.last_step(), std::min(c.cfl / std::max(1.0 / h, flow::speed_over_spacing(s.flow())),
                                                      double(s.interface().max_time_step(s.flow()))));
     };
-    run.stop = [](const Solver& s) { return s.particles()[0].state().position[2] <= 4; };  // 4 d above the floor
+    run.stop = [](const Solver& s) { return s.particles()[0].state().position[dim - 1] <= 4; };  // 4 d above the floor
     run.resume_from(c.checkpoint, checkpoint_key(c));
     run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.history", r.history); });
     run.observe = [&](const Solver& s) {
       const auto& st = s.particles()[0].state();
-      const Sample& now = r.history.emplace_back(Sample{s.time(), st.position[2], -st.velocity[2]});
+      const Sample& now = r.history.emplace_back(Sample{s.time(), st.position[dim - 1], -st.velocity[dim - 1]});
       if (!c.csv.empty() && !csv) {  // the rows of a resumed run's checkpoint are written again
         csv.emplace(c.csv, std::vector<std::string>{"t", "z", "fall_speed"});
         for (const auto& [t, z, w] : r.history) csv->row({t, z, w});
@@ -110,6 +127,14 @@ Result run(const Case& c, OnStep&& on_step = {}) {
     r.wall_seconds = summary.wall_seconds;
     return r;
   });
+}
+
+// The fall from rest of c's body (a sphere, or a disk with c.dimension 2).
+template <class OnStep = NoObserver>
+Result run(const Case& c, OnStep&& on_step = {}) {
+  if (c.dimension == 2) return run_in<2>(c, on_step);
+  if (c.dimension == 3) return run_in<3>(c, on_step);
+  fail("settling body: the dimension is 2 or 3, got {}", c.dimension);
 }
 
 }  // namespace dfsi::cases::settling_sphere

@@ -120,10 +120,12 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
   // ξ of the current (or last) step.
   Real interface_thickness() const { return xi_; }
   // The longest step the interface allows: with the calibrated thickness, the step of the
-  // largest viscous Courant number it was fitted for.
+  // largest viscous Courant number it was fitted for, forcing time or not (a longer step lets
+  // the fluid diffuse into the body for longer than any profile was fitted for: at Re 1 a
+  // settling disk fell 14% fast at ν Δt/Δx² = 3.2 with τ at 0.5, docs/spm.md).
   template <class Flow>
   Real max_time_step(const Flow& flow) const {
-    if (parameters_.interface_thickness > 0 || parameters_.forcing_time > 0) return std::numeric_limits<Real>::infinity();
+    if (parameters_.interface_thickness > 0) return std::numeric_limits<Real>::infinity();
     return CalibratedThickness::max_step(grid_.min_spacing(), Real(flow.viscosity()));
   }
   const ParticleTimes& particle_times() const { return times_; }
@@ -150,11 +152,13 @@ class SmoothedProfile : public coupling::CoupledStep<dim, Real, Derived> {
     if (parameters_.interface_thickness > 0) xi_ = parameters_.interface_thickness;
     else {
       const Real dx = grid_.min_spacing(), nu = Real(flow.viscosity());
-      if (tau > CalibratedThickness::max_step(dx, nu) * (1 + Real(1e-9)))
+      const Real longest = CalibratedThickness::max_step(dx, nu) * (1 + Real(1e-9));
+      if (tau > longest || (tau > 0 && dt > longest))
         fail(
-            "spm: the forcing time τ = {:.4g} gives ν τ/Δx² = {:.3g}, above the {} the calibrated thickness holds for; "
-            "take τ ≤ {:.4g}, or give interface_thickness",
-            tau, nu * tau / (dx * dx), CalibratedThickness::max_viscous_courant, CalibratedThickness::max_step(dx, nu));
+            "spm: the {} {} = {:.4g} gives ν {}/Δx² = {:.3g}, above the {} the calibrated thickness holds for; "
+            "take it ≤ {:.4g} (max_time_step(), which dfsi::Solver::time_step keeps to), or give interface_thickness",
+            tau > longest ? "forcing time" : "step", tau > longest ? "τ" : "Δt", std::max(tau, dt), tau > longest ? "τ" : "Δt",
+            nu * std::max(tau, dt) / (dx * dx), CalibratedThickness::max_viscous_courant, CalibratedThickness::max_step(dx, nu));
       xi_ = Derived::calibrated_thickness(dx, nu, tau > 0 ? tau : dt, parameters_.reynolds);
     }
     profiles_.resize(particles.size());

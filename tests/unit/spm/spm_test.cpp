@@ -404,7 +404,12 @@ TEMPLATE_TEST_CASE("With a forcing time SPM's drag converges in the step, and at
   TestType coupling(g, calibrated);
   coupling.step(flow, none, step / 4);
   CHECK(coupling.interface_thickness() == Approx(TestType::calibrated_thickness(h, 0.1, step)));
+  // and a step longer than it holds for is refused with a forcing time too, as max_time_step says
+  const double longest = spm::CalibratedThickness::max_step(h, 0.1);
+  CHECK(coupling.max_time_step(flow) == Approx(longest));
   calibrated.forcing_time = 1.0;  // ν τ/Δx² = 6.4
   TestType too_long(g, calibrated);
   CHECK_THROWS_WITH(too_long.step(flow, none, step), Catch::Contains("forcing time"));
+  flow::FractionalStep<2> other(g, bc, 0.1);  // a refused step leaves its flow's step open
+  CHECK_THROWS_WITH(coupling.step(other, none, 1.5 * longest), Catch::Contains("the step Δt"));
 }
