@@ -9,7 +9,8 @@ the spread of the three (issue 22's test: within 1% of each other, within 3% of 
       [--density-ratio 2] [--reference-cells 64] [--reference-method sim] [--drag-coefficient C]
 
 Several --cells and --method run each pair, one line each; --csv writes every run (cells, method,
-CFL, fall speed, wall seconds) for a chart of error against cost.
+CFL, fall speed, median wall seconds of --repeat runs, the distance off the axis at the end) for benchmarks/plot_settling_step.py, the
+chart of error against cost.
 
 In 3D the sphere of thesis 3.2.3.1, whose net weight balances (3-28) at U = 1. In 2D a disk in a
 closed channel as wide as --width: its net weight balances, at U = 1, the C_D of the fixed disk
@@ -20,6 +21,7 @@ on one core."""
 import argparse
 import math
 import re
+import statistics
 import subprocess
 import sys
 
@@ -34,6 +36,7 @@ parser.add_argument("--reference-method", default="sim", help="2D: the fixed dis
 parser.add_argument("--cells", type=int, nargs="+", default=[8])
 parser.add_argument("--method", nargs="+", default=["spm-1p-cal"])
 parser.add_argument("--csv", default="", help="write every run to this CSV")
+parser.add_argument("--repeat", type=int, default=1, help="runs of each, for the median wall time")
 parser.add_argument("--forcing-cfl", type=float, default=None,
                     help="SPM's forcing time as a CFL number at U = 1 (0: each step's own; default 0.4, or the longest "
                          "the calibrated thickness holds for, nu tau / dx^2 = 0.5, if shorter)")
@@ -71,7 +74,12 @@ if args.dimension == 2 and cd == 0:
           flush=True)
 
 body = "sphere" if args.dimension == 3 else "disk"
-rows = []
+csv_file = None
+if args.csv:  # row by row, so that a study cut short keeps its runs
+    csv_file = open(args.csv, "w")
+    csv_file.write(f"# benchmarks/settling_step.py: settling {body}, Re {reynolds:g}, density ratio {density_ratio:g}, "
+                   f"C_D {cd:.6g}, box {args.width:g} x {args.height:g}, {args.coupling} coupling\n")
+    csv_file.write("cells,method,cfl,fall_speed,wall_seconds,runs,off_axis\n")
 for cells in args.cells:
     forcing_cfl = args.forcing_cfl if args.forcing_cfl is not None else min(0.4, 0.5 * reynolds / cells)
     for method in args.method:
@@ -82,12 +90,18 @@ for cells in args.cells:
                        "--cells", str(cells), "--method", method, "--coupling", args.coupling, "--width", f"{args.width:g}",
                        "--height", f"{args.height:g}", "--end", f"{args.end:g}", "--cfl", f"{cfl:g}", "--forcing-cfl",
                        f"{forcing_cfl:g}", "--average", f"{args.average:g}"]
-            speed, wall = run(command, r"fall speed ([0-9.]+) at t = ([0-9.]+)", r"sub-iterations a step, ([0-9.]+) s")
+            times = []
+            for _ in range(args.repeat):  # the same answer each time; the wall time varies
+                speed, wall, off_axis = run(command, r"fall speed ([0-9.]+) at t = ([0-9.]+)",
+                                            r"sub-iterations a step, ([0-9.]+) s", r"([0-9.]+) d off the axis")
+                times.append(float(wall.group(1)))
             speeds.append(float(speed.group(1)))
-            walls.append(float(wall.group(1)))
-            rows.append((cells, method, cfl, speeds[-1], walls[-1]))
-            print(f"d/dx {cells}, {method}, CFL {cfl:g}: fall speed {speeds[-1]:.4f} at t = {speed.group(2)} ({walls[-1]:.0f} s)",
-                  flush=True)
+            walls.append(statistics.median(times))
+            if csv_file:
+                csv_file.write(f"{cells},{method},{cfl:g},{speeds[-1]},{walls[-1]},{args.repeat},{off_axis.group(1)}\n")
+                csv_file.flush()
+            print(f"d/dx {cells}, {method}, CFL {cfl:g}: fall speed {speeds[-1]:.4f} at t = {speed.group(2)}, "
+                  f"{off_axis.group(1)} d off the axis ({walls[-1]:.1f} s)", flush=True)
         d1, d2 = speeds[0] - speeds[1], speeds[1] - speeds[2]
         order = math.log2(d1 / d2) if d1 * d2 > 0 else float("nan")
         spread = (max(speeds) - min(speeds)) / min(speeds)
@@ -95,10 +109,3 @@ for cells in args.cells:
               f"{forcing_cfl:g}, {args.coupling}, box {args.width:g} x {args.height:g}: differences {d1:.4f}, {d2:.4f}; "
               f"order {order:.1f}; spread {100 * spread:.1f}%; farthest from 1: {100 * max(abs(s - 1) for s in speeds):.1f}%",
               flush=True)
-if args.csv:
-    with open(args.csv, "w") as f:
-        f.write(f"# benchmarks/settling_step.py: settling {body}, Re {reynolds:g}, density ratio {density_ratio:g}, "
-                f"C_D {cd:.6g}, box {args.width:g} x {args.height:g}, {args.coupling} coupling\n")
-        f.write("cells,method,cfl,fall_speed,wall_seconds\n")
-        for row in rows:
-            f.write(",".join(str(v) for v in row) + "\n")

@@ -64,7 +64,7 @@ int main(int argc, char** argv) try {
   if (checkpoint_minutes > 0)
     c.checkpoint = {io::results_dir() / "checkpoints" / (name + ".checkpoint"), 60 * checkpoint_minutes};
   const Result r = run(c);
-  fmt::print("{} steps, {:.1f} sub-iterations a step, {:.0f} s\n", r.steps, r.subiterations_a_step, r.wall_seconds);
+  fmt::print("{} steps, {:.1f} sub-iterations a step, {:.1f} s\n", r.steps, r.subiterations_a_step, r.wall_seconds);
   // terminal velocity: the speed at the end, or its mean over the last `average`, with the change
   // of the speed over the last 2 time units
   const Sample& last = r.history.back();
@@ -87,12 +87,12 @@ int main(int argc, char** argv) try {
       c.method.interface == dfsi::methods::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
   fmt::print(
       "settling {}, Re {:g}, density ratio {:g}, d/dx = {}, {}, {} coupling, CFL {:g}{}{}: fall speed {:.4f} at t = {:.2f} "
-      "({:+.1f}% from 1, still changing by {:.2e} per unit time{}); CSV in {}\n",
+      "({:+.1f}% from 1, still changing by {:.2e} per unit time{}), {:.3f} d off the axis; CSV in {}\n",
       c.dimension == 2 ? "disk" : "sphere", c.reynolds, c.density_ratio, c.cells_per_diameter, dfsi::methods::label(c.method),
       c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit", c.cfl,
       c.forcing_cfl > 0 ? fmt::format(", forcing CFL {:g}", c.forcing_cfl) : "", blend, terminal, last.t, 100 * (terminal - 1),
       change, average > 0 ? fmt::format("; the mean over the last {:g}, where the last is {:.4f}", average, last.w) : "",
-      out.string());
+      last.drift, out.string());
   return 0;
 } catch (const std::exception& e) {
   fmt::print(stderr, "settling_sphere: {}\n", e.what());

@@ -37,13 +37,14 @@ struct Case {
   // (spm::Parameters::forcing_time = forcing_cfl Δx / U); 0: each step's own, the thesis's.
   double forcing_cfl = 0;
   double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step;  // SIM's blend C_H
-  // The fall history (t, z, fall speed), written row by row so that a run that dies keeps it. Empty: none.
+  // The fall history (t, z, fall speed, drift from the axis), written row by row so that a run that dies keeps it. Empty: none.
   std::filesystem::path csv;
   Checkpoints checkpoint;  // none unless given a path; a rerun goes on from the one it finds
 };
 
 struct Sample {
   double t, z, w;  // z: the height (y in 2D), w: the fall speed, −dz/dt
+  double drift;    // the centre's distance from the box's vertical axis, where it starts
 };
 
 struct Result {
@@ -112,12 +113,14 @@ Result run_in(const Case& c, OnStep&& on_step) {
     run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.history", r.history); });
     run.observe = [&](const Solver& s) {
       const auto& st = s.particles()[0].state();
-      const Sample& now = r.history.emplace_back(Sample{s.time(), st.position[dim - 1], -st.velocity[dim - 1]});
+      const Vec<dim> off_axis = st.position - (upper / 2);
+      const Sample& now = r.history.emplace_back(
+          Sample{s.time(), st.position[dim - 1], -st.velocity[dim - 1], off_axis.template head<dim - 1>().norm()});
       if (!c.csv.empty() && !csv) {  // the rows of a resumed run's checkpoint are written again
-        csv.emplace(c.csv, std::vector<std::string>{"t", "z", "fall_speed"});
-        for (const auto& [t, z, w] : r.history) csv->row({t, z, w});
+        csv.emplace(c.csv, std::vector<std::string>{"t", "z", "fall_speed", "drift"});
+        for (const auto& [t, z, w, drift] : r.history) csv->row({t, z, w, drift});
       } else if (csv) {
-        csv->row({now.t, now.z, now.w});
+        csv->row({now.t, now.z, now.w, now.drift});
       }
       if (s.flow().steps() > 0) on_step(s.time());
     };
