@@ -36,7 +36,7 @@ for ax, (title, groups) in zip(axes[0], sorted(panels.items())):
         points.sort()
         ax.plot([p[2] for p in points], [max(abs(p[1] - 1), 1e-4) for p in points], marker=markers.get(method, "x"),
                 color=colours.get(cells, "k"), label=f"{method}, d/dx {cells}")
-    ax.axhline(0.03, color="grey", lw=0.8, ls="--")
+    ax.axhline(0.03, color="grey", lw=0.8, ls="--", label="3%")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("wall seconds (one core)")
