@@ -67,7 +67,7 @@ if args.dimension == 2 and cd == 0:
     # for a shedding wake's mean over the last quarter of the run)
     command = [f"{args.build}/examples/cylinder", "--reynolds", f"{reynolds:g}", "--cells", str(args.reference_cells),
                "--half-height", f"{args.width / 2:g}", "--method", args.reference_method, "--end",
-               "100" if reynolds > 40 else "20"]
+               "50" if reynolds > 40 else "15"]
     (found,) = run(command, r"mean C_D over the last quarter ([0-9.]+).*steps in ([0-9.]+) s")
     cd = float(found.group(1))
     print(f"the fixed disk ({args.reference_method}, d/dx {args.reference_cells}): C_D {cd:.4f} ({found.group(2)} s)",
