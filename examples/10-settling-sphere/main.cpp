@@ -65,24 +65,8 @@ int main(int argc, char** argv) try {
     c.checkpoint = {io::results_dir() / "checkpoints" / (name + ".checkpoint"), 60 * checkpoint_minutes};
   const Result r = run(c);
   fmt::print("{} steps, {:.1f} sub-iterations a step, {:.1f} s\n", r.steps, r.subiterations_a_step, r.wall_seconds);
-  // terminal velocity: the speed at the end, or its mean over the last `average`, with the change
-  // of the speed over the last 2 time units
   const Sample& last = r.history.back();
-  auto since = [&](double span) {
-    std::size_t i = r.history.size() - 1;
-    while (i > 0 && r.history[i - 1].t >= last.t - span) --i;
-    return i;
-  };
-  const std::size_t before = since(2);
-  const double change = before + 1 < r.history.size() ? (last.w - r.history[before].w) / (last.t - r.history[before].t) : NAN;
-  double terminal = last.w;
-  if (average > 0) {  // the time mean, by the trapezoidal rule over the steps
-    const std::size_t first = since(average);
-    double area = 0;
-    for (std::size_t i = first + 1; i < r.history.size(); ++i)
-      area += 0.5 * (r.history[i].w + r.history[i - 1].w) * (r.history[i].t - r.history[i - 1].t);
-    if (last.t > r.history[first].t) terminal = area / (last.t - r.history[first].t);
-  }
+  const Terminal terminal = terminal_velocity(r.history, average);
   const std::string blend =
       c.method.interface == dfsi::methods::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
   fmt::print(
@@ -90,9 +74,10 @@ int main(int argc, char** argv) try {
       "({:+.1f}% from 1, still changing by {:.2e} per unit time{}), {:.3f} d off the axis; CSV in {}\n",
       c.dimension == 2 ? "disk" : "sphere", c.reynolds, c.density_ratio, c.cells_per_diameter, dfsi::methods::label(c.method),
       c.coupling == coupling::Method::Aitken ? "Aitken" : "explicit", c.cfl,
-      c.forcing_cfl > 0 ? fmt::format(", forcing CFL {:g}", c.forcing_cfl) : "", blend, terminal, last.t, 100 * (terminal - 1),
-      change, average > 0 ? fmt::format("; the mean over the last {:g}, where the last is {:.4f}", average, last.w) : "",
-      last.drift, out.string());
+      c.forcing_cfl > 0 ? fmt::format(", forcing CFL {:g}", c.forcing_cfl) : "", blend, terminal.speed, last.t,
+      100 * (terminal.speed - 1), terminal.change,
+      average > 0 ? fmt::format("; the mean over the last {:g}, where the last is {:.4f}", average, last.w) : "", last.off_axis,
+      out.string());
   return 0;
 } catch (const std::exception& e) {
   fmt::print(stderr, "settling_sphere: {}\n", e.what());

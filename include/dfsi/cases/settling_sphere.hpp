@@ -37,14 +37,14 @@ struct Case {
   // (spm::Parameters::forcing_time = forcing_cfl Δx / U); 0: each step's own, the thesis's.
   double forcing_cfl = 0;
   double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step;  // SIM's blend C_H
-  // The fall history (t, z, fall speed, drift from the axis), written row by row so that a run that dies keeps it. Empty: none.
+  // The fall history (t, z, fall speed, distance off the axis), written row by row so that a run that dies keeps it. Empty: none.
   std::filesystem::path csv;
   Checkpoints checkpoint;  // none unless given a path; a rerun goes on from the one it finds
 };
 
 struct Sample {
-  double t, z, w;  // z: the height (y in 2D), w: the fall speed, −dz/dt
-  double drift;    // the centre's distance from the box's vertical axis, where it starts
+  double t, z, w;   // z: the height (y in 2D), w: the fall speed, −dz/dt
+  double off_axis;  // the centre's distance from the box's vertical axis, where it starts
 };
 
 struct Result {
@@ -53,6 +53,32 @@ struct Result {
   double subiterations_a_step = 0;
   double wall_seconds = 0;
 };
+
+// The terminal velocity of a fall: the speed at the end, or its time mean over the last
+// `average` (trapezoidal over the steps), and how fast the speed still changed over the last 2
+// time units (NaN with too short a history).
+struct Terminal {
+  double speed, change;
+};
+inline Terminal terminal_velocity(const std::vector<Sample>& history, double average = 0) {
+  if (history.empty()) fail("settling body: no fall to take a terminal velocity from");
+  const Sample& last = history.back();
+  auto first_within = [&](double span) {  // the first sample no earlier than span before the last
+    std::size_t i = history.size() - 1;
+    while (i > 0 && history[i - 1].t >= last.t - span) --i;
+    return i;
+  };
+  const std::size_t before = first_within(2);
+  Terminal v{last.w, before + 1 < history.size() ? (last.w - history[before].w) / (last.t - history[before].t) : NAN};
+  if (average > 0) {
+    const std::size_t first = first_within(average);
+    double area = 0;
+    for (std::size_t i = first + 1; i < history.size(); ++i)
+      area += 0.5 * (history[i].w + history[i - 1].w) * (history[i].t - history[i - 1].t);
+    if (last.t > history[first].t) v.speed = area / (last.t - history[first].t);
+  }
+  return v;
+}
 
 // What a checkpoint must match: everything of the case but its end, which a restarted run may
 // move, and where its files go.
@@ -113,14 +139,14 @@ Result run_in(const Case& c, OnStep&& on_step) {
     run.keep([&](auto& archive) { io::checkpoint_vector(archive, "run.history", r.history); });
     run.observe = [&](const Solver& s) {
       const auto& st = s.particles()[0].state();
-      const Vec<dim> off_axis = st.position - (upper / 2);
+      const Vec<dim> from_centre = st.position - upper / 2;
       const Sample& now = r.history.emplace_back(
-          Sample{s.time(), st.position[dim - 1], -st.velocity[dim - 1], off_axis.template head<dim - 1>().norm()});
+          Sample{s.time(), st.position[dim - 1], -st.velocity[dim - 1], from_centre.template head<dim - 1>().norm()});
       if (!c.csv.empty() && !csv) {  // the rows of a resumed run's checkpoint are written again
-        csv.emplace(c.csv, std::vector<std::string>{"t", "z", "fall_speed", "drift"});
-        for (const auto& [t, z, w, drift] : r.history) csv->row({t, z, w, drift});
+        csv.emplace(c.csv, std::vector<std::string>{"t", "z", "fall_speed", "off_axis"});
+        for (const auto& [t, z, w, off_axis] : r.history) csv->row({t, z, w, off_axis});
       } else if (csv) {
-        csv->row({now.t, now.z, now.w, now.drift});
+        csv->row({now.t, now.z, now.w, now.off_axis});
       }
       if (s.flow().steps() > 0) on_step(s.time());
     };
