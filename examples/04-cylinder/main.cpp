@@ -7,9 +7,9 @@
 //            the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard (1995),
 //            C_D history (with SIM's pressure and friction parts) as CSV
 //   cylinder moving-frame [--dim 2] [--cells 16] [--cells-a-step 0.25] [--method sim] [--pressure-ghost wall-momentum]
-//            [--hybrid 0.25; 0 the thesis's blend, inf]: the Galilean check of cases/moving_frame.hpp;
+//            [--hybrid 0.5; 0 the thesis's blend, inf]: the Galilean check of cases/moving_frame.hpp;
 //            moving-frame --sweep: D/dx 16, 32 × 0.05, 0.1, 0.25, 0.5 cells a step × SIM with the
-//            wall-momentum ghost and the hybrid blends C_H = 0.25, 0, inf, with the extrapolated
+//            wall-momentum ghost and the hybrid blends C_H = 0.5, 0, inf, with the extrapolated
 //            ghost, fresh-only SIM and SPM, as CSV; with --dim 3 (a sphere) D/dx 8, 16 × 0.25, 0.5
 //            cells a step × SIM, SPM 2P, SPM 1P
 #include <string>
@@ -87,32 +87,34 @@ void print(const moving_frame::Case& c, const moving_frame::Result& r) {
                                   ? fmt::format(", {}", sim::name(c.pressure_ghost))
                                   : "";
   fmt::print(
-      "moving frame, {}, Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f}, spurious RMS "
-      "{:.4f}, largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
+      "moving frame, {}, Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f} (median {:+.4f}), "
+      "spurious RMS {:.4f}, largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
       c.dimension == 2 ? "cylinder" : "sphere", c.reynolds, c.cells_per_diameter, c.cells_per_step, dfsi::methods::name(c.method),
-      variant, r.mean_difference, r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
+      variant, r.mean_difference, r.median_difference, r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
 }
 
 int moving(moving_frame::Case c, bool sweep) {
   if (sweep) {
     io::CsvWriter csv(io::results_dir() / (c.dimension == 2 ? "moving_frame.csv" : "moving_frame_sphere.csv"),
                       {"cells_per_diameter", "cells_per_step", "method", "pressure_ghost", "hybrid_cells_a_step",
-                       "mean_difference", "spurious_rms", "largest_difference", "fixed_cd_end", "wall_seconds"});
+                       "mean_difference", "median_difference", "spurious_rms", "largest_difference", "fixed_cd_end",
+                       "wall_seconds"});
     using dfsi::methods::Interface;
     using Ghost = sim::PressureGhost;
-    const double thesis = 0, spatial = INFINITY, bounded = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;
+    // the default blend, the thesis's and the spatial one
+    const double blend = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step, thesis = 0, spatial = INFINITY;
     struct Variant {
       Interface method;
       Ghost ghost;
       double hybrid_cells_a_step;
     };
-    std::vector<Variant> variants{{Interface::Sim, Ghost::WallMomentum, bounded},
+    std::vector<Variant> variants{{Interface::Sim, Ghost::WallMomentum, blend},
                                   {Interface::Sim, Ghost::WallMomentum, thesis},
                                   {Interface::Sim, Ghost::WallMomentum, spatial},
-                                  {Interface::Sim, Ghost::Extrapolated, bounded},
-                                  {Interface::SimFresh, Ghost::WallMomentum, bounded},
-                                  {Interface::Spm2P, Ghost::WallMomentum, bounded},
-                                  {Interface::Spm1P, Ghost::WallMomentum, bounded}};
+                                  {Interface::Sim, Ghost::Extrapolated, blend},
+                                  {Interface::SimFresh, Ghost::WallMomentum, blend},
+                                  {Interface::Spm2P, Ghost::WallMomentum, blend},
+                                  {Interface::Spm1P, Ghost::WallMomentum, blend}};
     std::vector<int> grids{16, 32};
     std::vector<double> steps{0.05, 0.1, 0.25, 0.5};  // at 0.75 the fixed run's convection blows up too
     if (c.dimension == 3) {  // the sphere: each method as it runs by default, on what fits in minutes a run
@@ -131,7 +133,7 @@ int moving(moving_frame::Case c, bool sweep) {
           const auto r = moving_frame::run(c);
           print(c, r);
           csv.row({double(cells), per_step, double(int(v.method)), double(int(v.ghost)), v.hybrid_cells_a_step, r.mean_difference,
-                   r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds});
+                   r.median_difference, r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds});
         }
     std::string codes;
     for (Interface m : dfsi::methods::all_interfaces) codes += fmt::format("{} {}, ", int(m), dfsi::methods::name(m));
@@ -201,9 +203,7 @@ int main(int argc, char** argv) try {
   moving_app->add_option("--cells-a-step", frame.cells_per_step, "V Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
   dfsi::io::add_method(*moving_app, frame_method);
   add_ghost(*moving_app, frame_ghost);
-  moving_app->add_option("--hybrid", frame.hybrid_cells_a_step, "SIM's hybrid blend C_H (0: the thesis's, inf)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  dfsi::io::add_hybrid_blend(*moving_app, frame.hybrid_cells_a_step);
   moving_app->add_flag("--sweep", sweep, "the whole check over grids, steps and methods, as CSV");
   CLI11_PARSE(app, argc, argv);
 

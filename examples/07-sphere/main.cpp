@@ -2,7 +2,7 @@
 // free stream on every boundary but the convective outflow): drag against (3-28) and Johnson &
 // Patel (1999). The same case as the cylinder's (cases/bluff_body.hpp), in 3D. Its studies over
 // Reynolds numbers, grids and methods are benchmarks/sphere_studies.cpp.
-//   sphere [--reynolds 50] [--cells 8] [--cfl 0.4] [--forcing-cfl 0] [--method spm-2p] [--end 30] [--hybrid 0.25]
+//   sphere [--reynolds 50] [--cells 8] [--cfl 0.4] [--forcing-cfl 0] [--method spm-2p] [--end 30] [--hybrid 0.5]
 //   (--help lists them)
 #include <CLI/CLI.hpp>
 #include <string>
@@ -24,9 +24,7 @@ int main(int argc, char** argv) try {
   dfsi::io::add_forcing_cfl(app, forcing_cfl);
   dfsi::io::add_method(app, method);
   app.add_option("--end", end_time, "the end time in D / U")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--hybrid", hybrid, "SIM's hybrid blend C_H (0: the thesis's)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  dfsi::io::add_hybrid_blend(app, hybrid);
   CLI11_PARSE(app, argc, argv);
 
   // The case: the sphere of section 3.2.1 with the method asked for.

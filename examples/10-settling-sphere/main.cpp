@@ -2,7 +2,7 @@
 // history as CSV and prints the terminal velocity; with --dimension 2 the same for a disk in a
 // channel, whose net weight balances the given C_D at U = 1.
 //   settling_sphere [--cells 6] [--method spm-2p] [--coupling explicit] [--width 15] [--height 40] [--end 40]
-//                   [--cfl 0.2] [--forcing-cfl 0] [--hybrid 0.25] [--checkpoint-minutes 0] [--average 0]
+//                   [--cfl 0.2] [--forcing-cfl 0] [--hybrid 0.5] [--checkpoint-minutes 0] [--average 0]
 //                   [--dimension 3] [--reynolds 30] [--density-ratio 10] [--drag-coefficient 0]   (--help lists them)
 //   with checkpoints (results/checkpoints/) a run that dies goes on from its last one when started
 //   again, and may be given a later end
@@ -41,9 +41,7 @@ int main(int argc, char** argv) try {
   app.add_option("--end", c.end_time, "the end time in d / U")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--cfl", c.cfl, "the CFL number")->check(CLI::Range(1e-6, 1.0))->capture_default_str();
   dfsi::io::add_forcing_cfl(app, c.forcing_cfl);
-  app.add_option("--hybrid", c.hybrid_cells_a_step, "SIM's hybrid blend C_H (0: the thesis's, inf: the spatial)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  dfsi::io::add_hybrid_blend(app, c.hybrid_cells_a_step);
   app.add_option("--checkpoint-minutes", checkpoint_minutes, "checkpoints every so many minutes (0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

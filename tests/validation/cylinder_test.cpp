@@ -154,7 +154,7 @@ TEST_CASE("SIM moving sphere: the Galilean check", "[validation][sim]") {
   REQUIRE(sharp.ran());
   CHECK(std::abs(sharp.mean_difference) < 0.01 * sharp.fixed_at_end());  // measured −0.0086 of 1.024
   CHECK(sharp.spurious_rms < 0.05);                                      // measured 0.033
-  CHECK(2 * sharp.spurious_rms < diffuse.spurious_rms);                  // 2P's measured 0.096
+  CHECK(2 * sharp.spurious_rms < diffuse.spurious_rms);                  // 2P's measured 0.177
 }
 
 // A fixed body's drag must not depend on the step. With the thesis's hybrid blend it does: each
@@ -169,28 +169,37 @@ TEST_CASE("SIM hybrid nodes: a fixed cylinder's drag does not depend on the step
     double seconds = 0;
     return moving_frame::drag_history(c, false, seconds).back();
   };
-  const double bounded_large = final_cd(0.1, 0.25);
-  const double bounded_small = final_cd(0.025, 0.25);
+  const double blend = dfsi::sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;
+  const double blend_large = final_cd(0.1, blend);
+  const double blend_small = final_cd(0.025, blend);
   const double per_step_large = final_cd(0.1, 0);
   const double per_step_small = final_cd(0.025, 0);
   fmt::print(
       "fixed cylinder, Re 100, D/dx 8, C_D at t = 2 for 0.1 and 0.025 cells a step: the library's blend {:.4f}, {:.4f}; "
       "the thesis's {:.4f}, {:.4f}\n",
-      bounded_large, bounded_small, per_step_large, per_step_small);
-  CHECK(std::abs(bounded_small / bounded_large - 1) < 0.02);    // measured 1.404, 1.401 (spatial alone)
+      blend_large, blend_small, per_step_large, per_step_small);
+  CHECK(std::abs(blend_small / blend_large - 1) < 0.02);        // measured 1.404, 1.401 (spatial alone)
   CHECK(std::abs(per_step_small / per_step_large - 1) > 0.15);  // measured 1.571, 2.039
 }
 
-// ... nor a moving one's: at D/Δx 16 the moving cylinder's mean drag stays with the fixed one's
-// at a twentieth of a cell a step, where the thesis's blend drifts above it.
-TEST_CASE("SIM hybrid nodes: a moving cylinder's mean drag does not drift as the step shrinks", "[validation][sim]") {
+// ... nor a moving one's: at D/Δx 16 the moving cylinder's mean drag minus the fixed one's
+// settles as the step shrinks from a tenth to a fortieth of a cell a step, where a blend of a
+// fixed strength for moving bodies drifts on and the thesis's blend (C_H = 0) drifts above it.
+TEST_CASE("SIM hybrid nodes: a moving cylinder's drag converges in the step to the fixed one's", "[validation][sim]") {
   moving_frame::Case c;
+  std::vector<double> differences;
+  for (double cells_per_step : {0.1, 0.05, 0.025}) {
+    c.cells_per_step = cells_per_step;
+    differences.push_back(moving_frame::run(c).mean_difference);
+  }
   c.cells_per_step = 0.05;
-  const auto bounded = moving_frame::run(c);
   c.hybrid_cells_a_step = 0;
-  const auto thesis = moving_frame::run(c);
-  fmt::print("moving frame D/dx 16, 0.05 cells a step: mean difference {:+.4f} (the thesis's blend {:+.4f})\n",
-             bounded.mean_difference, thesis.mean_difference);
-  CHECK(std::abs(bounded.mean_difference) < 0.05);  // measured +0.014 (C_D about 1.46)
-  CHECK(thesis.mean_difference > 0.1);              // measured +0.130
+  const double thesis = moving_frame::run(c).mean_difference;
+  fmt::print(
+      "moving frame D/dx 16, mean difference at 0.1, 0.05, 0.025 cells a step: {:+.4f}, {:+.4f}, {:+.4f} (the thesis's blend "
+      "at 0.05: {:+.4f})\n",
+      differences[0], differences[1], differences[2], thesis);
+  for (double d : differences) CHECK(std::abs(d) < 0.03);  // C_D about 1.46
+  CHECK(std::abs(differences[2] - differences[1]) < 0.5 * std::abs(differences[1] - differences[0]));
+  CHECK(thesis > 0.1);  // measured +0.130
 }

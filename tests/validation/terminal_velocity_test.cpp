@@ -1,8 +1,11 @@
 // A body's drag must not depend on whether it moves through fluid at rest or the fluid moves
 // past it: a disk settling at Re 10 in a closed channel, its net weight set to the drag of the
 // fixed disk in its frame (the stream between walls moving with it) on the same grid by the
-// same method, must fall at U = 1, whatever the step. Each interface method on d/Δx 8.
+// same method, must fall at U = 1, whatever the step: within 2% at CFL 0.4, 0.2, 0.1, the three
+// within 1%, converging. Each interface method on d/Δx 8.
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 
 #include "dfsi/cases/bluff_body.hpp"
 #include "dfsi/cases/settling_sphere.hpp"
@@ -36,13 +39,19 @@ TEST_CASE("A disk settling at Re 10 falls at the speed at which the fixed disk f
   c.end_time = 30;
   c.forcing_cfl = forcing_cfl;
   std::vector<double> speeds;
-  for (double cfl : {0.4, 0.2}) {
+  for (double cfl : {0.4, 0.2, 0.1}) {
     c.cfl = cfl;
     speeds.push_back(settling_sphere::run(c).history.back().w);  // 4 d above the floor
   }
-  fmt::print("settling disk Re 10, d/dx 8, {}: fixed C_D {:.4f} (drift {:+.1e}); fall speed {:.4f}, {:.4f} at CFL 0.4, 0.2\n",
-             dfsi::methods::label(method), steady.cd, steady.drift, speeds[0], speeds[1]);
+  fmt::print(
+      "settling disk Re 10, d/dx 8, {}: fixed C_D {:.4f} (drift {:+.1e}); fall speed {:.4f}, {:.4f}, {:.4f} at CFL 0.4, 0.2, "
+      "0.1\n",
+      dfsi::methods::label(method), steady.cd, steady.drift, speeds[0], speeds[1], speeds[2]);
   CHECK(std::abs(steady.drift) < 1e-3);
   for (double w : speeds) CHECK(std::abs(w - 1) < 0.02);
-  CHECK(std::abs(speeds[0] - speeds[1]) < 0.01);
+  const auto [slowest, fastest] = std::minmax_element(speeds.begin(), speeds.end());
+  CHECK(*fastest - *slowest < 0.01);
+  // converging in the step: a blend of fixed strength for SIM's moving bodies fell 1.0147,
+  // 1.0102, 1.0045, each halving moving it more
+  CHECK(std::abs(speeds[2] - speeds[1]) < std::abs(speeds[1] - speeds[0]));
 }

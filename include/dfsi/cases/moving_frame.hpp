@@ -5,6 +5,7 @@
 // discretisation error of a moving interface. The difference measures what a body crossing
 // cells adds: the spurious force of nodes changing type (fresh, hybrid, ghost, solid), at so
 // many cells crossed a step.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -32,6 +33,7 @@ struct Case {
 struct Result {
   std::vector<double> moving, fixed;  // C_D after each step
   double mean_difference = 0;         // of moving − fixed over the last three quarters of the run
+  double median_difference = 0;       // ... its median: a bias, where the mean may be spikes'
   double spurious_rms = 0;            // RMS of moving − fixed about that mean
   double largest_difference = 0;
   double wall_seconds = 0;
@@ -103,16 +105,21 @@ inline Result run(const Case& c) {
   r.fixed = drag_history(c, false, r.wall_seconds);
   const std::size_t n = r.fixed.size(), first = n / 4;
   if (r.moving.size() < n) {  // the moving run blew up
-    r.mean_difference = r.spurious_rms = r.largest_difference = INFINITY;
+    r.mean_difference = r.median_difference = r.spurious_rms = r.largest_difference = INFINITY;
     return r;
   }
   double sum = 0, squares = 0;
+  std::vector<double> differences;
   for (std::size_t i = first; i < n; ++i) {
     const double d = r.moving[i] - r.fixed[i];
     sum += d;
     squares += d * d;
     r.largest_difference = std::max(r.largest_difference, std::abs(d));
+    differences.push_back(d);
   }
+  auto middle = differences.begin() + std::ptrdiff_t(differences.size() / 2);
+  std::nth_element(differences.begin(), middle, differences.end());
+  r.median_difference = *middle;
   const double count = double(n - first);
   r.mean_difference = sum / count;
   r.spurious_rms = std::sqrt(std::max(0.0, squares / count - r.mean_difference * r.mean_difference));

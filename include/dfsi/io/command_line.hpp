@@ -3,6 +3,7 @@
 // this needs CLI11, Debian's libcli11-dev): the library's names (dfsi/methods.hpp), refused as
 // they are parsed when misspelt, one or a comma-separated list.
 #include <CLI/CLI.hpp>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,17 @@ inline CLI::Option* add_forcing_cfl(CLI::App& app, double& value) {
       .add_option("--forcing-cfl", value,
                   "SPM: force as a step of this CFL number would, whatever the step (0: each step's own, the thesis's)")
       ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+// --hybrid C_H into `value`: SIM's hybrid blend (sim::GhostFluidOptions::hybrid_cells_a_step),
+// inf accepted.
+inline CLI::Option* add_hybrid_blend(CLI::App& app, double& value) {
+  return app
+      .add_option("--hybrid", value,
+                  "SIM's hybrid blend C_H: the thesis's where a moving body crosses C_H cells a step or more, fading to the "
+                  "spatial one below (0: the thesis's, inf: the spatial)")
+      ->check(CLI::Range(0.0, std::numeric_limits<double>::infinity()))
       ->capture_default_str();
 }
 

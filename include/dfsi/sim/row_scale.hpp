@@ -3,8 +3,8 @@
 // the grid's row and c α_H S on the extrapolation (GhostFluidOptions::hybrid_cells_a_step).
 // Ghost and fresh rows (α_H = 1) are the extrapolation alone with S the grid row's diagonal D.
 // The factor c = D / ((1 − α_H) D + α_H S), which leaves the solution alone, gives every row the
-// grid's diagonal, so that the grid's solver stays a good preconditioner where the bounded S is
-// far below D (docs/sim.md, Components).
+// grid's diagonal, so that the grid's solver stays a good preconditioner where S is far below D
+// (docs/sim.md, Components).
 #include <algorithm>
 #include <vector>
 
@@ -20,10 +20,14 @@ struct RowScale {
     for (int d = 0; d < dim; ++d) spatial += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
     diagonal = op.diagonal + spatial;
   }
-  // S of a row with blend α_H of body b.
+  // S of a row with blend α_H of body b: the spatial diagonal + a min(1, (a_H/a)²), a the time
+  // derivative's part of the diagonal and a_H = r the part it has at the step Δt_H
+  // (GhostFluidOptions::hybrid_cells_a_step): the thesis's a at steps of Δt_H or more, falling
+  // as Δt below, so that a moving body tends to the fixed body's blend as the step shrinks.
   Real strength(Real alpha, int body) const {
     if (alpha == 1) return diagonal;
-    return spatial + std::min(diagonal - spatial, (*crossing_rate)[std::size_t(body)]);
+    const Real a = diagonal - spatial, r = (*crossing_rate)[std::size_t(body)];
+    return spatial + (a <= r ? a : r * r / a);
   }
   struct Weights {
     Real grid, extrapolation;
