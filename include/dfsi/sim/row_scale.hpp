@@ -5,7 +5,6 @@
 // The factor c = D / ((1 − α_H) D + α_H S), which leaves the solution alone, gives every row the
 // grid's diagonal, so that the grid's solver stays a good preconditioner where S is far below D
 // (docs/sim.md, Components).
-#include <algorithm>
 #include <vector>
 
 #include "dfsi/linalg/grid_operator.hpp"
@@ -20,8 +19,8 @@ struct RowScale {
     for (int d = 0; d < dim; ++d) spatial += 2 * op.laplacian / (op.spacing[d] * op.spacing[d]);
     diagonal = op.diagonal + spatial;
   }
-  // S of a row with blend α_H of body b: the spatial diagonal + a min(1, (a_H/a)²), a the time
-  // derivative's part of the diagonal and a_H = r the part it has at the step Δt_H
+  // S of a row with blend α_H of body b: the spatial diagonal + a min(1, (r/a)²), a the time
+  // derivative's part of the diagonal and r its part at the step Δt_H of body b
   // (GhostFluidOptions::hybrid_cells_a_step): the thesis's a at steps of Δt_H or more, falling
   // as Δt below, so that a moving body tends to the fixed body's blend as the step shrinks.
   Real strength(Real alpha, int body) const {
