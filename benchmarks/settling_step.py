@@ -45,6 +45,7 @@ parser.add_argument("--height", type=float, default=30)
 parser.add_argument("--end", type=float, default=22.5)
 parser.add_argument("--average", type=float, default=0, help="the terminal velocity as the mean over this last time")
 parser.add_argument("--coupling", default="explicit")
+parser.add_argument("--sim-loads", default="tractions", help="SIM's loads: tractions or momentum (the momentum balance)")
 parser.add_argument("--cfl", type=float, nargs=3, default=[0.4, 0.2, 0.1])
 args = parser.parse_args()
 reynolds = args.reynolds or 30
@@ -89,7 +90,7 @@ for cells in args.cells:
                        f"{reynolds:g}", "--density-ratio", f"{density_ratio:g}", "--drag-coefficient", f"{cd:.10g}",
                        "--cells", str(cells), "--method", method, "--coupling", args.coupling, "--width", f"{args.width:g}",
                        "--height", f"{args.height:g}", "--end", f"{args.end:g}", "--cfl", f"{cfl:g}", "--forcing-cfl",
-                       f"{forcing_cfl:g}", "--average", f"{args.average:g}"]
+                       f"{forcing_cfl:g}", "--average", f"{args.average:g}", "--sim-loads", args.sim_loads]
             times = []
             for _ in range(args.repeat):  # the same answer each time; the wall time varies
                 speed, wall, off_axis = run(command, r"fall speed ([0-9.]+) at t = ([0-9.]+)",

@@ -45,6 +45,7 @@ struct Study {
   double end_time = 30;
   std::vector<double> box;  // upstream, downstream, half width; empty: the study's own
   double checkpoint_minutes = 0;
+  sim::LoadsFrom sim_loads = sim::Parameters<3>{}.loads;
 
   Box box_or(Box otherwise) const { return box.empty() ? otherwise : Box{box[0], box[1], box[2]}; }
 };
@@ -100,6 +101,7 @@ int grids(const Study& s) {
       c.upstream = box.upstream;
       c.downstream = box.downstream;
       c.half_height = box.half_width;
+      c.sim_loads = s.sim_loads;
       if (s.checkpoint_minutes > 0) {
         c.checkpoint.path = io::results_dir() / "checkpoints" /
                             fmt::format("sphere_grids_re{:g}_dx{}_{}_box{:g}_{:g}_{:g}.checkpoint", re, c.cells_per_diameter,
@@ -112,8 +114,11 @@ int grids(const Study& s) {
           "sphere grids Re {:g}, D/dx = {}, box {:g} + {:g} × {:g}, {}: C_D = {:.4f} (pressure {:.4f}, viscous {:.4f}), drift "
           "{:+.1e}; "
           "(3-28) {:.4f} ({:+.1f}%); {:.0f} s\n",
-          re, c.cells_per_diameter, box.upstream, box.downstream, 2 * box.half_width, dfsi::methods::label(c.method), r.cd,
-          r.cd_pressure, r.cd_viscous, r.drift, correlation, 100 * (r.cd / correlation - 1), r.wall_seconds);
+          re, c.cells_per_diameter, box.upstream, box.downstream, 2 * box.half_width,
+          dfsi::methods::label(c.method) +
+              (methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::MomentumBalance ? " (momentum balance)"
+                                                                                                       : ""),
+          r.cd, r.cd_pressure, r.cd_viscous, r.drift, correlation, 100 * (r.cd / correlation - 1), r.wall_seconds);
       csv.row({re, double(c.cells_per_diameter), double(int(c.method.interface)), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
                correlation, jp > 0 ? jp : NAN, r.wall_seconds, box.upstream, box.downstream, box.half_width});
     }
@@ -202,6 +207,7 @@ int main(int argc, char** argv) try {
   CLI::App* grids_app = app.add_subcommand("grids", "C_D over grids in the thesis's boxes (Figures 3-8 and 3-9), Re 3 or 150");
   options(grids_app, grid_runs, true);
   grids_app->get_option("--reynolds")->required();
+  io::add_sim_loads(*grids_app, grid_runs.sim_loads);
   grids_app->add_option("--checkpoint-minutes", grid_runs.checkpoint_minutes, "checkpoints every so many minutes (0: none)")
       ->check(CLI::NonNegativeNumber);
   CLI::App* reynolds_app = app.add_subcommand("reynolds", "C_D over Reynolds numbers against Johnson & Patel or (3-28)");

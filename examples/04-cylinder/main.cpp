@@ -81,11 +81,13 @@ int impulsive(bluff_body::Case c, double end_T) {
 }
 
 void print(const moving_frame::Case& c, const moving_frame::Result& r) {
-  const std::string variant = c.method.interface == dfsi::methods::Interface::Sim
-                                  ? fmt::format(", {}, hybrid C_H {:g}", sim::name(c.pressure_ghost), c.hybrid_cells_a_step)
-                              : c.method.interface == dfsi::methods::Interface::SimFresh
-                                  ? fmt::format(", {}", sim::name(c.pressure_ghost))
-                                  : "";
+  std::string variant = c.method.interface == dfsi::methods::Interface::Sim
+                            ? fmt::format(", {}, hybrid C_H {:g}", sim::name(c.pressure_ghost), c.hybrid_cells_a_step)
+                        : c.method.interface == dfsi::methods::Interface::SimFresh
+                            ? fmt::format(", {}", sim::name(c.pressure_ghost))
+                            : "";
+  if (dfsi::methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::MomentumBalance)
+    variant += ", loads by momentum balance";
   fmt::print(
       "moving frame, {}, Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f} (median {:+.4f}), "
       "spurious RMS {:.4f}, largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
@@ -162,6 +164,7 @@ int main(int argc, char** argv) try {
         ->capture_default_str();
   };
   add_ghost(app, ghost);
+  dfsi::io::add_sim_loads(app, c.sim_loads);
   app.add_option("--end", c.end_time, "the end time in D / U")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--upstream", c.upstream, "the inflow's distance from the centre, in D")
       ->check(CLI::PositiveNumber)
@@ -204,6 +207,7 @@ int main(int argc, char** argv) try {
   dfsi::io::add_method(*moving_app, frame_method);
   add_ghost(*moving_app, frame_ghost);
   dfsi::io::add_hybrid_blend(*moving_app, frame.hybrid_cells_a_step);
+  dfsi::io::add_sim_loads(*moving_app, frame.sim_loads);
   moving_app->add_flag("--sweep", sweep, "the whole check over grids, steps and methods, as CSV");
   CLI11_PARSE(app, argc, argv);
 
@@ -225,7 +229,8 @@ int main(int argc, char** argv) try {
              c.forcing_cfl > 0 ? fmt::format(" (forcing CFL {:g})", c.forcing_cfl) : "", dfsi::methods::name(c.method), r.cd);
   if (!std::isnan(ref)) fmt::print(" (Dennis & Chang {:.3f}, {:+.1f}%)", ref, 100 * (r.cd / ref - 1));
   fmt::print(", C_L = {:.1e}, drift {:+.1e}, mean C_D over the last quarter {:.4f}", r.cl, r.drift, r.cd_mean);
-  if (std::isfinite(r.cd_pressure)) fmt::print(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);
+  if (std::isfinite(r.cd_pressure))
+    fmt::print(" (tractions {:.4f}: pressure {:.4f}, viscous {:.4f})", r.cd_pressure + r.cd_viscous, r.cd_pressure, r.cd_viscous);
   if (r.xi_over_dx > 0) fmt::print(", xi/dx = {:.3f}", r.xi_over_dx);
   fmt::print(", {} steps in {:.1f} s\n", r.steps, r.wall_seconds);
   return 0;

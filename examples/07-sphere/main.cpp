@@ -25,11 +25,14 @@ int main(int argc, char** argv) try {
   dfsi::io::add_method(app, method);
   app.add_option("--end", end_time, "the end time in D / U")->check(CLI::PositiveNumber)->capture_default_str();
   dfsi::io::add_hybrid_blend(app, hybrid);
+  auto loads = dfsi::sim::Parameters<3>{}.loads;
+  dfsi::io::add_sim_loads(app, loads);
   CLI11_PARSE(app, argc, argv);
 
   // The case: the sphere of section 3.2.1 with the method asked for.
   auto c = bluff_body::sphere_case(reynolds, cells, cfl, dfsi::methods::parse_method(method), end_time);
   c.hybrid_cells_a_step = hybrid;
+  c.sim_loads = loads;
   c.forcing_cfl = forcing_cfl;
   // Run it to a steady state, and compare with the references.
   const auto r = bluff_body::run<3>(c);

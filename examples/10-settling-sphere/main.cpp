@@ -42,6 +42,7 @@ int main(int argc, char** argv) try {
   app.add_option("--cfl", c.cfl, "the CFL number")->check(CLI::Range(1e-6, 1.0))->capture_default_str();
   dfsi::io::add_forcing_cfl(app, c.forcing_cfl);
   dfsi::io::add_hybrid_blend(app, c.hybrid_cells_a_step);
+  dfsi::io::add_sim_loads(app, c.sim_loads);
   app.add_option("--checkpoint-minutes", checkpoint_minutes, "checkpoints every so many minutes (0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -51,7 +52,8 @@ int main(int argc, char** argv) try {
   const std::string tag = std::string(c.coupling == coupling::Method::Aitken ? "_aitken" : "") +
                           (c.cfl == 0.2 ? "" : fmt::format("_cfl{:g}", c.cfl)) +
                           (c.forcing_cfl == 0 ? "" : fmt::format("_forcing{:g}", c.forcing_cfl)) +
-                          (c.hybrid_cells_a_step == default_blend ? "" : fmt::format("_ch{:g}", c.hybrid_cells_a_step));
+                          (c.hybrid_cells_a_step == default_blend ? "" : fmt::format("_ch{:g}", c.hybrid_cells_a_step)) +
+                          (c.sim_loads == sim::LoadsFrom::Tractions ? "" : "_momentum");
   const std::string body = c.dimension == 3 && c.reynolds == 30 && c.density_ratio == 10 && c.drag_coefficient == 0
                                ? "settling_sphere"
                                : fmt::format("settling_{}_re{:g}_ratio{:g}_cd{:g}", c.dimension == 2 ? "disk" : "sphere",
@@ -66,7 +68,10 @@ int main(int argc, char** argv) try {
   const Sample& last = r.history.back();
   const Terminal terminal = terminal_velocity(r.history, average);
   const std::string blend =
-      c.method.interface == dfsi::methods::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "";
+      (c.method.interface == dfsi::methods::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "") +
+      (dfsi::methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::MomentumBalance
+           ? ", loads by momentum balance"
+           : "");
   fmt::print(
       "settling {}, Re {:g}, density ratio {:g}, d/dx = {}, {}, {} coupling, CFL {:g}{}{}: fall speed {:.4f} at t = {:.2f} "
       "({:+.1f}% from 1, still changing by {:.2e} per unit time{}), {:.3f} d off the axis; CSV in {}\n",

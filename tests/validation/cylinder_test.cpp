@@ -95,7 +95,7 @@ TEST_CASE("With a forcing time SPM's cylinder drag converges in the step", "[val
 }
 
 // SIM on the same cylinder (D/Δx = 8, Re 20): the drag within 8% of Dennis & Chang (the fixed
-// body takes the plain pressure extrapolation), its pressure and viscous parts apart.
+// body takes the plain pressure extrapolation), and the tractions' pressure and viscous parts.
 TEST_CASE("SIM cylinder drag: pressure and viscous parts", "[validation][sim]") {
   bluff_body::Case c;
   c.reynolds = 20;
@@ -103,12 +103,58 @@ TEST_CASE("SIM cylinder drag: pressure and viscous parts", "[validation][sim]") 
   c.method = dfsi::methods::Interface::Sim;
   const auto r = bluff_body::run(c);
   const double ref = bluff_body::reference_cd(20);
-  fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (pressure {:.4f}, viscous {:.4f}) in {:.1f} s\n", r.cd, r.cd_pressure,
-             r.cd_viscous, r.wall_seconds);
-  CHECK(std::abs(r.cd / ref - 1) < 0.08);  // measured +5.8%
-  CHECK(r.cd_pressure + r.cd_viscous == Approx(r.cd).epsilon(1e-9));
+  fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (tractions: pressure {:.4f}, viscous {:.4f}) in {:.1f} s\n", r.cd,
+             r.cd_pressure, r.cd_viscous, r.wall_seconds);
+  CHECK(std::abs(r.cd / ref - 1) < 0.08);
   CHECK(r.cd_pressure > 0);
-  CHECK(r.cd_viscous > 0.2 * r.cd);  // measured 0.29 of the total
+  CHECK(r.cd_viscous > 0.2 * (r.cd_pressure + r.cd_viscous));  // measured 0.29 of the total
+}
+
+// The drag as the momentum the flow loses through the faces of a box of cells around the body,
+// at steady state: −∮ (u u_x + p e_x − ν (∇u_x + ∂u/∂x)) · n dS (ρ = 1), by face averages and
+// differences, independent of sim/momentum_balance.hpp's region and weights.
+template <class Flow>
+double box_drag(const Flow& flow, double up, double down, double side) {
+  const auto& g = flow.grid();
+  const auto& u = flow.velocity();
+  const auto& p = flow.pressure();
+  const double h = g.spacing(0), nu = flow.viscosity();
+  auto face = [&](int axis, double x) { return int(std::lround((x - g.lower(axis)) / h)); };
+  const int lo[2] = {face(0, -up), face(1, -side)}, hi[2] = {face(0, down), face(1, side)};
+  double F = 0;
+  // the face between (i, j) − e_axis and (i, j), outward normal sign e_axis
+  auto outflow = [&](int axis, int i, int j, int sign) {
+    const int di = axis == 0, dj = axis == 1;
+    auto mean = [&](const auto& f) { return (f(i, j) + f(i - di, j - dj)) / 2; };
+    const double dux_dn = (u[0](i, j) - u[0](i - di, j - dj)) / h;
+    const double dun_dx =
+        axis == 0 ? dux_dn : (u[1](i + 1, j) - u[1](i - 1, j) + u[1](i + 1, j - 1) - u[1](i - 1, j - 1)) / (4 * h);
+    return sign * (mean(u[0]) * mean(u[axis]) + (axis == 0 ? mean(p) : 0) - nu * (dux_dn + dun_dx)) * h;
+  };
+  for (int j = lo[1]; j < hi[1]; ++j) F -= outflow(0, lo[0], j, -1) + outflow(0, hi[0], j, 1);
+  for (int i = lo[0]; i < hi[0]; ++i) F -= outflow(1, i, lo[1], -1) + outflow(1, i, hi[1], 1);
+  return 2 * F;  // C_D on D = 1, U = 1
+}
+
+// SIM's loads by momentum balance (sim/momentum_balance.hpp) are the momentum its fluid loses:
+// a box of cells 1 D off the cylinder reads the same drag, with or without hybrid nodes. The
+// tractions at the wall read less on this grid, most with hybrid nodes (docs/sim.md, Findings).
+TEST_CASE("SIM's drag by momentum balance is the momentum its flow loses", "[validation][sim]") {
+  for (auto interface : {dfsi::methods::Interface::Sim, dfsi::methods::Interface::SimFresh}) {
+    bluff_body::Case c;
+    c.reynolds = 40;
+    c.cells_per_diameter = 8;
+    c.method = interface;
+    c.sim_loads = dfsi::sim::LoadsFrom::MomentumBalance;
+    double box = 0;
+    const auto r = bluff_body::run(c, NoObserver{}, [&](const auto& flow) { box = box_drag(flow, 1, 2, 1); });
+    const double tractions = r.cd_pressure + r.cd_viscous;
+    fmt::print("cylinder Re 40 D/dx 8, {}: C_D {:.4f}, through a box {:.4f}, tractions {:.4f}; drift {:+.1e}\n",
+               dfsi::methods::name(c.method), r.cd, box, tractions, r.drift);
+    CHECK(std::abs(r.drift) < 1e-3);
+    CHECK(r.cd == Approx(box).epsilon(0.005));  // measured 0.05% and 0.14%
+    CHECK(tractions < 0.97 * r.cd);             // measured 7.9% and 4.9% less
+  }
 }
 
 // The Galilean check of moving_frame.hpp at D/Δx 16: the cylinder moving half a cell a step

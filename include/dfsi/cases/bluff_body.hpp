@@ -30,6 +30,7 @@ struct Case {
   methods::Method method;                                                          // SPM 2P with ξ from (3-29) unless set
   sim::PressureGhost pressure_ghost = sim::PressureGhost::ByMotion;                // SIM
   double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // SIM; 0: the thesis's blend
+  sim::LoadsFrom sim_loads = sim::Parameters<2>{}.loads;                           // SIM: tractions or momentum balance
   double upstream = 8, downstream = 24, half_height = 8;
   double end_time = 40;
   Checkpoints checkpoint;  // none unless given a path; a rerun goes on from the one it finds
@@ -37,7 +38,7 @@ struct Case {
 
 struct Result {
   double cd = 0, cl = 0, xi_over_dx = 0, wall_seconds = 0;
-  double cd_pressure = NAN, cd_viscous = NAN;  // SIM's parts of C_D; SPM's volume integral has none
+  double cd_pressure = NAN, cd_viscous = NAN;  // SIM's tractions' parts of C_D; SPM's volume integral has none
   double drift = NAN;                          // the change of C_D over the last unit of time: how far from steady the run ended
   double cd_mean = NAN;                        // over the last quarter of the run: a shedding wake's mean
   long steps = 0;
@@ -59,10 +60,12 @@ Result loads_now(const Interface& interface) {
 
 // What a checkpoint must match: everything of the case but its end, which a restarted run may move.
 inline std::string checkpoint_key(int dim, const Case& c) {
-  return fmt::
-      format("bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, forcing CFL {:g}, {}, pressure ghost {}, C_H {:g}, box {:g} {:g} {:g}",
-             dim, c.reynolds, c.cells_per_diameter, c.cfl, c.forcing_cfl, methods::name(c.method), int(c.pressure_ghost),
-             c.hybrid_cells_a_step, c.upstream, c.downstream, c.half_height);
+  return fmt::format(
+      "bluff body {}D, Re {:g}, D/dx {}, CFL {:g}, forcing CFL {:g}, {}, pressure ghost {}, C_H {:g}, SIM loads {}, box {:g} "
+      "{:g} "
+      "{:g}",
+      dim, c.reynolds, c.cells_per_diameter, c.cfl, c.forcing_cfl, methods::name(c.method), int(c.pressure_ghost),
+      c.hybrid_cells_a_step, int(c.sim_loads), c.upstream, c.downstream, c.half_height);
 }
 
 // The run from the stream started impulsively (u = U everywhere at t = 0) to c.end_time, in
@@ -87,6 +90,7 @@ Result run(const Case& c, OnStep&& on_step = {}, OnEnd&& on_end = {}) {
   settings.spm.forcing_time = c.forcing_cfl * h;             // U = 1
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
+  settings.sim.loads = c.sim_loads;
   return methods::with_solver(c.method, g, bc, 1.0 / c.reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     solver.flow().set_initial([U](const Vec<dim>&) { return U; });
@@ -161,9 +165,13 @@ inline std::string sphere_summary(const Case& c, const Result& r) {
       fmt::format("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, c.cells_per_diameter, c.cfl, methods::label(c.method));
   if (c.forcing_cfl > 0) s += fmt::format(" (forcing CFL {:g})", c.forcing_cfl);
   if (c.method.interface == methods::Interface::Sim) s += fmt::format(" (hybrid blend C_H {:g})", c.hybrid_cells_a_step);
+  if (methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::MomentumBalance)
+    s += " (loads by momentum balance)";
   if (r.xi_over_dx > 0) s += fmt::format(" (xi/dx {:.3f})", r.xi_over_dx);
   s += fmt::format(": C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", r.cd, correlation, 100 * (r.cd / correlation - 1));
-  if (!std::isnan(r.cd_pressure)) s += fmt::format(" (pressure {:.4f}, viscous {:.4f})", r.cd_pressure, r.cd_viscous);
+  if (!std::isnan(r.cd_pressure))
+    s += fmt::format(" (tractions {:.4f}: pressure {:.4f}, viscous {:.4f})", r.cd_pressure + r.cd_viscous, r.cd_pressure,
+                     r.cd_viscous);
   if (jp > 0) s += fmt::format("; Johnson & Patel {:.4f} ({:+.1f}%)", jp, 100 * (r.cd / jp - 1));
   return s + fmt::format("; drift {:+.1e}; {} steps in {:.0f} s", r.drift, r.steps, r.wall_seconds);
 }

@@ -28,6 +28,7 @@ struct Case {
   methods::Method method{methods::Interface::Sim};
   sim::PressureGhost pressure_ghost = sim::PressureGhost::WallMomentum;
   double hybrid_cells_a_step = sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;  // 0: the thesis's blend
+  sim::LoadsFrom sim_loads = sim::Parameters<2>{}.loads;                           // SIM: tractions or momentum balance
 };
 
 struct Result {
@@ -62,6 +63,7 @@ std::vector<double> drag_history_in(const Case& c, bool moving, double& seconds)
   settings.cfl = c.cells_per_step;
   settings.sim.ghost.pressure_ghost = c.pressure_ghost;
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
+  settings.sim.loads = c.sim_loads;
   return methods::with_solver(c.method, g, bc, V / c.reynolds, settings, [&](auto& solver) {
     using Solver = std::decay_t<decltype(solver)>;
     solver.flow().set_initial([&](const Vec<dim>&) { return moving ? Vec<dim>::Zero() : stream; });

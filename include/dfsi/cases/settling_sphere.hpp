@@ -37,6 +37,7 @@ struct Case {
   // (spm::Parameters::forcing_time = forcing_cfl Δx / U); 0: each step's own, the thesis's.
   double forcing_cfl = 0;
   double hybrid_cells_a_step = sim::GhostFluid<3>::Options{}.hybrid_cells_a_step;  // SIM's blend C_H
+  sim::LoadsFrom sim_loads = sim::Parameters<3>{}.loads;                           // SIM: tractions or momentum balance
   // The fall history (t, z, fall speed, distance off the axis), written row by row so that a run that dies keeps it. Empty: none.
   std::filesystem::path csv;
   Checkpoints checkpoint;  // none unless given a path; a rerun goes on from the one it finds
@@ -85,9 +86,9 @@ inline Terminal terminal_velocity(const std::vector<Sample>& history, double ave
 inline std::string checkpoint_key(const Case& c) {
   return fmt::format(
       "settling {}D, Re {:g}, density ratio {:g}, C_D {:g}, d/dx {}, {}, coupling {}, box {:g} x {:g}, "
-      "CFL {:g}, C_H {:g}, forcing CFL {:g}",
+      "CFL {:g}, C_H {:g}, forcing CFL {:g}, SIM loads {}",
       c.dimension, c.reynolds, c.density_ratio, c.drag_coefficient, c.cells_per_diameter, methods::name(c.method),
-      int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step, c.forcing_cfl);
+      int(c.coupling), c.width, c.height, c.cfl, c.hybrid_cells_a_step, c.forcing_cfl, int(c.sim_loads));
 }
 
 // The fall from rest in dimension dim; on_step(t) is called after every step of this process (a
@@ -110,6 +111,7 @@ Result run_in(const Case& c, OnStep&& on_step) {
   settings.reynolds = c.reynolds;
   settings.cfl = c.forcing_cfl > 0 ? c.forcing_cfl : c.cfl;  // (3-29)'s: that of the step the forcing is measured over
   settings.sim.ghost.hybrid_cells_a_step = c.hybrid_cells_a_step;
+  settings.sim.loads = c.sim_loads;
   settings.spm.gravity = settings.sim.gravity = -gravity * Vec<dim>::Unit(dim - 1);
   settings.spm.forcing_time = c.forcing_cfl * h;
   // walls all round, the fluid at rest

@@ -300,6 +300,7 @@ class FractionalStep {
   const BoundaryConditions& boundary_conditions() const { return bcs_; }
   const Field& velocity(int comp) const { return u_[comp]; }
   const grid::VectorField<dim, Real>& velocity() const { return u_; }
+  const grid::VectorField<dim, Real>& previous_velocity() const { return u_old_; }  // uⁿ⁻¹, once a step has been taken
   const Field& pressure() const { return p_; }
   const FaceField& face_velocity() const { return face_u_; }
   int last_iterations() const { return iterations_; }

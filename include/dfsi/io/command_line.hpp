@@ -4,6 +4,7 @@
 // they are parsed when misspelt, one or a comma-separated list.
 #include <CLI/CLI.hpp>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,18 @@ inline CLI::Option* add_hybrid_blend(CLI::App& app, double& value) {
                   "spatial one below (0: the thesis's, inf: the spatial)")
       ->check(CLI::Range(0.0, std::numeric_limits<double>::infinity()))
       ->capture_default_str();
+}
+
+// --sim-loads tractions|momentum into `value`: what SIM reads its bodies' loads from
+// (sim::LoadsFrom).
+inline CLI::Option* add_sim_loads(CLI::App& app, sim::LoadsFrom& value) {
+  const std::map<std::string, sim::LoadsFrom> names{{"tractions", sim::LoadsFrom::Tractions},
+                                                    {"momentum", sim::LoadsFrom::MomentumBalance}};
+  return app
+      .add_option("--sim-loads", value,
+                  "SIM's loads: tractions (at the wall) or momentum (the momentum balance of the fluid around the body)")
+      ->transform(CLI::CheckedTransformer(names, CLI::ignore_case).description("tractions|momentum"))
+      ->default_str(value == sim::LoadsFrom::Tractions ? "tractions" : "momentum");
 }
 
 }  // namespace dfsi::io

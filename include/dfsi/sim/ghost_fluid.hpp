@@ -193,6 +193,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
   }
 
   Node node(int i, int j, int k = 0) const { return nodes_.node(nodes_.index(i, j, k)); }
+  const NodeMap<dim, Real>& node_map() const { return nodes_; }  // of the last update
   const std::vector<Row>& rows() const { return rows_; }
   Real threshold() const { return hybrid_threshold(options_.hybridised, grid_.min_spacing()); }
   const Options& options() const { return options_; }
@@ -248,9 +249,8 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     return p.motion() == particles::Motion::Fixed ? PressureGhost::Extrapolated : PressureGhost::WallMomentum;
   }
 
-  // ∂p/∂n at a wall point under the pressure ghost's condition: −a·n, plus ν ∇²u·n for
-  // WallMomentum (3-11), ∇²u of the Dirichlet fit with cloud weights w over n cells and wall
-  // weight w_b.
+  // ∂p/∂n at a wall point under the pressure ghost's condition: −a·n, plus ν ∇²u·n for WallMomentum
+  // (3-11), ∇²u of the Dirichlet fit with cloud weights w over n cells and wall weight w_b.
   Real pressure_condition(PressureGhost condition, Real minus_a_n, const Point& normal, const Point& wall_velocity,
                           const std::ptrdiff_t* cells, const Real* w, std::size_t n, Real w_b,
                           const grid::VectorField<dim, Real>& u, Real viscosity) const {
@@ -288,8 +288,7 @@ class GhostFluid final : public flow::EmbeddedBoundary<dim, Real> {
     for_each_cell(box, [&](int i, int j, int k) {
       const std::ptrdiff_t m = nodes_.index(i, j, k);
       const Node kind = nodes_.node(m);
-      if (nodes_.owner(m) != b) return;  // each node has one owner, so one row
-      if (kind == Node::Fluid) return;
+      if (nodes_.owner(m) != b || kind == Node::Fluid) return;  // each node has one owner, so one row
       const Point x = grid_.cell_centre(i, j, k);
       if (kind == Node::Solid) {
         solid_.push_back({{i, j, k}, b, p.trial_velocity_at(x)});

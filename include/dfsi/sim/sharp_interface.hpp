@@ -13,12 +13,20 @@
 
 #include "dfsi/coupling/coupled_step.hpp"
 #include "dfsi/sim/ghost_fluid.hpp"
+#include "dfsi/sim/momentum_balance.hpp"
 
 namespace dfsi::sim {
+
+// What the bodies' loads are read from: the tractions at each surface (GhostFluid::surface_loads),
+// or the momentum the fluid around it loses (momentum_balance.hpp). On a fixed body the balance
+// is what the flow does and the tractions miss, on coarse grids, what the hybrid rows take from
+// the fluid; on a moving body in 3D it is not yet Galilean (docs/sim.md, Findings).
+enum class LoadsFrom { Tractions, MomentumBalance };
 
 template <int dim, class Real = double>
 struct Parameters {
   typename GhostFluid<dim, Real>::Options ghost;  // hybridisation, basis, cloud radius, solver tolerance
+  LoadsFrom loads = LoadsFrom::Tractions;
   Real fluid_density = 1;
   Vec<dim, Real> gravity = Vec<dim, Real>::Zero();
 };
@@ -63,17 +71,25 @@ class SharpInterface : public coupling::CoupledStep<dim, Real, SharpInterface<di
     if (moved) rebuild(particles, dt);
   }
 
-  // The flow through the ghost-fluid boundary and the loads from its surface tractions.
+  // The flow through the ghost-fluid boundary and the loads of Parameters::loads; the
+  // tractions are measured either way (their pressure and viscous parts).
   template <class Flow>
   void fluid_pass(Flow& flow, std::vector<Particle>& particles, Real) {
     flow.iterate();
-    surface_ = ghost_.surface_loads(particles, flow.trial_velocity(), flow.trial_pressure(), flow.viscosity(),
-                                    parameters_.fluid_density);
-    for (std::size_t n = 0; n < particles.size(); ++n) {
-      const Real volume = geometry::volume(particles[n].shape());
-      loads_[n].force = surface_[n].force() - parameters_.fluid_density * volume * parameters_.gravity;  // buoyancy
-      loads_[n].torque = surface_[n].torque();
+    const Real rho = parameters_.fluid_density;
+    surface_ = ghost_.surface_loads(particles, flow.trial_velocity(), flow.trial_pressure(), flow.viscosity(), rho);
+    if (parameters_.loads == LoadsFrom::MomentumBalance) {
+      // ∂R's cells and their neighbours beyond the hybrid band (or a cell off the wall without one)
+      const Real h = flow.grid().min_spacing();
+      momentum_balance_loads(ghost_.node_map(), particles, flow, std::max(ghost_.threshold(), h) + h, rho, loads_);
+    } else {
+      for (std::size_t n = 0; n < particles.size(); ++n) {
+        loads_[n].force = surface_[n].force();
+        loads_[n].torque = surface_[n].torque();
+      }
     }
+    for (std::size_t n = 0; n < particles.size(); ++n)
+      loads_[n].force -= rho * geometry::volume(particles[n].shape()) * parameters_.gravity;  // buoyancy
   }
   // The next pass's wall velocities, at the held placement.
   template <class Flow>
