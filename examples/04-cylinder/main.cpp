@@ -90,9 +90,11 @@ void print(const moving_frame::Case& c, const moving_frame::Result& r) {
     variant += ", loads by momentum balance";
   fmt::print(
       "moving frame, {}, Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f} (median {:+.4f}), "
-      "spurious RMS {:.4f}, largest {:.4f}; fixed C_D at the end {:.4f}; {:.0f} s\n",
+      "spurious RMS {:.4f}, largest {:.4f}; fixed C_D at the end {:.4f}; the fluid's momentum gain, moving − fixed, {:+.4f}; "
+      "{:.0f} s\n",
       c.dimension == 2 ? "cylinder" : "sphere", c.reynolds, c.cells_per_diameter, c.cells_per_step, dfsi::methods::name(c.method),
-      variant, r.mean_difference, r.median_difference, r.spurious_rms, r.largest_difference, r.fixed_at_end(), r.wall_seconds);
+      variant, r.mean_difference, r.median_difference, r.spurious_rms, r.largest_difference, r.fixed_at_end(),
+      r.fluid_momentum_difference, r.wall_seconds);
 }
 
 int moving(moving_frame::Case c, bool sweep) {

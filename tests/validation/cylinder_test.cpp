@@ -213,7 +213,8 @@ TEST_CASE("SIM hybrid nodes: a fixed cylinder's drag does not depend on the step
     c.cells_per_step = cells_per_step;
     c.hybrid_cells_a_step = hybrid_cells_a_step;
     double seconds = 0;
-    return moving_frame::drag_history(c, false, seconds).back();
+    std::vector<double> momentum;
+    return moving_frame::drag_history(c, false, seconds, momentum).back();
   };
   const double blend = dfsi::sim::GhostFluid<2>::Options{}.hybrid_cells_a_step;
   const double blend_large = final_cd(0.1, blend);

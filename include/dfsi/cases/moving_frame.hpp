@@ -37,6 +37,9 @@ struct Result {
   double median_difference = 0;       // ... its median: a bias, where the mean may be spikes'
   double spurious_rms = 0;            // RMS of moving − fixed about that mean
   double largest_difference = 0;
+  // the mean of moving − fixed of the rate at which the whole fluid gains momentum along the
+  // motion (sim::fluid_momentum), as C_D: what a Galilean flow gives the same in both frames
+  double fluid_momentum_difference = NAN;
   double wall_seconds = 0;
   // false when the moving run blew up (the difference exceeds any drag of an impulsive start)
   bool ran() const { return largest_difference < 1e4; }
@@ -45,8 +48,9 @@ struct Result {
 
 // One run: the body moving (true) or fixed in the moving stream; C_D after every step, up to the
 // step where the run blew up, if it did.
+// The fluid's momentum along the motion after each step goes to `momentum`, as C_D · t.
 template <int dim>
-std::vector<double> drag_history_in(const Case& c, bool moving, double& seconds) {
+std::vector<double> drag_history_in(const Case& c, bool moving, double& seconds, std::vector<double>& momentum) {
   const double V = 1, h = 1.0 / c.cells_per_diameter;
   std::array<int, dim> cells;
   cells.fill(4 * c.cells_per_diameter);
@@ -85,7 +89,9 @@ std::vector<double> drag_history_in(const Case& c, bool moving, double& seconds)
     run.progress_seconds = 1e9;
     run.observe = [&](const Solver& s) {
       // the drag opposes the motion relative to the fluid: −x
-      if (s.flow().steps() > 0) cd.push_back(-2 * s.interface().loads()[0].force[0] / area);
+      if (s.flow().steps() == 0) return;
+      cd.push_back(-2 * s.interface().loads()[0].force[0] / area);
+      momentum.push_back(2 * sim::fluid_momentum(s.flow().grid(), s.flow().velocity(), s.particles())[0] / area);
     };
     try {
       seconds += dfsi::run(solver, run).wall_seconds;
@@ -96,15 +102,16 @@ std::vector<double> drag_history_in(const Case& c, bool moving, double& seconds)
   });
 }
 
-inline std::vector<double> drag_history(const Case& c, bool moving, double& seconds) {
+inline std::vector<double> drag_history(const Case& c, bool moving, double& seconds, std::vector<double>& momentum) {
   if (c.dimension != 2 && c.dimension != 3) fail("moving frame: the dimension is 2 or 3, not {}", c.dimension);
-  return c.dimension == 2 ? drag_history_in<2>(c, moving, seconds) : drag_history_in<3>(c, moving, seconds);
+  return c.dimension == 2 ? drag_history_in<2>(c, moving, seconds, momentum) : drag_history_in<3>(c, moving, seconds, momentum);
 }
 
 inline Result run(const Case& c) {
   Result r;
-  r.moving = drag_history(c, true, r.wall_seconds);
-  r.fixed = drag_history(c, false, r.wall_seconds);
+  std::vector<double> moving_momentum, fixed_momentum;
+  r.moving = drag_history(c, true, r.wall_seconds, moving_momentum);
+  r.fixed = drag_history(c, false, r.wall_seconds, fixed_momentum);
   const std::size_t n = r.fixed.size(), first = n / 4;
   if (r.moving.size() < n) {  // the moving run blew up
     r.mean_difference = r.median_difference = r.spurious_rms = r.largest_difference = INFINITY;
@@ -125,6 +132,12 @@ inline Result run(const Case& c) {
   const double count = double(n - first);
   r.mean_difference = sum / count;
   r.spurious_rms = std::sqrt(std::max(0.0, squares / count - r.mean_difference * r.mean_difference));
+  // the same window's change of the momentum over its duration
+  const double dt = c.cells_per_step / c.cells_per_diameter;  // V = 1
+  if (first > 0)
+    r.fluid_momentum_difference =
+        ((moving_momentum[n - 1] - moving_momentum[first - 1]) - (fixed_momentum[n - 1] - fixed_momentum[first - 1])) /
+        (count * dt);
   return r;
 }
 

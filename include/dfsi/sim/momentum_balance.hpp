@@ -19,6 +19,7 @@
 
 #include "dfsi/coupling/coupled_step.hpp"
 #include "dfsi/grid/grid.hpp"
+#include "dfsi/grid/sampling.hpp"  // grid::detail::NotDeduced
 #include "dfsi/particles/particle.hpp"
 #include "dfsi/rigid/body.hpp"
 #include "dfsi/sim/level_set.hpp"
@@ -154,6 +155,38 @@ void momentum_balance_loads(const NodeMap<dim, Real>& nodes, const std::vector<p
     loads[b].force = force;
     loads[b].torque = torque;
   }
+}
+
+// The momentum of all the fluid per unit density, counted as momentum_balance_loads counts it:
+// each cell's velocity, near and in each body (its accepted state) with the share χ and the
+// body's rigid motion for the rest, less the bodies' own V U. In a periodic box its rate is
+// minus the sum of the loads; for bodies more than two cells apart.
+template <int dim, class Real>
+Vec<dim, Real> fluid_momentum(const grid::Grid<dim, Real>& g,
+                              const typename grid::detail::NotDeduced<grid::VectorField<dim, Real>>::type& u,
+                              const std::vector<particles::Particle<dim, Real>>& bodies) {
+  using Point = Vec<dim, Real>;
+  const Real h = g.min_spacing();
+  Point momentum = Point::Zero();
+  for_each_cell(g.box(), [&](int i, int j, int k) {
+    for (int a = 0; a < dim; ++a) momentum[a] += u[std::size_t(a)](i, j, k);
+  });
+  for (const auto& body : bodies) {
+    const auto& s = body.state();
+    std::visit(
+        [&](const auto& shape) {
+          for_each_cell(grid::cells_near(g, s.position, body.world_half_extent(), 2 * h), [&](int i, int j, int k) {
+            const Point x = g.cell_centre(i, j, k);
+            const Real rest = 1 - fluid_share(level(shape, s, x), h);
+            if (rest == 0) return;
+            const Point rigid = s.velocity + geometry::cross(s.orientation.to_world(s.angular_velocity), Point(x - s.position));
+            for (int a = 0; a < dim; ++a) momentum[a] += rest * (rigid[a] - u[std::size_t(a)](i, j, k));
+          });
+        },
+        body.shape());
+    momentum -= s.velocity * (geometry::volume(body.shape()) / g.cell_volume());
+  }
+  return momentum * g.cell_volume();
 }
 
 }  // namespace dfsi::sim

@@ -20,7 +20,8 @@ namespace dfsi::sim {
 // What the bodies' loads are read from: the tractions at each surface (GhostFluid::surface_loads),
 // or the momentum the fluid around it loses (momentum_balance.hpp). On a fixed body the balance
 // is what the flow does and the tractions miss, on coarse grids, what the hybrid rows take from
-// the fluid; on a moving body in 3D it is not yet Galilean (docs/sim.md, Findings).
+// the fluid; about a moving sphere the flow has a momentum source that the balance reads and the
+// tractions do not, so it is not yet the default (docs/sim.md, Findings).
 enum class LoadsFrom { Tractions, MomentumBalance };
 
 template <int dim, class Real = double>
