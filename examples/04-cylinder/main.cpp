@@ -6,7 +6,8 @@
 //   cylinder impulsive [--cells 32] [--method spm-2p] [--cfl 0.2] [--until 4.9]
 //            the cylinder started impulsively at Re 1000 against Koumoutsakos & Leonard (1995),
 //            C_D history (with SIM's pressure and friction parts) as CSV
-//   cylinder moving-frame [--dim 2] [--cells 16] [--cells-a-step 0.25] [--method sim] [--pressure-ghost wall-momentum]
+//   cylinder moving-frame [--dim 2] [--cells 16] [--cells-a-step 0.25] [--reynolds 100] [--method sim] [--pressure-ghost
+//   wall-momentum]
 //            [--hybrid 0.5; 0 the thesis's blend, inf]: the Galilean check of cases/moving_frame.hpp;
 //            moving-frame --sweep: D/dx 16, 32 × 0.05, 0.1, 0.25, 0.5 cells a step × SIM with the
 //            wall-momentum ghost and the hybrid blends C_H = 0.5, 0, inf, with the extrapolated
@@ -206,6 +207,7 @@ int main(int argc, char** argv) try {
       ->check(CLI::Range(2, 4096))
       ->capture_default_str();
   moving_app->add_option("--cells-a-step", frame.cells_per_step, "V Δt / Δx")->check(CLI::PositiveNumber)->capture_default_str();
+  moving_app->add_option("--reynolds", frame.reynolds, "V D / ν")->check(CLI::PositiveNumber)->capture_default_str();
   dfsi::io::add_method(*moving_app, frame_method);
   add_ghost(*moving_app, frame_ghost);
   dfsi::io::add_hybrid_blend(*moving_app, frame.hybrid_cells_a_step);
