@@ -1,6 +1,7 @@
 // The settling disk of Glowinski et al. (2001): writes VTI frames and the trajectory as CSV, and
 // prints the largest deviation of its height from Bergmann et al. (2014).
-//   settling_disk [--cells 16] [--coupling aitken] [--method spm-1p-cal] [--output DIR] ...   (--help lists them)
+//   settling_disk [--cells 16] [--coupling aitken (SPM), explicit (SIM)] [--method spm-1p-cal] [--output DIR] ...   (--help lists
+//   them)
 // The default method is the library's (DefaultPolicies, the calibrated thickness): SPM 1P.
 #include <CLI/CLI.hpp>
 
@@ -12,11 +13,13 @@ using namespace dfsi::cases;  // the case definitions (include/dfsi/cases)
 int main(int argc, char** argv) try {
   settling_disk::Case c;
   c.lands = true;
-  std::string coupling = "aitken", method_name = "spm-1p-cal";  // the library's default
+  std::string coupling, method_name = "spm-1p-cal";  // the library's default
   std::filesystem::path out = dfsi::io::results_dir() / "settling_disk";
   CLI::App app{"The settling disk of Glowinski et al. (2001) against the trajectory of Bergmann et al. (2014)"};
   app.add_option("--cells", c.cells_per_diameter, "cells per diameter")->check(CLI::Range(2, 4096))->capture_default_str();
-  app.add_option("--coupling", coupling, "aitken, quasi-newton, constant or explicit")->capture_default_str();
+  app.add_option("--coupling", coupling,
+                 "aitken, quasi-newton, constant or explicit; by default aitken (SPM) or explicit (SIM, whose strongly "
+                 "coupled contact gains energy, docs/collision.md)");
   dfsi::io::add_method(app, method_name);
   app.add_option("--output", out, "the folder of the frames and the trajectory")->capture_default_str();
   app.add_option("--penalty", c.penalty, "SPM 1P's penalty η")->check(CLI::PositiveNumber)->capture_default_str();
@@ -28,8 +31,9 @@ int main(int argc, char** argv) try {
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
-  c.coupling = dfsi::coupling::parse_method(coupling);
   c.method = dfsi::methods::parse_method(method_name);
+  if (coupling.empty()) coupling = dfsi::methods::is_sharp(c.method.interface) ? "explicit" : "aitken";
+  c.coupling = dfsi::coupling::parse_method(coupling);
 
   std::unique_ptr<dfsi::io::VtiWriter<2>> vti;
   auto frame = [&](const dfsi::flow::FractionalStep<2>& flow, int n) {
@@ -38,11 +42,11 @@ int main(int argc, char** argv) try {
     vti->add("velocity", flow.velocity()).add("pressure", flow.pressure());
     vti->write(out / fmt::format("settling_disk_{:04d}.vti", n), flow.time());
   };
-  const auto r = settling_disk::run(c, frame);
-  {
-    dfsi::io::CsvWriter csv(out / "settling_disk_trajectory.csv", {"t", "x", "y", "vx", "vy"});
-    for (const auto& s : r.trajectory) csv.row({s.t, s.x, s.y, s.vx, s.vy});
-  }
+  // row by row, so that a run that dies leaves its trajectory up to there
+  dfsi::io::CsvWriter csv(out / "settling_disk_trajectory.csv", {"t", "x", "y", "vx", "vy"});
+  const auto r = settling_disk::run(c, frame, 0.05, [&](const settling_disk::Sample& s) {
+    csv.row({s.t, s.x, s.y, s.vx, s.vy});
+  });
   const auto d = settling_disk::compare(r);
   fmt::print(
       "settling disk, {}, d/dx = {}: peak fall speed {:.2f} cm/s (Re = {:.0f}); {:.1f} sub-iterations per step; largest "

@@ -3,7 +3,8 @@
 // where it comes to rest; explicitly coupled too, its density ratio 1.5 above 2P's explicit
 // limit (0.36, examples/09), once the step also keeps the fluid's CFL number in bounds. SPM 1P, with its loads' inner
 // momentum rate and its penalty η = 3 (spm/one_projection.hpp), follows it more closely than
-// 2P on the same grid.
+// 2P on the same grid. By SIM, explicitly coupled, it lands with its contact two cells off the
+// floor and rests there.
 #include <catch2/catch.hpp>
 
 #include "dfsi/cases/settling_disk.hpp"
@@ -74,4 +75,35 @@ TEST_CASE("The settling disk runs with explicit coupling", "[validation][settlin
   // 0.090 cm measured; with the step set by the disk's speed alone the fluid's CFL number ran
   // away, past 5 at t = 0.124 s
   CHECK(d.max_dy < 0.15);
+}
+
+TEST_CASE("The settling disk lands and rests by SIM, two cells off the floor", "[validation][settling-disk]") {
+  settling_disk::Case c;  // 16 cells per diameter
+  c.method = {dfsi::methods::Interface::Sim};
+  c.coupling = dfsi::coupling::Method::Explicit;  // strongly coupled, SIM's contact gains energy (docs/collision.md)
+  c.lands = true;
+  const auto r = settling_disk::run(c);
+  const auto d = settling_disk::compare(r);
+  const double h = settling_disk::diameter / c.cells_per_diameter;
+  double lowest = 1e9, rebound = 0;
+  for (const auto& s : r.trajectory) {
+    lowest = std::min(lowest, s.y - settling_disk::diameter / 2);
+    if (lowest < 3 * h) rebound = std::max(rebound, s.vy);
+  }
+  const auto& end = r.trajectory.back();
+  fmt::print(
+      "settling disk, SIM: max |y - y_B| {:.4f} cm over the fall, peak {:.2f} cm/s, lowest gap {:.2f} cells, rebound {:.2f} "
+      "cm/s, at the end {:.2f} cells off the floor at {:.1e} cm/s\n",
+      d.max_dy, r.peak_fall_speed, lowest / h, rebound, (end.y - settling_disk::diameter / 2) / h, end.vy);
+  CHECK(end.t > 0.499);   // it used to become NaN as the film closed, at t = 0.332
+  CHECK(d.max_dy < 0.3);  // 0.216 measured
+  CHECK(r.peak_fall_speed > 12.0);
+  CHECK(r.peak_fall_speed < 15.5);  // 14.75
+  // the contact begins two cells off the floor (SIM's clouds need them): it rebounds, less than
+  // it fell, and rests there
+  CHECK(lowest > 1.5 * h);  // 1.85
+  CHECK(rebound > 0);       // 4.49
+  CHECK(rebound < 0.5 * r.peak_fall_speed);
+  CHECK(std::abs(end.y - settling_disk::diameter / 2 - 2 * h) < 0.25 * h);  // 1.99 cells
+  CHECK(std::abs(end.vy) < 0.01);
 }

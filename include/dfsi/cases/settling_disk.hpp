@@ -51,8 +51,10 @@ struct Result {
 
 constexpr double diameter = 0.25, nu = 0.01, density_ratio = 1.5, gravity = 980;
 
+// frame(flow, n) is called every frame_interval of time, sample(s) after every step (so that a
+// run that dies leaves its trajectory up to there).
 inline Result run(const Case& c, const std::function<void(const flow::FractionalStep<2>&, int)>& frame = {},
-                  double frame_interval = 0.05) {
+                  double frame_interval = 0.05, const std::function<void(const Sample&)>& sample = {}) {
   const double h = diameter / c.cells_per_diameter;
   grid::Grid<2> g({int(2 / h + 0.5), int(6 / h + 0.5)}, Vec<2>(0, 0), Vec<2>(2, 6));
   methods::Settings<2> settings;
@@ -71,7 +73,11 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
     start.position = Vec<2>(1, 4);
     solver.add(
         particles::Particle<2>(0, geometry::Sphere<2>{diameter / 2}, density_ratio, start, particles::Motion::Free, c.scheme));
-    solver.collision() = collision::SoftSphere<2>(c.contact);
+    collision::SoftSphereParameters contact = c.contact;
+    // SIM's fits need two cells of fluid between the disk and the floor (thesis 4.2.2): there
+    // its contact begins, unless the case gives a range (docs/collision.md)
+    if (methods::is_sharp(c.method.interface) && contact.range == 0) contact.range = 2 * h;
+    solver.collision() = collision::SoftSphere<2>(contact);
     coupling::Options& options = solver.options();
     options.method = c.coupling;
     options.velocity_scale = 10;  // cm/s, the order of the fall speed
@@ -98,6 +104,7 @@ inline Result run(const Case& c, const std::function<void(const flow::Fractional
     run.observe = [&](const Solver& s) {
       const auto& st = s.particles()[0].state();
       r.trajectory.push_back({s.time(), st.position[0], st.position[1], st.velocity[0], st.velocity[1]});
+      if (sample) sample(r.trajectory.back());
       r.peak_fall_speed = std::max(r.peak_fall_speed, -double(st.velocity[1]));
       if (frame && s.time() >= next_frame - 1e-12) {
         frame(s.flow(), frames++);
