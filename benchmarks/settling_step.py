@@ -45,7 +45,7 @@ parser.add_argument("--height", type=float, default=30)
 parser.add_argument("--end", type=float, default=22.5)
 parser.add_argument("--average", type=float, default=0, help="the terminal velocity as the mean over this last time")
 parser.add_argument("--coupling", default="explicit")
-parser.add_argument("--sim-loads", default="tractions", help="SIM's loads: tractions or momentum (the momentum balance)")
+parser.add_argument("--sim-loads", default="momentum", help="SIM's loads: tractions or momentum (the momentum balance)")
 parser.add_argument("--cfl", type=float, nargs=3, default=[0.4, 0.2, 0.1])
 args = parser.parse_args()
 reynolds = args.reynolds or 30

@@ -116,8 +116,7 @@ int grids(const Study& s) {
           "(3-28) {:.4f} ({:+.1f}%); {:.0f} s\n",
           re, c.cells_per_diameter, box.upstream, box.downstream, 2 * box.half_width,
           dfsi::methods::label(c.method) +
-              (methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::MomentumBalance ? " (momentum balance)"
-                                                                                                       : ""),
+              (methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::Tractions ? " (tractions)" : ""),
           r.cd, r.cd_pressure, r.cd_viscous, r.drift, correlation, 100 * (r.cd / correlation - 1), r.wall_seconds);
       csv.row({re, double(c.cells_per_diameter), double(int(c.method.interface)), r.cd, r.cd_pressure, r.cd_viscous, r.drift,
                correlation, jp > 0 ? jp : NAN, r.wall_seconds, box.upstream, box.downstream, box.half_width});

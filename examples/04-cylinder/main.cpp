@@ -87,8 +87,8 @@ void print(const moving_frame::Case& c, const moving_frame::Result& r) {
                         : c.method.interface == dfsi::methods::Interface::SimFresh
                             ? fmt::format(", {}", sim::name(c.pressure_ghost))
                             : "";
-  if (dfsi::methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::MomentumBalance)
-    variant += ", loads by momentum balance";
+  if (dfsi::methods::is_sharp(c.method.interface))
+    variant += c.sim_loads == sim::LoadsFrom::MomentumBalance ? ", loads by momentum balance" : ", loads from the tractions";
   fmt::print(
       "moving frame, {}, Re {:g}, D/dx = {}, {:g} cells a step, {}{}: moving − fixed C_D mean {:+.4f} (median {:+.4f}), "
       "spurious RMS {:.4f}, largest {:.4f}; fixed C_D at the end {:.4f}; the fluid's momentum gain, moving − fixed, {:+.4f}; "

@@ -53,7 +53,7 @@ int main(int argc, char** argv) try {
                           (c.cfl == 0.2 ? "" : fmt::format("_cfl{:g}", c.cfl)) +
                           (c.forcing_cfl == 0 ? "" : fmt::format("_forcing{:g}", c.forcing_cfl)) +
                           (c.hybrid_cells_a_step == default_blend ? "" : fmt::format("_ch{:g}", c.hybrid_cells_a_step)) +
-                          (c.sim_loads == sim::LoadsFrom::Tractions ? "" : "_momentum");
+                          (c.sim_loads == sim::LoadsFrom::MomentumBalance ? "" : "_tractions");
   const std::string body = c.dimension == 3 && c.reynolds == 30 && c.density_ratio == 10 && c.drag_coefficient == 0
                                ? "settling_sphere"
                                : fmt::format("settling_{}_re{:g}_ratio{:g}_cd{:g}", c.dimension == 2 ? "disk" : "sphere",
@@ -69,9 +69,9 @@ int main(int argc, char** argv) try {
   const Terminal terminal = terminal_velocity(r.history, average);
   const std::string blend =
       (c.method.interface == dfsi::methods::Interface::Sim ? fmt::format(", hybrid blend C_H {:g}", c.hybrid_cells_a_step) : "") +
-      (dfsi::methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::MomentumBalance
-           ? ", loads by momentum balance"
-           : "");
+      (!dfsi::methods::is_sharp(c.method.interface)     ? ""
+       : c.sim_loads == sim::LoadsFrom::MomentumBalance ? ", loads by momentum balance"
+                                                        : ", loads from the tractions");
   fmt::print(
       "settling {}, Re {:g}, density ratio {:g}, d/dx = {}, {}, {} coupling, CFL {:g}{}{}: fall speed {:.4f} at t = {:.2f} "
       "({:+.1f}% from 1, still changing by {:.2e} per unit time{}), {:.3f} d off the axis; CSV in {}\n",

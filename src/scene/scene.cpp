@@ -455,6 +455,7 @@ Scene read(const std::filesystem::path& file) {
     sc.interface_thickness = s.number("interface_thickness", 0.0, 0);
     sc.reynolds = s.number("reynolds", 0.0, 0);
     sc.forcing_time = s.number("forcing_time", 0.0, 0);
+    sc.sim_loads = s.text("sim_loads", sc.sim_loads, {"momentum", "tractions"});
     if (const toml::node* n = s.node("thickness")) {
       if (sc.interface_thickness > 0) s.error(n, "thickness", "names a rule for ξ, and interface_thickness gives ξ: give one");
       sc.thickness = s.text("thickness", {}, {"calibrated", "3-29"});

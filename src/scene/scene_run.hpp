@@ -91,6 +91,7 @@ auto interface_parameters(const Scene& s, const grid::Grid<dim>& g, double d) {
   settings.spm.fluid_density = settings.sim.fluid_density = s.fluid_density;
   settings.spm.gravity = settings.sim.gravity = vec<dim>(s.gravity);
   settings.spm.forcing_time = s.forcing_time;
+  settings.sim.loads = s.sim_loads == "tractions" ? sim::LoadsFrom::Tractions : sim::LoadsFrom::MomentumBalance;
   return methods::parameters<Form>(method, g, settings);
 }
 

@@ -94,20 +94,24 @@ TEST_CASE("With a forcing time SPM's cylinder drag converges in the step", "[val
   }
 }
 
-// SIM on the same cylinder (D/Δx = 8, Re 20): the drag within 8% of Dennis & Chang (the fixed
-// body takes the plain pressure extrapolation), and the tractions' pressure and viscous parts.
+// SIM on the same cylinder (D/Δx = 8, Re 20): the drag (its default loads, the momentum
+// balance) within 4% of the converged drag in this domain, confined at ±8 D (SPM 2P's limit,
+// about 2.20; Dennis & Chang's unconfined 2.045), and the tractions' pressure and viscous parts,
+// which read less.
 TEST_CASE("SIM cylinder drag: pressure and viscous parts", "[validation][sim]") {
   bluff_body::Case c;
   c.reynolds = 20;
   c.cells_per_diameter = 8;
   c.method = dfsi::methods::Interface::Sim;
   const auto r = bluff_body::run(c);
-  const double ref = bluff_body::reference_cd(20);
-  fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (tractions: pressure {:.4f}, viscous {:.4f}) in {:.1f} s\n", r.cd,
-             r.cd_pressure, r.cd_viscous, r.wall_seconds);
-  CHECK(std::abs(r.cd / ref - 1) < 0.08);
+  const double confined = 2.20;  // examples/04-cylinder/README.md
+  const double tractions = r.cd_pressure + r.cd_viscous;
+  fmt::print("cylinder SIM Re 20 D/dx 8: C_D {:.4f} (tractions {:.4f}: pressure {:.4f}, viscous {:.4f}) in {:.1f} s\n", r.cd,
+             tractions, r.cd_pressure, r.cd_viscous, r.wall_seconds);
+  CHECK(std::abs(r.cd / confined - 1) < 0.04);  // measured 2.2560, +2.5%
+  CHECK(tractions < r.cd);                      // 2.1118
   CHECK(r.cd_pressure > 0);
-  CHECK(r.cd_viscous > 0.2 * (r.cd_pressure + r.cd_viscous));  // measured 0.29 of the total
+  CHECK(r.cd_viscous > 0.2 * tractions);  // measured 0.33 of the total
 }
 
 // The drag as the momentum the flow loses through the faces of a box of cells around the body,
@@ -184,13 +188,23 @@ TEST_CASE("SIM moving body: the Galilean check, and what keeps it stable", "[val
   CHECK(fresh_only.spurious_rms > 3 * hybridised.spurious_rms);
 }
 
-// The same check of a sphere at D/Δx 8, half a cell a step: by SIM its drag is the fixed
-// sphere's within 1% of it and its spurious force a third of SPM 2P's or less.
+// The same check of a sphere at D/Δx 8, half a cell a step: by SIM its tractions read the fixed
+// sphere's drag within 1% of it and its spurious force a third of SPM 2P's or less. Its flow
+// does not: the fluid about the moving sphere gains more momentum than about the fixed one, an
+// error of the moving interface that falls with the grid (docs/sim.md, findings), and the
+// momentum balance, SIM's default loads, reads that gain.
 TEST_CASE("SIM moving sphere: the Galilean check", "[validation][sim]") {
   moving_frame::Case c;
   c.dimension = 3;
   c.cells_per_diameter = 8;
   c.cells_per_step = 0.5;
+  const auto balance = moving_frame::run(c);
+  fmt::print("moving sphere D/dx 8, 0.5 cells a step, SIM by momentum balance: mean {:+.4f}; the fluid's momentum gain {:+.4f}\n",
+             balance.mean_difference, balance.fluid_momentum_difference);
+  CHECK(balance.fluid_momentum_difference > 0.1 * balance.fixed_at_end());  // measured 0.308 of 1.341
+  CHECK(std::abs(balance.mean_difference - balance.fluid_momentum_difference) <
+        0.15 * balance.fluid_momentum_difference);  // 0.340
+  c.sim_loads = dfsi::sim::LoadsFrom::Tractions;
   const auto sharp = moving_frame::run(c);
   c.method = dfsi::methods::Method{dfsi::methods::Interface::Spm2P};
   const auto diffuse = moving_frame::run(c);
@@ -203,12 +217,29 @@ TEST_CASE("SIM moving sphere: the Galilean check", "[validation][sim]") {
   CHECK(2 * sharp.spurious_rms < diffuse.spurious_rms);                  // 2P's measured 0.177
 }
 
-// A fixed body's drag must not depend on the step. With the thesis's hybrid blend it does: each
-// step relaxes the hybrid band a fraction α_H towards its extrapolation, so a smaller step
-// extrapolates it more (GhostFluid::Options::hybrid_cells_a_step, 0 for the thesis's blend).
+// A fixed body's drag must not depend on the step. With the thesis's hybrid blend its tractions
+// do: each step relaxes the hybrid band a fraction α_H towards its extrapolation, so a smaller
+// step extrapolates it more (GhostFluid::Options::hybrid_cells_a_step, 0 for the thesis's
+// blend), and the fit's wall gradients read that band. The flow's drag, the momentum balance,
+// does not move with the step under either blend.
 TEST_CASE("SIM hybrid nodes: a fixed cylinder's drag does not depend on the step", "[validation][sim]") {
   moving_frame::Case c;
   c.cells_per_diameter = 8;
+  const double balance_large = [&] {
+    c.cells_per_step = 0.1, c.hybrid_cells_a_step = 0;
+    double seconds = 0;
+    std::vector<double> momentum;
+    return moving_frame::drag_history(c, false, seconds, momentum).back();
+  }();
+  c.cells_per_step = 0.025;
+  double seconds = 0;
+  std::vector<double> momentum;
+  const double balance_small = moving_frame::drag_history(c, false, seconds, momentum).back();
+  fmt::print(
+      "fixed cylinder, Re 100, D/dx 8, the thesis's blend by momentum balance at 0.1 and 0.025 cells a step: {:.4f}, {:.4f}\n",
+      balance_large, balance_small);
+  CHECK(std::abs(balance_small / balance_large - 1) < 0.02);  // measured 1.5482, 1.5622
+  c.sim_loads = dfsi::sim::LoadsFrom::Tractions;
   auto final_cd = [&](double cells_per_step, double hybrid_cells_a_step) {
     c.cells_per_step = cells_per_step;
     c.hybrid_cells_a_step = hybrid_cells_a_step;
@@ -234,6 +265,7 @@ TEST_CASE("SIM hybrid nodes: a fixed cylinder's drag does not depend on the step
 // fixed strength for moving bodies drifts on and the thesis's blend (C_H = 0) drifts above it.
 TEST_CASE("SIM hybrid nodes: a moving cylinder's drag converges in the step to the fixed one's", "[validation][sim]") {
   moving_frame::Case c;
+  c.sim_loads = dfsi::sim::LoadsFrom::Tractions;  // by momentum balance: +0.0235, +0.0270, +0.0290; the thesis's +0.0020
   std::vector<double> differences;
   for (double cells_per_step : {0.1, 0.05, 0.025}) {
     c.cells_per_step = cells_per_step;

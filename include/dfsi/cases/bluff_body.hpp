@@ -165,8 +165,7 @@ inline std::string sphere_summary(const Case& c, const Result& r) {
       fmt::format("sphere Re {:g}, D/dx = {}, CFL {:g}, {}", re, c.cells_per_diameter, c.cfl, methods::label(c.method));
   if (c.forcing_cfl > 0) s += fmt::format(" (forcing CFL {:g})", c.forcing_cfl);
   if (c.method.interface == methods::Interface::Sim) s += fmt::format(" (hybrid blend C_H {:g})", c.hybrid_cells_a_step);
-  if (methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::MomentumBalance)
-    s += " (loads by momentum balance)";
+  if (methods::is_sharp(c.method.interface) && c.sim_loads == sim::LoadsFrom::Tractions) s += " (loads from the tractions)";
   if (r.xi_over_dx > 0) s += fmt::format(" (xi/dx {:.3f})", r.xi_over_dx);
   s += fmt::format(": C_D = {:.4f}; (3-28) {:.4f} ({:+.1f}%)", r.cd, correlation, 100 * (r.cd / correlation - 1));
   if (!std::isnan(r.cd_pressure))

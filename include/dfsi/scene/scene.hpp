@@ -76,6 +76,9 @@ struct Scene {
   std::string thickness = "calibrated";
   // SPM: the time the forcing is measured over (spm::Parameters::forcing_time); 0: each step's own
   double forcing_time = 0;
+  // SIM: its loads by the momentum balance of the fluid around each body ("momentum", the
+  // default) or from the surface tractions ("tractions"): sim::LoadsFrom
+  std::string sim_loads = "momentum";
   std::string coupling = "aitken", integrator = "bdf3";
   // the scales of the convergence test (4-27); 0: the smallest body's size, and the fastest of
   // the boundary, the initial flow and √(a d) for the acceleration a gravity gives a body

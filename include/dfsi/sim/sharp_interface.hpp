@@ -1,7 +1,8 @@
 #pragma once
 // The sharp-interface method as an interface policy of dfsi::Solver, beside spm::OneProjection
 // and spm::TwoProjection: the coupled step of coupling::CoupledStep with the flow iterated
-// through the ghost-fluid boundary (ghost_fluid.hpp) and the loads from the surface tractions.
+// through the ghost-fluid boundary (ghost_fluid.hpp) and the loads from the momentum balance of
+// the fluid around each body (momentum_balance.hpp) or from the surface tractions.
 // The nodes and extrapolation rows are placed once a step, for the bodies where they will be at
 // its end (prescribed; free ones with their velocities held), and held through its
 // sub-iterations, whose passes change only the walls' velocities: a body moving within the step
@@ -17,17 +18,17 @@
 
 namespace dfsi::sim {
 
-// What the bodies' loads are read from: the tractions at each surface (GhostFluid::surface_loads),
-// or the momentum the fluid around it loses (momentum_balance.hpp). On a fixed body the balance
-// is what the flow does and the tractions miss, on coarse grids, what the hybrid rows take from
-// the fluid; about a moving sphere the flow has a momentum source that the balance reads and the
-// tractions do not, so it is not yet the default (docs/sim.md, Findings).
+// What the bodies' loads are read from: the momentum the fluid around each body loses
+// (momentum_balance.hpp), or the tractions at its surface (GhostFluid::surface_loads). The
+// balance is what the flow does; on coarse grids the tractions miss what the hybrid rows take
+// from the fluid, and a free disk falls 5–6% fast by them on 8 cells per diameter where by the
+// balance it is within 1.6% (docs/sim.md, Findings).
 enum class LoadsFrom { Tractions, MomentumBalance };
 
 template <int dim, class Real = double>
 struct Parameters {
   typename GhostFluid<dim, Real>::Options ghost;  // hybridisation, basis, cloud radius, solver tolerance
-  LoadsFrom loads = LoadsFrom::Tractions;
+  LoadsFrom loads = LoadsFrom::MomentumBalance;
   Real fluid_density = 1;
   Vec<dim, Real> gravity = Vec<dim, Real>::Zero();
 };

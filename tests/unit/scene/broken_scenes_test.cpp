@@ -203,6 +203,7 @@ TEST_CASE("dfsi-run refuses broken scenes by name, with exit code 1", "[scene]")
       {with("max_subiterations = 50", "max_subiterations = 50\nthickness = \"3-29\""), "thickness"},
       {with("max_subiterations = 50", "max_subiterations = 50\nthickness = \"thin\""), "thickness"},
       {with("max_subiterations = 50", "max_subiterations = 50\nconverge_fluid = 1"), "converge_fluid"},
+      {with("max_subiterations = 50", "max_subiterations = 50\nsim_loads = \"wall\""), "sim_loads"},
       {with("end = 0.01", "end = nan"), "end"},
       {with("end = 0.01", "end = -1"), "end"},
       {with("end = 0.01", "end = inf"), "end"},
