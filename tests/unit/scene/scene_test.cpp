@@ -71,12 +71,19 @@ hold_until = 0.02
   CHECK(s.faces[2].kind == "wall");
   CHECK(s.interface == "spm-1p");
   CHECK(s.coupling == "constant");
+  CHECK(s.sim_loads == "momentum");  // SIM's default loads
   REQUIRE(s.particles.size() == 1);
   CHECK(s.particles[0].size[1] == 0.05);
   CHECK(s.particles[0].euler[0] == 0.3);
   CHECK(s.particles[0].hold_rotation_until == 0.05);
   CHECK(s.particles[0].hold_until == 0.02);
   CHECK(s.output == file.parent_path() / "out");
+}
+
+TEST_CASE("A scene chooses SIM's loads", "[scene]") {
+  std::string text = base_scene;
+  text.replace(text.find("coupling = \"constant\""), 0, "sim_loads = \"tractions\"\n");
+  CHECK(dfsi::scene::read(write("tractions.toml", text)).sim_loads == "tractions");
 }
 
 TEST_CASE("Scene errors name the file, line, key and reason", "[scene]") {
