@@ -64,10 +64,11 @@ int wake(const Study& s) {
     for (const auto& method_text : s.methods) {
       const auto method = dfsi::methods::parse_method(method_text);
       diagnostics::SphereWake w;
-      const auto r =
-          bluff_body::run<3>(bluff_body::sphere_case(re, cells, 0.4, method, s.end_time), NoObserver{}, [&](const auto& flow) {
-            w = diagnostics::measure_sphere_wake(flow.velocity(), flow.grid(), Vec<3>::Zero());
-          });
+      auto c = bluff_body::sphere_case(re, cells, 0.4, method, s.end_time);
+      c.sim_loads = s.sim_loads;
+      const auto r = bluff_body::run<3>(c, NoObserver{}, [&](const auto& flow) {
+        w = diagnostics::measure_sphere_wake(flow.velocity(), flow.grid(), Vec<3>::Zero());
+      });
       const auto ref = reference.count(re) ? reference[re] : std::vector<double>(4, NAN);
       const double jp = bluff_body::johnson_patel_cd(re);
       fmt::print(
@@ -142,6 +143,7 @@ int reynolds_study(const Study& s) {
         c.upstream = box.upstream;
         c.downstream = box.downstream;
         c.half_height = box.half_width;
+        c.sim_loads = s.sim_loads;
         const auto r = drag(c);
         const double jp = bluff_body::johnson_patel_cd(re), reference = jp > 0 ? jp : diagnostics::sphere_drag_coefficient(re);
         const auto number = [](double x) { return fmt::format("{:.6g}", x); };
@@ -193,6 +195,7 @@ int main(int argc, char** argv) try {
         ->capture_default_str();
     dfsi::io::add_methods(*c, s.methods);
     c->add_option("--end", s.end_time, "the end time in D / U")->check(CLI::PositiveNumber)->capture_default_str();
+    io::add_sim_loads(*c, s.sim_loads);
     if (box)
       c->add_option("--box", s.box, "upstream,downstream,half width in D")
           ->delimiter(',')
@@ -206,7 +209,6 @@ int main(int argc, char** argv) try {
   CLI::App* grids_app = app.add_subcommand("grids", "C_D over grids in the thesis's boxes (Figures 3-8 and 3-9), Re 3 or 150");
   options(grids_app, grid_runs, true);
   grids_app->get_option("--reynolds")->required();
-  io::add_sim_loads(*grids_app, grid_runs.sim_loads);
   grids_app->add_option("--checkpoint-minutes", grid_runs.checkpoint_minutes, "checkpoints every so many minutes (0: none)")
       ->check(CLI::NonNegativeNumber);
   CLI::App* reynolds_app = app.add_subcommand("reynolds", "C_D over Reynolds numbers against Johnson & Patel or (3-28)");
