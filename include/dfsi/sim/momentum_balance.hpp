@@ -72,16 +72,12 @@ void momentum_balance_loads(const NodeMap<dim, Real>& nodes, const std::vector<p
     const Point centre = state[0].position;
     const Box<dim>& box = nodes.box(b);
     auto in_region = [&](const std::array<int, 3>& n) {
-      for (int d = 0; d < dim; ++d)
-        if (n[std::size_t(d)] < box.lo[d] || n[std::size_t(d)] >= box.hi[d]) return false;
+      if (!box.contains(n[0], n[1], n[2])) return false;
       const std::ptrdiff_t m = nodes.index(n[0], n[1], n[2]);
       return nodes.owner(m) == int(b) && nodes.level(m) < reach;
     };
-    auto inside_grid = [&](const std::array<int, 3>& n) {
-      for (int d = 0; d < dim; ++d)
-        if (n[std::size_t(d)] < 0 || n[std::size_t(d)] >= g.cells(d)) return false;
-      return true;
-    };
+    // the body's rigid velocity at x at level n (0 the trial state, then the accepted ones)
+    auto rigid_at = [&](int n, const Point& x) { return n == 0 ? body.trial_velocity_at(x) : body.past_velocity_at(n - 1, x); };
     auto at = [&](int comp, const std::array<int, 3>& n) { return u[std::size_t(comp)](n[0], n[1], n[2]); };
     Point force = Point::Zero();
     Angular torque = Angular::Zero();
@@ -102,8 +98,7 @@ void momentum_balance_loads(const NodeMap<dim, Real>& nodes, const std::vector<p
             for (int n = 0; n < levels; ++n) {
               const auto& s = state[std::size_t(n)];
               const Real chi = fluid_share(level(shape, s, x), h);
-              Point m =
-                  (1 - chi) * (s.velocity + geometry::cross(s.orientation.to_world(s.angular_velocity), Point(x - s.position)));
+              Point m = (1 - chi) * rigid_at(n, x);
               const auto& v = *velocity[std::size_t(n)];
               if (chi > 0)
                 for (int a = 0; a < dim; ++a) m[a] += chi * v[std::size_t(a)](i, j, k);
@@ -116,7 +111,7 @@ void momentum_balance_loads(const NodeMap<dim, Real>& nodes, const std::vector<p
                 Q[std::size_t(a)] += s;
                 if (in_region(Q)) continue;
                 const Real step = g.spacing(a), area = cell / step;
-                const Real p_face = inside_grid(Q) ? (p(i, j, k) + p(Q[0], Q[1], Q[2])) / 2 : p(i, j, k);
+                const Real p_face = g.box().contains(Q[0], Q[1], Q[2]) ? (p(i, j, k) + p(Q[0], Q[1], Q[2])) / 2 : p(i, j, k);
                 const Real u_normal = (at(a, P) + at(a, Q)) / 2;
                 Point flux;  // Π n, n = s e_a
                 for (int comp = 0; comp < dim; ++comp) {
@@ -179,7 +174,7 @@ Vec<dim, Real> fluid_momentum(const grid::Grid<dim, Real>& g,
             const Point x = g.cell_centre(i, j, k);
             const Real rest = 1 - fluid_share(level(shape, s, x), h);
             if (rest == 0) return;
-            const Point rigid = s.velocity + geometry::cross(s.orientation.to_world(s.angular_velocity), Point(x - s.position));
+            const Point rigid = body.velocity_at(x);
             for (int a = 0; a < dim; ++a) momentum[a] += rest * (rigid[a] - u[std::size_t(a)](i, j, k));
           });
         },
