@@ -96,13 +96,13 @@ TEST_CASE("The settling disk lands and rests by SIM, two cells off the floor", "
       "cm/s, at the end {:.2f} cells off the floor at {:.1e} cm/s\n",
       d.max_dy, r.peak_fall_speed, lowest / h, rebound, (end.y - settling_disk::diameter / 2) / h, end.vy);
   CHECK(end.t > 0.499);   // it used to become NaN as the film closed, at t = 0.332
-  CHECK(d.max_dy < 0.3);  // 0.216 measured
+  CHECK(d.max_dy < 0.3);  // 0.0158 measured
   CHECK(r.peak_fall_speed > 12.0);
-  CHECK(r.peak_fall_speed < 15.5);  // 14.75
+  CHECK(r.peak_fall_speed < 15.5);  // 13.72
   // the contact begins two cells off the floor (SIM's clouds need them): it rebounds, less than
   // it fell, and rests there
-  CHECK(lowest > 1.5 * h);  // 1.85
-  CHECK(rebound > 0);       // 4.49
+  CHECK(lowest > 1.5 * h);  // 1.87
+  CHECK(rebound > 0);       // 5.40
   CHECK(rebound < 0.5 * r.peak_fall_speed);
   CHECK(std::abs(end.y - settling_disk::diameter / 2 - 2 * h) < 0.25 * h);  // 1.99 cells
   CHECK(std::abs(end.vy) < 0.01);
